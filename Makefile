@@ -1,0 +1,27 @@
+# dfx — run `make help` for the targets.
+.DEFAULT_GOAL := help
+PY := .venv/bin/python
+ARGS ?=
+
+.PHONY: help install train test test-all lint clean-outputs
+
+help: ## show this help
+	@awk 'BEGIN {FS = ":.*## "} /^[a-zA-Z_-]+:.*## / {printf "  \033[36m%-16s\033[0m %s\n", $$1, $$2}' $(MAKEFILE_LIST)
+
+install: ## create the Python 3.12 environment (.venv) and install dfx into it
+	@scripts/install.sh
+
+train: install ## the main job: generate MT10 demos if missing, train DF, evaluate (ARGS="key=value ...")
+	$(PY) -m dfx.train $(ARGS)
+
+test: install ## the default test suite (fast, CPU)
+	$(PY) -m pytest
+
+test-all: install ## every test, slow ones included
+	$(PY) -m pytest -m "not gpu"
+
+lint: install ## ruff
+	$(PY) -m ruff check dfx tests
+
+clean-outputs: ## delete outputs/ (runs, sweeps, tables); generated data/ is kept
+	rm -rf outputs

@@ -1,0 +1,2 @@
+# Ablation "w/ branch communication": self-attention layers see both branches' tokens. [dfx]
+branch_comm: true

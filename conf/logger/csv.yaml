@@ -1,0 +1,2 @@
+# Plain CSV metrics in <run dir>/csv.
+name: csv

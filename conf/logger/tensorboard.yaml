@@ -1,0 +1,2 @@
+# TensorBoard event files in <run dir>/tensorboard (`tensorboard --logdir outputs`).
+name: tensorboard

@@ -1,0 +1,5 @@
+defaults:
+  - _df
+  - _2b6
+  - _self_
+name: df_2b6

@@ -1,0 +1,5 @@
+defaults:
+  - _df
+  - _5b
+  - _self_
+name: df_5b

@@ -1,0 +1,5 @@
+defaults:
+  - _df
+  - _base
+  - _self_
+name: df_base

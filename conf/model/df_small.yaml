@@ -1,0 +1,5 @@
+defaults:
+  - _df
+  - _small
+  - _self_
+name: df_small

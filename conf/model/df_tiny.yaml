@@ -1,0 +1,5 @@
+defaults:
+  - _df
+  - _tiny
+  - _self_
+name: df_tiny

@@ -1,0 +1,5 @@
+defaults:
+  - _fm
+  - _base
+  - _self_
+name: fm_base

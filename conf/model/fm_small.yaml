@@ -1,0 +1,5 @@
+defaults:
+  - _fm
+  - _small
+  - _self_
+name: fm_small

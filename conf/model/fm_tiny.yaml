@@ -1,0 +1,5 @@
+defaults:
+  - _fm
+  - _tiny
+  - _self_
+name: fm_tiny

@@ -1,0 +1,2 @@
+# Ablation "w/o discrete-guided source": S = eps.
+name: gaussian

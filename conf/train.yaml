@@ -1,0 +1,49 @@
+# Primary config of `python -m dfx.train`. The top-level knobs read like the paper's tables:
+#   python -m dfx.train model=df_5b shared_layers=2
+#   python -m dfx.train -m alpha=0.3,0.5,0.7
+defaults:
+  - model: df_small          # method + scale in one name: df_* (Discrete Forcing) or fm_* (baseline)
+  - order: d2c               # generation order: d2c (DF) | d2d | c2c
+  - comm: "off"              # branch communication ablation: off | on
+  - source: discrete_guided  # continuous source: discrete_guided | gaussian ("w/o discrete-guided source")
+  - task: mt10               # benchmark suite (conf/task) or a single task name
+  - data: lerobot
+  - trainer: cpu
+  - logger: tensorboard
+  - paths: default
+  - _self_
+
+seed: 0
+shared_layers: ${model.default_shared_layers}   # L_s of model.depth layers per path (paper: 2 of 24)
+alpha: 0.3                                      # source mix S = (1 - alpha)·eps + alpha·Q^-1(Z)
+train_source: gt                                # gt | predicted (build S from the discrete branch's argmax)
+
+optim:                      # SPEC §4.6: AdamW + warm-up + cosine; lr set by the model preset
+  lr: ${model.lr}
+  min_lr: ${model.min_lr}
+  betas: [0.9, 0.95]
+  eps: 1.0e-8
+  weight_decay: 1.0e-8
+  warmup_steps: ${model.warmup_steps}
+
+eval:                       # closed-loop evaluation after training (skipped for tasks without an env)
+  episodes_per_task: 20
+  nfe: null                 # null = the method's default (DF: 2, baseline: 10); a list runs each
+  batch_size: 20            # environments stepped together, so the policy runs at batch > 1
+
+ckpt_path: last             # resume from <run dir>/checkpoints/last.ckpt when it exists; null = fresh
+
+hydra:
+  job:
+    chdir: false
+    config:
+      override_dirname:
+        # Run identity = overrides minus these; the seed becomes its own path level.
+        exclude_keys: [seed, ckpt_path, paths.output_dir, paths.data_dir, data.num_workers,
+                       trainer.enable_progress_bar, trainer.log_every_n_steps, trainer.checkpoint_every_n_steps,
+                       trainer.val_every_n_steps]
+  run:
+    dir: ${paths.output_dir}/runs/${dfx_run_name:${hydra.job.override_dirname}}/seed=${seed}
+  sweep:
+    dir: ${paths.output_dir}/sweeps/${hydra.job.config_name}
+    subdir: ${dfx_run_name:${hydra.job.override_dirname}}/seed=${seed}

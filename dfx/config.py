@@ -1,0 +1,91 @@
+"""Config helpers shared by every entry point: Hydra resolvers and validation with clear messages."""
+
+from __future__ import annotations
+
+import hashlib
+from pathlib import Path
+
+from omegaconf import DictConfig, OmegaConf
+
+from dfx.policies.discrete_forcing import ORDERS, SOURCES, TRAIN_SOURCES
+
+PROJECT_DIR = str(Path(__file__).resolve().parent.parent)
+CONF_DIR = str(Path(PROJECT_DIR) / "conf")
+
+
+class ConfigError(ValueError):
+    """An invalid configuration value; the message names the key, the value and what is allowed."""
+
+
+def run_name(override_dirname: str) -> str:
+    """Directory name for a run's overrides: never empty (an empty name would make the sweep
+    subdir absolute), never nested (values with '/' are flattened), never too long for a filesystem."""
+    name = override_dirname.replace("/", "_") or "default"
+    if len(name) > 200:
+        name = name[:180] + "-" + hashlib.sha1(name.encode()).hexdigest()[:12]
+    return name
+
+
+def register_resolvers() -> None:
+    if not OmegaConf.has_resolver("dfx_run_name"):
+        OmegaConf.register_new_resolver("dfx_run_name", run_name)
+    if not OmegaConf.has_resolver("dfx_project_dir"):
+        OmegaConf.register_new_resolver("dfx_project_dir", lambda: PROJECT_DIR)
+
+
+register_resolvers()
+
+
+def _require(ok: bool, message: str) -> None:
+    if not ok:
+        raise ConfigError(message)
+
+
+def validate_train_config(cfg: DictConfig) -> None:
+    """Fail before any data or model work, naming the key, the value and the allowed range."""
+    m = cfg.model
+    _require(m.method in ("df", "fm"), f"model.method={m.method!r} must be 'df' or 'fm'")
+    _require(isinstance(m.depth, int) and m.depth >= 1, f"model.depth={m.depth!r} must be an integer >= 1")
+    _require(
+        isinstance(m.dim, int) and isinstance(m.heads, int) and m.heads >= 1 and m.dim % m.heads == 0,
+        f"model.dim={m.dim!r} must be divisible by model.heads={m.heads!r}",
+    )
+    sl = cfg.shared_layers
+    _require(
+        isinstance(sl, int) and not isinstance(sl, bool) and 0 <= sl <= m.depth,
+        f"shared_layers={sl!r} is out of range: it must be an integer in 0..{m.depth} "
+        f"(model={m.name} has depth L={m.depth} per execution path)",
+    )
+    alpha = cfg.alpha
+    _require(
+        isinstance(alpha, (int, float)) and not isinstance(alpha, bool) and 0.0 <= alpha <= 1.0,
+        f"alpha={alpha!r} is out of range: it must be a number in [0, 1]",
+    )
+    _require(cfg.order.name in ORDERS, f"order={cfg.order.name!r} is unknown: choose one of {', '.join(ORDERS)}")
+    _require(cfg.source.name in SOURCES, f"source={cfg.source.name!r} is unknown: choose one of {', '.join(SOURCES)}")
+    _require(
+        cfg.train_source in TRAIN_SOURCES,
+        f"train_source={cfg.train_source!r} is unknown: choose one of {', '.join(TRAIN_SOURCES)}",
+    )
+    _require(isinstance(cfg.comm.branch_comm, bool), f"comm.branch_comm={cfg.comm.branch_comm!r} must be true/false")
+    r = m.repeats
+    if m.method == "df":
+        _require(
+            isinstance(r, int) and r >= 2 and r % 2 == 0,
+            f"model.repeats={r!r} (R) must be an even integer >= 2: half the copies train each branch",
+        )
+        _require(
+            not cfg.comm.branch_comm or cfg.order.name == "d2c",
+            f"comm=on (branch communication) is defined for order=d2c only, got order={cfg.order.name}",
+        )
+        for key in ("lambda_1step", "lambda_disc", "w_vis"):
+            _require(m[key] >= 0, f"model.{key}={m[key]!r} must be >= 0")
+        _require(0.0 <= m.p_1step <= 1.0, f"model.p_1step={m.p_1step!r} must be in [0, 1]")
+    else:
+        _require(isinstance(r, int) and r >= 1, f"model.repeats={r!r} (R) must be an integer >= 1")
+    _require(0.0 < m.time_s <= 1.0, f"model.time_s={m.time_s!r} must be in (0, 1]")
+    _require(isinstance(cfg.data.horizon, int) and cfg.data.horizon >= 1, "data.horizon must be an integer >= 1")
+    _require(cfg.data.batch_size >= 1, f"data.batch_size={cfg.data.batch_size!r} must be >= 1")
+    _require(0.0 <= cfg.data.val_fraction < 1.0, f"data.val_fraction={cfg.data.val_fraction!r} must be in [0, 1)")
+    _require(cfg.trainer.max_steps >= 1, f"trainer.max_steps={cfg.trainer.max_steps!r} must be >= 1")
+    _require(cfg.optim.lr > 0, f"optim.lr={cfg.optim.lr!r} must be > 0")

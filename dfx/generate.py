@@ -1,0 +1,33 @@
+"""``python -m dfx.generate task=<suite> [episodes_per_task=N] [expert=...] [root=DIR]``.
+
+Runs the task's scripted experts and writes a LeRobotDataset v3 (reused when it already exists
+with the same settings; a dataset left half-written by a killed run is rebuilt).
+"""
+
+from __future__ import annotations
+
+import sys
+
+from dfx.config import CONF_DIR
+
+
+def main(argv: list[str] | None = None) -> None:
+    import logging
+
+    from hydra import compose, initialize_config_dir
+
+    from dfx.data.demos import ensure_demos
+    from dfx.data.writer import read_manifest
+
+    logging.basicConfig(level=logging.INFO, format="[%(name)s] %(message)s")
+    with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
+        cfg = compose(config_name="generate", overrides=list(sys.argv[1:] if argv is None else argv))
+    root = ensure_demos(cfg.task, cfg.paths.data_dir, cfg.root, cfg.episodes_per_task, cfg.expert)
+    manifest = read_manifest(root)
+    print(f"dataset {root}: {manifest['episodes']} episodes, {manifest['frames']} frames")
+    for task, s in (manifest.get("summary") or {}).get("expert_success", {}).items():
+        print(f"  {task:<28} expert success {s['success']:.2f} ({s['kept']}/{s['attempts']} kept)")
+
+
+if __name__ == "__main__":
+    main()

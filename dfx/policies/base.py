@@ -1,0 +1,73 @@
+"""What every action policy shares: normalization, observation encoding and the policy interface."""
+
+from __future__ import annotations
+
+import torch
+from torch import nn
+
+from dfx.data.normalizer import MinMaxNormalizer
+from dfx.models.context import LayerwiseContext
+
+
+def masked_mean(values: torch.Tensor, weights: torch.Tensor) -> torch.Tensor:
+    """Weighted mean, 0 when no weight is set (e.g. every step of a chunk is padding)."""
+    weights = weights.to(values.dtype).expand_as(values)
+    return (values * weights).sum() / weights.sum().clamp_min(1.0)
+
+
+class ActionPolicy(nn.Module):
+    """Normalizers + observation encoder + an action expert. Knows nothing of Lightning.
+
+    Subclasses implement ``compute_loss(context, actions, valid)`` and ``sample(context, nfe, generator)``.
+    The evaluator only calls :meth:`predict_chunk`.
+    """
+
+    method: str
+    default_nfe: int
+
+    def __init__(self, encoder: nn.Module, *, state_dim: int, action_dim: int, horizon: int):
+        super().__init__()
+        self.encoder = encoder
+        self.state_dim, self.action_dim, self.horizon = state_dim, action_dim, horizon
+        self.state_normalizer = MinMaxNormalizer(state_dim)
+        self.action_normalizer = MinMaxNormalizer(action_dim)
+
+    def encode(self, state: torch.Tensor, tasks: list[str]) -> LayerwiseContext:
+        """Raw states ``(B, S)`` and instructions → layer-wise context."""
+        if state.shape[-1] != self.state_dim:
+            raise ValueError(f"state has {state.shape[-1]} dims, the policy was built for {self.state_dim}")
+        return self.encoder(self.state_normalizer(state.float()), list(tasks))
+
+    def forward(self, batch: dict) -> tuple[torch.Tensor, dict[str, torch.Tensor]]:
+        """Training loss on a LeRobot batch (``observation.state``, ``action`` (B, H, D), ``task``)."""
+        actions = batch["action"]
+        if actions.shape[1:] != (self.horizon, self.action_dim):
+            raise ValueError(
+                f"action chunks have shape {tuple(actions.shape[1:])}, expected ({self.horizon}, {self.action_dim})"
+            )
+        pad = batch.get("action_is_pad")
+        valid = torch.ones(actions.shape[:2], dtype=torch.bool, device=actions.device) if pad is None else ~pad
+        context = self.encode(batch["observation.state"], batch["task"])
+        target = self.action_normalizer(actions.float()).clamp(-1.0, 1.0)
+        return self.compute_loss(context, target, valid)
+
+    def compute_loss(self, context, actions, valid) -> tuple[torch.Tensor, dict[str, torch.Tensor]]:
+        raise NotImplementedError
+
+    def sample(self, context: LayerwiseContext, nfe: int | None = None, generator=None) -> dict:
+        raise NotImplementedError
+
+    def noise(self, batch_size: int, device, generator: torch.Generator | None) -> torch.Tensor:
+        """ε for one call; a seeded ``generator`` makes evaluation deterministic (SPEC §5)."""
+        shape = (batch_size, self.horizon, self.action_dim)
+        if generator is None:
+            return torch.randn(shape, device=device)
+        return torch.randn(shape, generator=generator, device=generator.device).to(device)
+
+    @torch.inference_mode()
+    def predict_chunk(
+        self, state: torch.Tensor, tasks: list[str], nfe: int | None = None, generator: torch.Generator | None = None
+    ) -> torch.Tensor:
+        """Raw observations → raw action chunks ``(B, H, D)``, clipped to the training range."""
+        out = self.sample(self.encode(state, tasks), nfe=nfe, generator=generator)
+        return self.action_normalizer.unnormalize(out["actions"].clamp(-1.0, 1.0))

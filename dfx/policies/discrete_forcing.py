@@ -1,0 +1,232 @@
+"""Discrete Forcing: discrete tokens first, then one continuous refinement (SPEC §4-6)."""
+
+from __future__ import annotations
+
+import torch
+import torch.nn.functional as F
+
+from dfx.models.context import LayerwiseContext
+from dfx.models.dit import DualBranchDiT
+from dfx.models.quantizer import Quantizer
+from dfx.policies.base import ActionPolicy, masked_mean
+from dfx.policies.schedules import sample_flow_time, sample_mask
+
+ORDERS = ("d2c", "d2d", "c2c")
+SOURCES = ("discrete_guided", "gaussian")
+TRAIN_SOURCES = ("gt", "predicted")
+
+
+class DiscreteForcingPolicy(ActionPolicy):
+    """Trains both branches of a :class:`DualBranchDiT` and samples with 2 function evaluations.
+
+    Args (SPEC §4-6): ``alpha`` source mix; ``order`` d2c (DF) | d2d | c2c; ``source``
+    discrete_guided | gaussian ("w/o discrete-guided source"); ``train_source`` gt | predicted;
+    ``repeats`` R copies per sample (half per phase for d2c); ``w_vis`` weight of the CE on
+    visible tokens; ``lambda_1step``, ``lambda_disc`` loss weights; ``p_1step`` fraction of
+    continuous copies that also get the one-step loss; ``time_s`` the ``s`` of γ's schedule.
+    """
+
+    method = "df"
+    default_nfe = 2
+
+    def __init__(
+        self,
+        encoder,
+        model: DualBranchDiT,
+        *,
+        state_dim: int,
+        action_dim: int,
+        horizon: int,
+        alpha: float = 0.3,
+        order: str = "d2c",
+        source: str = "discrete_guided",
+        train_source: str = "gt",
+        repeats: int = 8,
+        w_vis: float = 0.0,
+        lambda_1step: float = 0.5,
+        lambda_disc: float = 0.1,
+        p_1step: float = 1.0,
+        time_s: float = 0.999,
+        num_bins: int = 255,
+    ):
+        super().__init__(encoder, state_dim=state_dim, action_dim=action_dim, horizon=horizon)
+        for name, value, allowed in (
+            ("order", order, ORDERS),
+            ("source", source, SOURCES),
+            ("train_source", train_source, TRAIN_SOURCES),
+        ):
+            if value not in allowed:
+                raise ValueError(f"{name}={value!r} is not one of {allowed}")
+        if not 0.0 <= alpha <= 1.0:
+            raise ValueError(f"alpha must be in [0, 1], got {alpha}")
+        if repeats < 2 or repeats % 2:
+            raise ValueError(f"repeats (R) must be even and >= 2 (half the copies per phase), got {repeats}")
+        if not 0.0 <= p_1step <= 1.0:
+            raise ValueError(f"p_1step must be in [0, 1], got {p_1step}")
+        if model.branch_comm and order != "d2c":
+            raise ValueError(f"comm=on (branch communication) is defined for order=d2c only, got order={order}")
+        self.model = model
+        self.quantizer = Quantizer(num_bins)
+        self.alpha, self.order, self.source, self.train_source = alpha, order, source, train_source
+        self.repeats, self.w_vis, self.p_1step, self.time_s = repeats, w_vis, p_1step, time_s
+        self.lambda_1step, self.lambda_disc = lambda_1step, lambda_disc
+        self.num_tokens = horizon * action_dim
+
+    # ---------------------------------------------------------------- training (SPEC §4)
+    def phase_copies(self) -> tuple[int, int]:
+        """(discrete, continuous) copies per sample: d2c splits R, d2d and c2c train one branch."""
+        return {"d2c": (self.repeats // 2, self.repeats // 2), "d2d": (self.repeats, 0), "c2c": (0, self.repeats)}[
+            self.order
+        ]
+
+    def compute_loss(self, context: LayerwiseContext, actions: torch.Tensor, valid: torch.Tensor):
+        n_disc, n_cont = self.phase_copies()
+        rows = torch.arange(actions.shape[0], device=actions.device)
+        loss = actions.new_zeros(())
+        logs: dict[str, torch.Tensor] = {}
+        if n_disc:
+            idx = rows.repeat_interleave(n_disc)
+            l_disc, d_logs = self.discrete_loss(context.index_select(idx), actions[idx], valid[idx])
+            loss = loss + self.lambda_disc * l_disc
+            logs |= d_logs
+        if n_cont:
+            idx = rows.repeat_interleave(n_cont)
+            l_cont, c_logs = self.continuous_loss(context.index_select(idx), actions[idx], valid[idx])
+            loss = loss + l_cont
+            logs |= c_logs
+        logs["loss"] = loss.detach()
+        return loss, logs
+
+    def tokens(self, actions: torch.Tensor) -> torch.Tensor:
+        """``(B, H, D)`` normalized actions → ``(B, H·D)`` bin ids, step-major."""
+        return self.quantizer.encode(actions).flatten(1)
+
+    def discrete_loss(self, context: LayerwiseContext, actions: torch.Tensor, valid: torch.Tensor):
+        """SPEC §4.2: CE on masked tokens (+ ``w_vis`` · CE on visible ones), one mean per sample."""
+        b = actions.shape[0]
+        z = self.tokens(actions)
+        masked = sample_mask(b, self.num_tokens, actions.device)
+        rho = masked.float().mean(1)
+        z_in = torch.where(masked, torch.full_like(z, self.quantizer.mask_id), z)
+        companion = self._noise_companion(b, actions.device) if self.model.branch_comm else {}
+        logits, _ = self.model(context, z=z_in, rho=rho, **companion)
+        ce = F.cross_entropy(logits.transpose(1, 2), z, reduction="none")  # (B, H·D)
+        tok_valid = valid.repeat_interleave(self.action_dim, dim=1)
+        ce_masked = self._per_sample_mean(ce, masked & tok_valid)
+        ce_visible = self._per_sample_mean(ce, ~masked & tok_valid)
+        loss = ce_masked + self.w_vis * ce_visible
+        hit = (logits.argmax(-1) == z).float()
+        return loss, {
+            "loss_disc": loss.detach(),
+            "ce_masked": ce_masked.detach(),
+            "acc_masked": masked_mean(hit, masked & tok_valid).detach(),
+        }
+
+    @staticmethod
+    def _per_sample_mean(values: torch.Tensor, weights: torch.Tensor) -> torch.Tensor:
+        w = weights.float()
+        count = w.sum(1)
+        per_sample = (values * w).sum(1) / count.clamp_min(1.0)
+        return masked_mean(per_sample, count > 0)
+
+    def build_source(self, actions: torch.Tensor, eps: torch.Tensor, context: LayerwiseContext) -> torch.Tensor:
+        """Training source S (SPEC §4.3, §6)."""
+        if self.order == "c2c":
+            # Half pure noise (pass 1), half guided by the ground-truth chunk itself (pass 2).
+            guided = (1 - self.alpha) * eps + self.alpha * actions
+            half = torch.arange(actions.shape[0], device=actions.device) % 2 == 1
+            return torch.where(half[:, None, None], guided, eps)
+        if self.source == "gaussian":
+            return eps
+        if self.train_source == "predicted":
+            with torch.no_grad():
+                coarse = self.quantizer.decode(self._predict_tokens(context, eps)).view_as(actions)
+        else:
+            coarse = self.quantizer.decode(self.quantizer.encode(actions))
+        return (1 - self.alpha) * eps + self.alpha * coarse
+
+    def continuous_loss(self, context: LayerwiseContext, actions: torch.Tensor, valid: torch.Tensor):
+        """SPEC §4.3-4.4: L_FM on ``A^γ`` plus λ_1step · L_1step, in one forward.
+
+        L_1step is L_FM at γ = 1 (then ``A^γ = S``), so the one-step rows are appended to the batch.
+        """
+        b = actions.shape[0]
+        eps = torch.randn_like(actions)
+        src = self.build_source(actions, eps, context)
+        gamma = sample_flow_time(b, self.time_s, actions.device)
+        x = gamma[:, None, None] * src + (1 - gamma[:, None, None]) * actions
+        n_one = round(self.p_1step * b) if self.lambda_1step > 0 else 0
+        one = torch.randperm(b, device=actions.device)[:n_one]
+        rows = torch.cat([torch.arange(b, device=actions.device), one])
+        x_in = torch.cat([x, src[one]])
+        g_in = torch.cat([gamma, torch.ones(n_one, device=actions.device)])
+        companion = {}
+        if self.model.branch_comm:  # the continuous pass sees the (teacher-forced) tokens at ρ = 0
+            companion = {"z": self.tokens(actions[rows]), "rho": torch.zeros(len(rows), device=actions.device)}
+        _, velocity = self.model(context.index_select(rows), x=x_in, gamma=g_in, **companion)
+        err = (velocity - (src - actions)[rows]) ** 2
+        w = valid[rows][..., None]
+        l_fm = masked_mean(err[:b], w[:b])
+        l_one = masked_mean(err[b:], w[b:]) if n_one else torch.zeros((), device=actions.device)
+        loss = l_fm + self.lambda_1step * l_one
+        return loss, {"loss_cont": loss.detach(), "loss_fm": l_fm.detach(), "loss_1step": l_one.detach()}
+
+    def _noise_companion(self, b: int, device) -> dict:
+        """With branch_comm, a discrete pass sees continuous tokens built from pure noise at γ = 1."""
+        return {
+            "x": torch.randn(b, self.horizon, self.action_dim, device=device),
+            "gamma": torch.ones(b, device=device),
+        }
+
+    # ---------------------------------------------------------------- inference (SPEC §5-6)
+    def _predict_tokens(self, context, eps, kv_cache=None, return_logits: bool = False):
+        """Pass 1 from all-[MASK] (corruption level 1): argmax per token."""
+        b = eps.shape[0]
+        z = torch.full((b, self.num_tokens), self.quantizer.mask_id, dtype=torch.long, device=eps.device)
+        companion = {"x": eps, "gamma": torch.ones(b, device=eps.device)} if self.model.branch_comm else {}
+        logits, _ = self.model(context, z=z, rho=torch.ones(b, device=eps.device), kv_cache=kv_cache, **companion)
+        return (logits.argmax(-1), logits) if return_logits else logits.argmax(-1)
+
+    def _refine(self, context, src, tokens, kv_cache=None) -> torch.Tensor:
+        """One continuous step at γ = 1: ``Â = S − f_c(S, 1)``."""
+        b = src.shape[0]
+        companion = {"z": tokens, "rho": torch.zeros(b, device=src.device)} if self.model.branch_comm else {}
+        _, v = self.model(context, x=src, gamma=torch.ones(b, device=src.device), kv_cache=kv_cache, **companion)
+        return src - v
+
+    def sample(self, context: LayerwiseContext, nfe: int | None = None, generator=None, use_cache: bool = True):
+        """2 function evaluations in the configured ``order``; ``nfe=1`` stops after the first pass.
+
+        Returns ``actions`` (executed), ``coarse`` (pass-1 output: ``Q⁻¹(Ẑ)`` for d2c = DF@1) and ``nfe``.
+        """
+        nfe = self.default_nfe if nfe is None else nfe
+        if nfe not in (1, 2):
+            raise ValueError(f"Discrete Forcing runs 2 function evaluations (or 1 for its coarse pass), got nfe={nfe}")
+        b = context.batch_size
+        device = context.layers[0].device
+        eps = self.noise(b, device, generator)
+        kv = self.model.precompute_context(context) if use_cache else None
+        shape = (b, self.horizon, self.action_dim)
+        if self.order == "c2c":
+            first = self._refine(context, eps, None, kv)
+            if nfe == 1:
+                return {"actions": first, "coarse": first, "nfe": 1}
+            src = (1 - self.alpha) * self.noise(b, device, generator) + self.alpha * first
+            return {"actions": self._refine(context, src, None, kv), "coarse": first, "nfe": 2}
+        tokens, logits = self._predict_tokens(context, eps, kv, return_logits=True)
+        coarse = self.quantizer.decode(tokens).view(shape)
+        if nfe == 1:
+            return {"actions": coarse, "coarse": coarse, "nfe": 1}
+        if self.order == "d2d":
+            tokens = self._remask_and_predict(context, eps, tokens, logits, kv)
+            return {"actions": self.quantizer.decode(tokens).view(shape), "coarse": coarse, "nfe": 2}
+        src = eps if self.source == "gaussian" else (1 - self.alpha) * eps + self.alpha * coarse
+        return {"actions": self._refine(context, src, tokens, kv), "coarse": coarse, "nfe": 2}
+
+    def _remask_and_predict(self, context, eps, tokens, logits, kv) -> torch.Tensor:
+        """d2d pass 2: keep the 50% most confident tokens of pass 1, re-mask and predict the rest."""
+        confidence = logits.softmax(-1).amax(-1)
+        keep = confidence.argsort(1, descending=True).argsort(1) < self.num_tokens // 2
+        z_in = torch.where(keep, tokens, torch.full_like(tokens, self.quantizer.mask_id))
+        logits2, _ = self.model(context, z=z_in, rho=(~keep).float().mean(1), kv_cache=kv)
+        return torch.where(keep, tokens, logits2.argmax(-1))

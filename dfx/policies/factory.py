@@ -1,0 +1,63 @@
+"""Build a policy from a composed config: the one place that maps config keys to constructors."""
+
+from __future__ import annotations
+
+from omegaconf import DictConfig
+
+from dfx.models.dit import DualBranchDiT, FlowMatchingDiT
+from dfx.models.observation import StateInstructionEncoder
+from dfx.policies.base import ActionPolicy
+from dfx.policies.discrete_forcing import DiscreteForcingPolicy
+from dfx.policies.flow_matching import FlowMatchingPolicy
+
+
+def build_encoder(cfg: DictConfig):
+    m = cfg.model
+    return StateInstructionEncoder(
+        state_dim=cfg.task.state_dim,
+        dim=m.encoder.dim,
+        layers=m.encoder.layers,
+        heads=m.encoder.heads,
+        dit_depth=m.depth,
+        state_tokens=m.encoder.state_tokens,
+    )
+
+
+def build_policy(cfg: DictConfig) -> ActionPolicy:
+    """``cfg`` is the composed train config (``model``, ``task``, ``data`` and the top-level knobs)."""
+    m = cfg.model
+    encoder = build_encoder(cfg)
+    dims = dict(state_dim=cfg.task.state_dim, action_dim=cfg.task.action_dim, horizon=cfg.data.horizon)
+    arch = dict(
+        dim=m.dim,
+        depth=m.depth,
+        heads=m.heads,
+        mlp_ratio=m.mlp_ratio,
+        interleave=m.interleave,
+        context_dim=encoder.context_dim,
+        horizon=cfg.data.horizon,
+        action_dim=cfg.task.action_dim,
+    )
+    if m.method == "df":
+        model = DualBranchDiT(
+            **arch, shared_layers=cfg.shared_layers, num_bins=m.num_bins, branch_comm=cfg.comm.branch_comm
+        )
+        return DiscreteForcingPolicy(
+            encoder,
+            model,
+            **dims,
+            alpha=cfg.alpha,
+            order=cfg.order.name,
+            source=cfg.source.name,
+            train_source=cfg.train_source,
+            repeats=m.repeats,
+            w_vis=m.w_vis,
+            lambda_1step=m.lambda_1step,
+            lambda_disc=m.lambda_disc,
+            p_1step=m.p_1step,
+            time_s=m.time_s,
+            num_bins=m.num_bins,
+        )
+    if m.method == "fm":
+        return FlowMatchingPolicy(encoder, FlowMatchingDiT(**arch), **dims, repeats=m.repeats, time_s=m.time_s)
+    raise ValueError(f"model.method={m.method!r} is not one of ('df', 'fm')")

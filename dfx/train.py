@@ -1,0 +1,65 @@
+"""``python -m dfx.train [overrides]``: train one run (or a ``-m`` sweep), evaluate it, write metrics.json.
+
+Examples::
+
+    python -m dfx.train                                  # default: DF on MT10, CPU preset
+    python -m dfx.train model=fm_small                   # the flow-matching baseline
+    python -m dfx.train model=df_5b shared_layers=2 --cfg job
+    python -m dfx.train -m alpha=0.3,0.5,0.7
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+from pathlib import Path
+
+import hydra
+from hydra.core.hydra_config import HydraConfig
+from omegaconf import DictConfig
+
+from dfx.config import CONF_DIR, validate_train_config
+
+log = logging.getLogger("dfx.train")
+
+
+def summary_table(metrics: dict) -> str:
+    lines = [
+        f"run      {metrics['run_dir']}",
+        f"model    {metrics['model']} ({metrics['method']}), "
+        f"{metrics['params']['total']:,} parameters, {metrics['global_step']} steps, "
+        f"{metrics['train_step_ms_median'] or float('nan'):.1f} ms/step",
+    ]
+    for nfe, ev in (metrics.get("eval") or {}).items():
+        lo, hi = ev["success_ci95"]
+        lines.append(
+            f"success  NFE={nfe}: {ev['success']:.3f} [{lo:.3f}, {hi:.3f}] over "
+            f"{ev['episodes']} episodes ({ev['policy_call_ms']:.1f} ms per policy call)"
+        )
+        for task, t in ev["tasks"].items():
+            lines.append(f"  {task:<28} {t['success']:.2f}  ({t['successes']}/{t['episodes']})")
+    return "\n".join(lines)
+
+
+@hydra.main(config_path=CONF_DIR, config_name="train", version_base="1.3")
+def main(cfg: DictConfig) -> None:
+    from dfx.training.run import is_done, mark_done, train, write_metrics
+
+    validate_train_config(cfg)
+    run_dir = Path(HydraConfig.get().runtime.output_dir)
+    if is_done(run_dir):
+        metrics = json.loads((run_dir / "metrics.json").read_text())
+        print(f"already finished (delete {run_dir} to run it again):\n{summary_table(metrics)}")
+        return
+    metrics = train(cfg, run_dir)
+    if cfg.task.env is not None and cfg.eval.episodes_per_task > 0:
+        from dfx.eval.closed_loop import evaluate_after_training
+
+        metrics["eval"] = evaluate_after_training(cfg, run_dir, metrics["checkpoint"])
+    write_metrics(run_dir, metrics)
+    mark_done(run_dir)
+    print(summary_table(metrics))
+
+
+if __name__ == "__main__":
+    main()

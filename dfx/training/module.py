@@ -1,0 +1,56 @@
+"""LightningModule around any dfx policy: logging, AdamW and warmup + cosine (SPEC §4.6)."""
+
+from __future__ import annotations
+
+import math
+
+import lightning as L
+import torch
+from omegaconf import OmegaConf
+
+from dfx.policies.base import masked_mean
+from dfx.policies.factory import build_policy
+
+
+def warmup_cosine(step: int, warmup_steps: int, total_steps: int, min_ratio: float) -> float:
+    """Learning-rate factor: linear warm-up to 1, then cosine down to ``min_ratio`` at ``total_steps``."""
+    if step < warmup_steps:
+        return (step + 1) / warmup_steps
+    progress = min(1.0, (step - warmup_steps) / max(1, total_steps - warmup_steps))
+    return min_ratio + (1 - min_ratio) * 0.5 * (1 + math.cos(math.pi * progress))
+
+
+class PolicyModule(L.LightningModule):
+    """Holds the policy built from the run's resolved config (saved in every checkpoint)."""
+
+    def __init__(self, cfg: dict):
+        super().__init__()
+        self.save_hyperparameters({"cfg": cfg})
+        self.cfg = OmegaConf.create(cfg)
+        self.policy = build_policy(self.cfg)
+
+    def training_step(self, batch: dict, batch_idx: int) -> torch.Tensor:
+        loss, logs = self.policy(batch)
+        self.log_dict({f"train/{k}": v for k, v in logs.items()}, batch_size=len(batch["task"]))
+        return loss
+
+    def validation_step(self, batch: dict, batch_idx: int) -> None:
+        n = len(batch["task"])
+        loss, _ = self.policy(batch)
+        # Sampled chunks with fixed noise: how far generated actions are from the demonstrations.
+        generator = torch.Generator().manual_seed(batch_idx)
+        pred = self.policy.predict_chunk(batch["observation.state"], batch["task"], generator=generator)
+        valid = ~batch["action_is_pad"]
+        mse = masked_mean((pred - batch["action"]) ** 2, valid[..., None])
+        self.log_dict({"val/loss": loss, "val/action_mse": mse}, batch_size=n)
+
+    def configure_optimizers(self):
+        o = self.cfg.optim
+        optimizer = torch.optim.AdamW(
+            self.parameters(), lr=o.lr, betas=tuple(o.betas), eps=o.eps, weight_decay=o.weight_decay
+        )
+        total = self.trainer.max_steps
+        schedule = torch.optim.lr_scheduler.LambdaLR(
+            optimizer, lambda step: warmup_cosine(step, o.warmup_steps, total, o.min_lr / o.lr)
+        )
+        return {"optimizer": optimizer, "lr_scheduler": {"scheduler": schedule, "interval": "step"}}

@@ -1,0 +1,193 @@
+"""One training run in one run directory: data → policy → Lightning fit → checkpoint → metrics.
+
+The run directory is named by the run's overrides (not a timestamp), so relaunching the same
+command finds the same directory and resumes from ``checkpoints/last.ckpt``; a ``done`` marker,
+written last, says the run finished.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import time
+from pathlib import Path
+
+import lightning as L
+import torch
+from omegaconf import DictConfig, OmegaConf
+
+from dfx.data.datamodule import ChunkDataModule, DatasetNotFoundError
+from dfx.data.demos import ensure_demos
+from dfx.training.callbacks import StepTimer
+from dfx.training.module import PolicyModule
+
+log = logging.getLogger(__name__)
+DONE = "done"
+
+
+def dataset_root(cfg: DictConfig) -> Path:
+    """``data.root`` if given (must exist), else the task's generated dataset (created if missing)."""
+    if cfg.data.root is not None:
+        root = Path(cfg.data.root)
+        if not (root / "meta" / "info.json").is_file():
+            raise DatasetNotFoundError(
+                f"data.root={root} holds no LeRobotDataset (meta/info.json is missing). "
+                f"Create one with `python -m dfx.generate task={cfg.task.name} root={root}`, "
+                "or set data.root=null to use (and generate) the task's default dataset."
+            )
+        return root
+    return ensure_demos(cfg.task, cfg.paths.data_dir)
+
+
+def resume_path(cfg: DictConfig, run_dir: Path) -> str | None:
+    if cfg.ckpt_path in (None, "null"):
+        return None
+    if cfg.ckpt_path == "last":
+        last = run_dir / "checkpoints" / "last.ckpt"
+        return str(last) if last.is_file() else None
+    if not Path(cfg.ckpt_path).is_file():
+        raise FileNotFoundError(f"ckpt_path={cfg.ckpt_path} does not exist (use ckpt_path=last or null)")
+    return str(cfg.ckpt_path)
+
+
+def checked_checkpoint_step(path: str) -> int:
+    """Global step stored in a checkpoint; a clear error (nothing deleted) if it cannot be read."""
+    try:
+        ckpt = torch.load(path, map_location="cpu", weights_only=False)
+        return int(ckpt["global_step"])
+    except Exception as err:  # noqa: BLE001 - any failure to read means the same thing to the user
+        raise RuntimeError(
+            f"cannot resume from {path}: the checkpoint is unreadable or corrupted ({type(err).__name__}: {err}). "
+            "Nothing was deleted: move it away to start this run afresh, or pass ckpt_path=<another checkpoint>."
+        ) from err
+
+
+class _DropNoise(logging.Filter):
+    """Lightning's advertising tip and similar lines say nothing about the run."""
+
+    NOISE = ("litlogger", "LitLogger")
+
+    def filter(self, record: logging.LogRecord) -> bool:
+        return not any(n in record.getMessage() for n in self.NOISE)
+
+
+def quiet_lightning() -> None:
+    """One copy of each Lightning message (through the root/Hydra handlers), minus the noise."""
+    import warnings
+
+    for name in ("lightning", "lightning.pytorch", "lightning.fabric"):
+        logger = logging.getLogger(name)
+        for handler in list(logger.handlers):
+            logger.removeHandler(handler)
+        logger.propagate = True
+        logger.addFilter(_DropNoise())
+    for name in ("lightning.pytorch.utilities.rank_zero", "lightning.fabric.utilities.rank_zero"):
+        logging.getLogger(name).addFilter(_DropNoise())
+    warnings.filterwarnings("ignore", message=".*isinstance\\(treespec, LeafSpec\\).*")
+    warnings.filterwarnings("ignore", message=".*smaller than the logging interval.*")
+
+
+def make_logger(cfg: DictConfig, run_dir: Path):
+    from lightning.pytorch.loggers import CSVLogger, TensorBoardLogger
+
+    if cfg.logger.name == "tensorboard":
+        return TensorBoardLogger(save_dir=str(run_dir), name="tensorboard", version="", default_hp_metric=False)
+    if cfg.logger.name == "csv":
+        return CSVLogger(save_dir=str(run_dir), name="csv", version="")
+    raise ValueError(f"logger={cfg.logger.name!r} is not one of ('tensorboard', 'csv')")
+
+
+def make_trainer(cfg: DictConfig, run_dir: Path, callbacks: list) -> L.Trainer:
+    from lightning.pytorch.callbacks import ModelCheckpoint
+
+    t = cfg.trainer
+    checkpoint = ModelCheckpoint(
+        dirpath=str(run_dir / "checkpoints"),
+        save_last=True,
+        save_top_k=0,
+        every_n_train_steps=t.checkpoint_every_n_steps,
+    )
+    return L.Trainer(
+        accelerator=t.accelerator,
+        devices=t.devices,
+        strategy=t.strategy,
+        precision=t.precision,
+        max_steps=t.max_steps,
+        gradient_clip_val=t.gradient_clip_val,
+        log_every_n_steps=t.log_every_n_steps,
+        val_check_interval=t.val_every_n_steps,
+        check_val_every_n_epoch=None,
+        num_sanity_val_steps=0,
+        logger=make_logger(cfg, run_dir),
+        callbacks=[checkpoint, *callbacks],
+        enable_progress_bar=t.enable_progress_bar,
+        enable_model_summary=False,
+        default_root_dir=str(run_dir),
+    )
+
+
+def count_parameters(policy) -> dict:
+    from dfx.params import parameter_report
+
+    return parameter_report(policy)
+
+
+def train(cfg: DictConfig, run_dir: Path) -> dict:
+    """Train (or resume) the run in ``run_dir`` and return its metrics (also written to metrics.json)."""
+    run_dir = Path(run_dir)
+    run_dir.mkdir(parents=True, exist_ok=True)
+    (run_dir / "config.yaml").write_text(OmegaConf.to_yaml(cfg, resolve=True))
+    start = time.time()
+    L.seed_everything(cfg.seed, workers=True, verbose=False)
+    root = dataset_root(cfg)
+    data = ChunkDataModule(
+        root,
+        horizon=cfg.data.horizon,
+        batch_size=cfg.data.batch_size,
+        val_fraction=cfg.data.val_fraction,
+        state_dim=cfg.task.state_dim,
+        action_dim=cfg.task.action_dim,
+        num_workers=cfg.data.num_workers,
+    )
+    data.setup("fit")
+    module = PolicyModule(OmegaConf.to_container(cfg, resolve=True))
+    module.policy.state_normalizer.fit(data.train_set.state)
+    module.policy.action_normalizer.fit(data.train_set.action)
+    ckpt = resume_path(cfg, run_dir)
+    resumed_from = checked_checkpoint_step(ckpt) if ckpt else None
+    if resumed_from is not None:
+        log.info("resuming %s from step %d", ckpt, resumed_from)
+    timer = StepTimer()
+    quiet_lightning()
+    trainer = make_trainer(cfg, run_dir, [timer])
+    trainer.fit(module, datamodule=data, ckpt_path=ckpt)
+    last = run_dir / "checkpoints" / "last.ckpt"
+    trainer.save_checkpoint(str(last), weights_only=False)
+    final = {k: float(v) for k, v in trainer.callback_metrics.items()}
+    metrics = {
+        "run_dir": str(run_dir),
+        "model": cfg.model.name,
+        "method": cfg.model.method,
+        "seed": cfg.seed,
+        "dataset": str(root),
+        "global_step": trainer.global_step,
+        "resumed_from_step": resumed_from,
+        "train_step_ms_median": timer.median_ms(),
+        "train_wall_s": time.time() - start,
+        "params": count_parameters(module.policy),
+        "final": final,
+        "checkpoint": str(last),
+    }
+    return metrics
+
+
+def write_metrics(run_dir: Path, metrics: dict) -> None:
+    (Path(run_dir) / "metrics.json").write_text(json.dumps(metrics, indent=2, default=str))
+
+
+def mark_done(run_dir: Path) -> None:
+    (Path(run_dir) / DONE).write_text(time.strftime("%Y-%m-%dT%H:%M:%S\n"))
+
+
+def is_done(run_dir: Path) -> bool:
+    return (Path(run_dir) / DONE).is_file()

@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# Create (or reuse) dfx's virtual environment and install dfx into it.
+#
+# The environment is ~6 GB (LeRobot pins torch < 2.12, so pip takes a CUDA build), so it lives
+# outside the checkout, keyed by a hash of pyproject.toml: a fresh clone with the same
+# dependencies reuses it, a changed dependency list builds a new one. `.venv` links to it.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+find_python312() {
+  local candidates=(python3.12 "$HOME"/.pyenv/versions/3.12.*/bin/python3.12 /usr/local/bin/python3.12 /usr/bin/python3.12)
+  for p in "${candidates[@]}"; do
+    if command -v "$p" >/dev/null 2>&1 && "$p" -c 'import sys; assert sys.version_info[:2] == (3, 12)' 2>/dev/null; then
+      command -v "$p"; return 0
+    fi
+  done
+  return 1
+}
+
+PY=${PYTHON312:-$(find_python312)} || {
+  echo "dfx needs Python 3.12 (LeRobot 0.6 requires >= 3.12). Tried python3.12 on PATH and" >&2
+  echo "~/.pyenv/versions/3.12.*/bin/python3.12. Install it (e.g. 'pyenv install 3.12') or set PYTHON312=/path/to/python3.12." >&2
+  exit 1
+}
+
+HASH=$(cat pyproject.toml | sha1sum | cut -c1-12)
+CACHE=${DFX_VENV_CACHE:-$HOME/.cache/dfx/venvs}
+VENV="$CACHE/py312-$HASH"
+
+if [ ! -f "$VENV/.dfx-complete" ]; then
+  echo "creating $VENV with $PY (first time: ~3 minutes, ~6 GB)"
+  rm -rf "$VENV"
+  mkdir -p "$CACHE"
+  "$PY" -m venv "$VENV"
+  "$VENV/bin/python" -m pip install --quiet --upgrade pip
+  "$VENV/bin/python" -m pip install --quiet -e '.[dev]'
+  touch "$VENV/.dfx-complete"   # written last: an interrupted install is redone
+fi
+ln -sfn "$VENV" .venv
+# Point the (shared) environment's editable install at this checkout.
+if ! .venv/bin/python -c 'import dfx, pathlib, sys; sys.exit(pathlib.Path(dfx.__file__).resolve().parents[1] != pathlib.Path.cwd().resolve())' 2>/dev/null; then
+  .venv/bin/python -m pip install --quiet --no-deps --no-build-isolation -e .
+fi
+echo "dfx environment ready: .venv -> $VENV"

@@ -1,0 +1,83 @@
+"""Real Hydra composition: every option composes, bad values fail early and say what is allowed."""
+
+from pathlib import Path
+
+import pytest
+from hydra.errors import MissingConfigException
+
+from dfx.config import CONF_DIR, ConfigError, run_name, validate_train_config
+from tests.conftest import make_cfg, run_cli
+
+
+def group_options(group: str) -> list[str]:
+    return sorted(p.stem for p in (Path(CONF_DIR) / group).glob("*.yaml") if not p.stem.startswith("_"))
+
+
+@pytest.mark.parametrize("group", ["model", "order", "comm", "source", "task", "data", "trainer", "logger"])
+def test_every_option_composes_and_validates(group):
+    options = group_options(group)
+    assert options
+    for option in options:
+        overrides = [f"{group}={option}"]
+        if group in ("comm",) and option == "on":
+            overrides.append("order=d2c")
+        cfg = make_cfg(*overrides)
+        validate_train_config(cfg)
+
+
+def test_model_names_pair_methods_and_scales():
+    names = group_options("model")
+    for scale in ("tiny", "small", "base", "1b", "2b6", "5b"):
+        assert f"df_{scale}" in names and f"fm_{scale}" in names
+    cfg = make_cfg("model=df_5b", "shared_layers=2")
+    assert cfg.model.method == "df" and cfg.shared_layers == 2 and cfg.model.name == "df_5b"
+
+
+def test_top_level_knobs_exist():
+    cfg = make_cfg()
+    for key in ("shared_layers", "alpha", "order", "comm", "seed"):
+        assert key in cfg
+    assert cfg.shared_layers == cfg.model.default_shared_layers
+
+
+@pytest.mark.parametrize(
+    "overrides,words",
+    [
+        (["shared_layers=5"], ["shared_layers=5", "0..4"]),
+        (["shared_layers=-1"], ["shared_layers=-1", "0..4"]),
+        (["model=df_5b", "shared_layers=29"], ["shared_layers=29", "0..28"]),
+        (["alpha=1.5"], ["alpha=1.5", "[0, 1]"]),
+        (["alpha=-0.1"], ["alpha=-0.1", "[0, 1]"]),
+        (["model.repeats=3"], ["model.repeats=3", "even"]),
+        (["train_source=oracle"], ["train_source", "gt", "predicted"]),
+        (["comm=on", "order=c2c"], ["comm=on", "d2c"]),
+        (["model.heads=3"], ["model.dim", "model.heads"]),
+    ],
+)
+def test_invalid_values_name_the_key_and_the_range(overrides, words):
+    with pytest.raises(ConfigError) as err:
+        validate_train_config(make_cfg(*overrides))
+    for word in words:
+        assert word in str(err.value)
+
+
+def test_unknown_group_option_lists_the_choices():
+    with pytest.raises(MissingConfigException) as err:
+        make_cfg("order=x2y")
+    message = str(err.value)
+    assert "order/x2y" in message
+    for option in ("d2c", "d2d", "c2c"):
+        assert option in message
+
+
+def test_exact_commands_compose():
+    out = run_cli("dfx.train", "model=df_5b", "shared_layers=2", "--cfg", "job").stdout
+    assert "name: df_5b" in out and "shared_layers: 2" in out
+    bad = run_cli("dfx.train", "alpha=2.0", check=False)
+    assert bad.returncode != 0 and "alpha=2.0" in bad.stderr + bad.stdout
+
+
+def test_run_names_are_never_empty_or_nested():
+    assert run_name("") == "default"
+    assert "/" not in run_name("data.root=/tmp/x,alpha=0.3")
+    assert len(run_name("a=" + "x" * 500)) <= 200

@@ -1,0 +1,165 @@
+"""Short real runs on a synthetic LeRobotDataset: the loss goes down, runs resume, errors are clear."""
+
+import json
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+import torch
+
+from dfx.config import PROJECT_DIR
+from dfx.data.datamodule import ChunkDataModule, DatasetNotFoundError
+from dfx.training.module import PolicyModule
+from dfx.training.run import dataset_root, train
+from tests.conftest import make_cfg, run_cli
+
+
+def tiny_overrides(root, run_dir, *extra):
+    return [
+        "task=synthetic",
+        f"data.root={root}",
+        f"paths.output_dir={run_dir}",
+        "trainer.enable_progress_bar=false",
+        "trainer.log_every_n_steps=5",
+        *extra,
+    ]
+
+
+def fixed_loss(module: PolicyModule, batch) -> float:
+    torch.manual_seed(123)
+    module.eval()
+    with torch.no_grad():
+        return module.policy(batch)[0].item()
+
+
+@pytest.mark.parametrize("model", ["df_tiny", "fm_tiny"])
+def test_short_run_lowers_the_loss(model, synthetic_root, tmp_path):
+    cfg = make_cfg(
+        *tiny_overrides(
+            synthetic_root,
+            tmp_path,
+            f"model={model}",
+            "trainer.max_steps=150",
+            "trainer.val_every_n_steps=150",
+            "data.batch_size=32",
+        )
+    )
+    from omegaconf import OmegaConf
+
+    data = ChunkDataModule(synthetic_root, horizon=cfg.data.horizon, batch_size=256, val_fraction=0.1)
+    data.setup()
+    batch = data.train_set[list(range(0, len(data.train_set), 3))]
+    torch.manual_seed(0)
+    untrained = PolicyModule(OmegaConf.to_container(cfg, resolve=True))
+    untrained.policy.state_normalizer.fit(data.train_set.state)
+    untrained.policy.action_normalizer.fit(data.train_set.action)
+    before = fixed_loss(untrained, batch)
+    metrics = train(cfg, tmp_path / "run")
+    trained = PolicyModule.load_from_checkpoint(metrics["checkpoint"], map_location="cpu")
+    after = fixed_loss(trained, batch)
+    assert metrics["global_step"] == 150
+    assert after < 0.6 * before, (before, after)
+    assert (tmp_path / "run" / "config.yaml").is_file()
+    assert list((tmp_path / "run" / "tensorboard").glob("events.out.tfevents.*"))
+
+
+def test_missing_dataset_root_says_how_to_create_it(tmp_path):
+    cfg = make_cfg("task=synthetic", f"data.root={tmp_path / 'nowhere'}")
+    with pytest.raises(DatasetNotFoundError, match="python -m dfx.generate task=synthetic"):
+        dataset_root(cfg)
+
+
+def test_dataset_with_other_shapes_fails_clearly(synthetic_root):
+    data = ChunkDataModule(synthetic_root, horizon=4, batch_size=8, state_dim=39, action_dim=4)
+    with pytest.raises(ValueError, match="observation.state.*expects"):
+        data.setup()
+
+
+def test_chunks_come_from_delta_timestamps_with_padding(synthetic_root):
+    data = ChunkDataModule(synthetic_root, horizon=8, batch_size=8, val_fraction=0.0)
+    data.setup()
+    s = data.train_set
+    steps = 40  # synthetic episodes have 40 frames
+    assert s.action.shape[1:] == (8, 2) and len(s) == 40 * steps
+    # the last frame of the first episode: only its own action is real, the rest is padding
+    assert s.action_is_pad[steps - 1].tolist() == [False] + [True] * 7
+    assert not s.action_is_pad[0].any()
+    # chunk t starts at action t and continues with t+1 (same episode)
+    assert torch.equal(s.action[0, 1], s.action[1, 0])
+
+
+def test_train_val_split_is_by_episode_and_disjoint():
+    from dfx.data.datamodule import split_episodes
+
+    train, val = split_episodes(40, 0.1)
+    assert len(val) == 4 and not set(train) & set(val) and sorted(train + val) == list(range(40))
+    assert split_episodes(40, 0.1) == (train, val)
+
+
+def _launch(args, log):
+    return subprocess.Popen(
+        [sys.executable, "-m", "dfx.train", *args], cwd=PROJECT_DIR, stdout=log, stderr=subprocess.STDOUT
+    )
+
+
+def test_killed_run_resumes_from_last_checkpoint(synthetic_root, tmp_path):
+    args = tiny_overrides(
+        synthetic_root,
+        tmp_path,
+        "model=df_tiny",
+        "trainer.max_steps=400",
+        "trainer.checkpoint_every_n_steps=20",
+        "trainer.val_every_n_steps=400",
+    )
+    with open(tmp_path / "first.log", "w") as log:
+        proc = _launch(args, log)
+        deadline = time.time() + 240
+        while not list(tmp_path.glob("runs/*/seed=0/checkpoints/last.ckpt")) and time.time() < deadline:
+            assert proc.poll() is None, (tmp_path / "first.log").read_text()[-2000:]
+            time.sleep(0.2)
+        time.sleep(1.0)
+        proc.send_signal(signal.SIGKILL)
+        proc.wait()
+    (last,) = tmp_path.glob("runs/*/seed=0/checkpoints/last.ckpt")
+    run_dir = last.parent.parent
+    assert not (run_dir / "done").exists()
+    killed_at = torch.load(last, map_location="cpu", weights_only=False)["global_step"]
+    assert 0 < killed_at < 400
+    run_cli("dfx.train", *args, timeout=300)  # the same command again
+    metrics = json.loads((run_dir / "metrics.json").read_text())
+    assert metrics["resumed_from_step"] >= killed_at and metrics["global_step"] == 400
+    assert (run_dir / "done").exists()
+    again = run_cli("dfx.train", *args)  # finished: nothing is retrained
+    assert "already finished" in again.stdout
+
+
+def test_corrupted_checkpoint_fails_clearly_and_is_kept(synthetic_root, tmp_path):
+    from dfx.config import run_name
+
+    run_dir = tmp_path / "runs" / run_name(f"data.root={synthetic_root},model=df_tiny,task=synthetic") / "seed=0"
+    (run_dir / "checkpoints").mkdir(parents=True)
+    (run_dir / "checkpoints" / "last.ckpt").write_bytes(b"not a checkpoint")
+    proc = run_cli("dfx.train", *tiny_overrides(synthetic_root, tmp_path, "model=df_tiny"), check=False)
+    assert proc.returncode != 0
+    assert "corrupted" in proc.stderr and "Nothing was deleted" in proc.stderr
+    assert (run_dir / "checkpoints" / "last.ckpt").read_bytes() == b"not a checkpoint"
+
+
+def test_multirun_sweep_composes_and_runs(synthetic_root, tmp_path):
+    sweep = tmp_path / "sweep"
+    run_cli(
+        "dfx.train",
+        "-m",
+        "alpha=0.3,0.5,0.7",
+        *tiny_overrides(synthetic_root, tmp_path, "model=df_tiny"),
+        "trainer.max_steps=3",
+        "trainer.val_every_n_steps=3",
+        "eval.episodes_per_task=0",
+        f"hydra.sweep.dir={sweep}",
+    )
+    for a in ("0.3", "0.5", "0.7"):
+        run = next(Path(sweep).glob(f"*alpha={a}*/seed=0"))
+        assert json.loads((run / "metrics.json").read_text())["global_step"] == 3

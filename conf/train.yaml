@@ -11,6 +11,7 @@ defaults:
   - trainer: cpu
   - logger: tensorboard
   - paths: default
+  - variant: null            # a named ablation row (conf/variant), used by sweeps/ablation.yaml
   - _self_
 
 seed: 0
@@ -28,12 +29,15 @@ optim:                      # SPEC §4.6: AdamW + warm-up + cosine; lr set by th
 
 eval:                       # closed-loop evaluation after training (skipped for tasks without an env)
   episodes_per_task: 20
-  nfe: null                 # null = the method's default (DF: 2, baseline: 10); a list runs each
+  nfe: ${model.eval_nfe}    # NFE settings to evaluate (DF: [2]; baseline: [10, 4, 2, 1])
   batch_size: 20            # environments stepped together, so the policy runs at batch > 1
 
 ckpt_path: last             # resume from <run dir>/checkpoints/last.ckpt when it exists; null = fresh
 
 hydra:
+  callbacks:
+    plan:                   # before a -m sweep: validate every run, count finished ones, estimate time
+      _target_: dfx.sweep.SweepPlan
   job:
     chdir: false
     config:

@@ -33,7 +33,19 @@ def register_resolvers() -> None:
         OmegaConf.register_new_resolver("dfx_project_dir", lambda: PROJECT_DIR)
 
 
+def register_single_tasks() -> None:
+    """``task=<any Meta-World task>`` (e.g. ``task=reach-wall-v3``): a one-task suite per name."""
+    from hydra.core.config_store import ConfigStore
+
+    from dfx.envs.metaworld_tasks import TASKS
+
+    cs = ConfigStore.instance()
+    for task in TASKS:
+        cs.store(group="task", name=task, node={"defaults": ["_metaworld", "_self_"], "name": task, "tasks": [task]})
+
+
 register_resolvers()
+register_single_tasks()
 
 
 def _require(ok: bool, message: str) -> None:

@@ -53,9 +53,18 @@ def main(cfg: DictConfig) -> None:
         return
     metrics = train(cfg, run_dir)
     if cfg.task.env is not None and cfg.eval.episodes_per_task > 0:
-        from dfx.eval.closed_loop import evaluate_after_training
+        from dfx.eval.closed_loop import without_episode_details
+        from dfx.evaluate import evaluate_checkpoint
 
-        metrics["eval"] = evaluate_after_training(cfg, run_dir, metrics["checkpoint"])
+        results = evaluate_checkpoint(
+            metrics["checkpoint"],
+            cfg.task,
+            cfg.eval.nfe,
+            cfg.eval.episodes_per_task,
+            cfg.eval.batch_size,
+            cfg.task.max_episode_steps,
+        )
+        metrics["eval"] = {nfe: without_episode_details(r) for nfe, r in results["by_nfe"].items()}
     write_metrics(run_dir, metrics)
     mark_done(run_dir)
     print(summary_table(metrics))

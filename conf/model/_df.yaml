@@ -9,3 +9,4 @@ time_s: 0.999
 num_bins: 255
 mlp_ratio: 4.0
 interleave: true
+eval_nfe: [2]          # NFE settings the closed-loop evaluation runs

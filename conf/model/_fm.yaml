@@ -4,3 +4,4 @@ repeats: 8
 time_s: 0.999
 mlp_ratio: 4.0
 interleave: true
+eval_nfe: [10, 4, 2, 1]          # NFE settings the closed-loop evaluation runs

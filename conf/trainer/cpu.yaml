@@ -9,3 +9,4 @@ log_every_n_steps: 25
 val_every_n_steps: 500
 checkpoint_every_n_steps: 250
 enable_progress_bar: true
+limit_val_batches: 16     # validation batches per check (val loss + sampled-action MSE)

@@ -1,0 +1,18 @@
+# `python -m dfx.bench model=df_small [ckpt=...] [out=DIR]`: DF@2 vs the baseline at NFE 10/4/2.
+defaults:
+  - train
+  - _self_
+ckpt: null            # DF checkpoint (null = random weights: latency does not depend on them)
+baseline_ckpt: null   # baseline checkpoint (null = random weights)
+nfe: [10, 4, 2]       # baseline NFE settings
+calls: 100            # timed calls per row (after warm-up), interleaved across rows
+warmup: 10
+device: auto          # auto = cuda if available, else cpu
+compile: false        # add a +compile row (torch.compile)
+bf16: false           # CUDA: add a +bf16 row (autocast)
+cuda_graphs: false    # CUDA: add a +bf16+cuda_graphs row
+context: encoder      # encoder = dfx's observation encoder; random = a VLM-sized random context
+context_tokens: 300   # with context=random
+context_dim: 2048     # with context=random (Qwen2.5-VL-3B hidden width)
+profile: false        # print a per-operator profile of DF@2 and FM@2
+out: null             # null = outputs/bench/<model>

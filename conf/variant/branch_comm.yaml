@@ -1,0 +1,4 @@
+# @package _global_
+# w/ branch communication.
+defaults:
+  - override /comm: "on"

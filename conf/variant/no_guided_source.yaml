@@ -1,0 +1,4 @@
+# @package _global_
+# w/o discrete-guided source: S = eps.
+defaults:
+  - override /source: gaussian

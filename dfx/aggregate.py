@@ -1,0 +1,350 @@
+"""``python -m dfx.aggregate outputs/sweeps/<sweep>``: run directories → paper-shaped tables.
+
+One record per run (``metrics.json``, trusted only with its ``done`` marker); the row key is the
+run's overrides minus the seed (and minus the suite, which becomes the column). Every cell is the
+mean over seeds with a 95% Student-t interval (one seed: the run's own bootstrap interval).
+Runs that the sweep expects but that are missing or unfinished are listed, never averaged.
+Writes ``outputs/tables/<sweep>.{md,tex,csv}`` (and ``.png`` for ``plot: scaling``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import yaml
+
+from dfx.config import PROJECT_DIR
+
+NOT_IDENTITY = ("seed", "task")  # the seed is averaged over; the task (suite) is a column
+
+
+@dataclass
+class Run:
+    path: Path
+    overrides: list[str]
+    done: bool
+    metrics: dict | None = None
+
+    @property
+    def seed(self) -> str:
+        return dict(o.split("=", 1) for o in self.overrides).get("seed", "0")
+
+    @property
+    def suite(self) -> str:
+        if self.metrics and self.metrics.get("suite"):
+            return self.metrics["suite"]
+        return dict(o.split("=", 1) for o in self.overrides).get("task", "mt10")
+
+    @property
+    def row(self) -> str:
+        keep = [o for o in self.overrides if o.split("=", 1)[0] not in NOT_IDENTITY]
+        return ",".join(sorted(keep)) or "default"
+
+
+@dataclass
+class Cell:
+    values: list[float] = field(default_factory=list)
+    own_ci: tuple[float, float] | None = None
+
+    def mean(self) -> float:
+        return float(np.mean(self.values)) if self.values else math.nan
+
+    def ci(self) -> tuple[float, float]:
+        n = len(self.values)
+        if n == 0:
+            return (math.nan, math.nan)
+        if n == 1:
+            return tuple(self.own_ci) if self.own_ci else (math.nan, math.nan)
+        from scipy import stats
+
+        half = stats.t.ppf(0.975, n - 1) * np.std(self.values, ddof=1) / math.sqrt(n)
+        return (self.mean() - half, self.mean() + half)
+
+
+def job_overrides(run_dir: Path) -> list[str] | None:
+    path = run_dir / ".hydra" / "overrides.yaml"
+    if not path.is_file():
+        return None
+    return [o for o in yaml.safe_load(path.read_text()) or [] if not o.startswith("hydra")]
+
+
+def find_runs(sweep_dir: Path) -> list[Run]:
+    runs = []
+    for hydra_dir in sorted(sweep_dir.rglob(".hydra")):
+        run_dir = hydra_dir.parent
+        overrides = job_overrides(run_dir)
+        if overrides is None:
+            continue
+        done = (run_dir / "done").is_file() and (run_dir / "metrics.json").is_file()
+        metrics = json.loads((run_dir / "metrics.json").read_text()) if done else None
+        runs.append(Run(run_dir, overrides, done, metrics))
+    return runs
+
+
+def expected_runs(sweep_dir: Path) -> list[list[str]]:
+    """Override combinations the sweep launched (from Hydra's ``multirun.yaml``), without hydra.* keys."""
+    from omegaconf import OmegaConf
+
+    from dfx.sweep import expand_overrides, sweep_overrides
+
+    path = sweep_dir / "multirun.yaml"
+    if not path.is_file():
+        return []
+    cfg = OmegaConf.load(path)
+    return [[o for o in combo if not o.startswith("hydra.")] for combo in expand_overrides(sweep_overrides(cfg))]
+
+
+def sweep_table_spec(sweep_dir: Path) -> dict:
+    path = sweep_dir / "multirun.yaml"
+    if path.is_file():
+        spec = (yaml.safe_load(path.read_text()) or {}).get("table")
+        if spec:
+            return spec
+    return {"rows": [], "title": f"sweep {sweep_dir.name}"}
+
+
+def collect(runs: list[Run]) -> tuple[pd.DataFrame, list[str]]:
+    """Tidy frame: one line per (row, nfe, suite) with the per-seed successes aggregated."""
+    cells: dict[tuple, Cell] = {}
+    info: dict[tuple, dict] = {}
+    for run in runs:
+        if not run.done:
+            continue
+        m = run.metrics
+        for nfe, ev in (m.get("eval") or {}).items():
+            key = (run.row, int(nfe), run.suite)
+            cell = cells.setdefault(key, Cell())
+            cell.values.append(ev["success"])
+            cell.own_ci = tuple(ev["success_ci95"])
+            params = m["params"]
+            info[(run.row, int(nfe))] = {
+                "method": m["method"],
+                "model": m["model"],
+                "params_total": params["total"],
+                "params_per_path": params.get("continuous_path", params.get("path")),
+                "policy_call_ms": ev["policy_call_ms"],
+            }
+    records = []
+    for (row, nfe, suite), cell in sorted(cells.items(), key=lambda kv: (kv[0][0], -kv[0][1], kv[0][2])):
+        lo, hi = cell.ci()
+        records.append(
+            {
+                "row": row,
+                "nfe": nfe,
+                "suite": suite,
+                **info[(row, nfe)],
+                "success": cell.mean(),
+                "ci_low": lo,
+                "ci_high": hi,
+                "seeds": len(cell.values),
+            }
+        )
+    suites = sorted({r["suite"] for r in records})
+    return pd.DataFrame.from_records(records), suites
+
+
+def pivot(frame: pd.DataFrame, suites: list[str], delta_vs: str | None) -> pd.DataFrame:
+    """Rows (row, nfe) × suites, plus the average over suites and the difference to a reference row."""
+    rows = []
+    for (row, nfe), group in frame.groupby(["row", "nfe"], sort=False):
+        first = group.iloc[0]
+        line = {
+            "row": row,
+            "method": first["method"],
+            "params_total": first["params_total"],
+            "params_per_path": first["params_per_path"],
+            "nfe": nfe,
+            "policy_call_ms": first["policy_call_ms"],
+        }
+        for s in suites:
+            hit = group[group["suite"] == s]
+            line[s] = tuple(hit[["success", "ci_low", "ci_high", "seeds"]].iloc[0]) if len(hit) else None
+        present = [line[s][0] for s in suites if line[s] is not None]
+        line["average"] = float(np.mean(present)) if len(present) == len(suites) else math.nan
+        rows.append(line)
+    table = pd.DataFrame(rows)
+    if delta_vs and len(table):
+        ref = table[table["row"] == delta_vs]
+        table["delta"] = table["average"] - (ref["average"].iloc[0] if len(ref) else math.nan)
+    return table
+
+
+def fmt_cell(cell) -> str:
+    if cell is None:
+        return "—"
+    mean, lo, hi, n = cell
+    half = (hi - lo) / 2 * 100 if not math.isnan(lo) else math.nan
+    text = f"{100 * mean:.1f}" + (f" ± {half:.1f}" if not math.isnan(half) else "")
+    return text + ("" if n >= 3 else f" (n={int(n)})")
+
+
+def best_index(table: pd.DataFrame, column: str) -> int | None:
+    values = [c[0] if isinstance(c, tuple) else c for c in table[column]]
+    values = [v if v is not None and not (isinstance(v, float) and math.isnan(v)) else -1 for v in values]
+    return int(np.argmax(values)) if values and max(values) >= 0 else None
+
+
+def columns(suites, table) -> list[tuple[str, str]]:
+    cols = [
+        ("row", "run"),
+        ("method", "method"),
+        ("params_total", "params"),
+        ("params_per_path", "per path"),
+        ("nfe", "NFE"),
+    ]
+    cols += [(s, s) for s in suites] + [("average", "avg")]
+    if "delta" in table:
+        cols.append(("delta", "Δ vs ref"))
+    return cols + [("policy_call_ms", "policy call ms")]
+
+
+def render(value, key) -> str:
+    if key in ("average", "delta"):
+        return (
+            "—"
+            if value is None or math.isnan(value)
+            else f"{100 * value:+.1f}"
+            if key == "delta"
+            else f"{100 * value:.1f}"
+        )
+    if key in ("params_total", "params_per_path"):
+        return f"{value / 1e6:.2f}M"
+    if key == "policy_call_ms":
+        return f"{value:.1f}"
+    if isinstance(value, tuple) or value is None:
+        return fmt_cell(value)
+    return str(value)
+
+
+def to_markdown(table, suites, title, problems) -> str:
+    cols = columns(suites, table)
+    lines = [
+        f"### {title}",
+        "",
+        "| " + " | ".join(h for _, h in cols) + " |",
+        "|" + "|".join("---" for _ in cols) + "|",
+    ]
+    best = {k: best_index(table, k) for k, _ in cols if k in [*suites, "average"]}
+    for i, line in table.iterrows():
+        cells = []
+        for k, _ in cols:
+            text = render(line[k], k)
+            cells.append(f"**{text}**" if best.get(k) == i else text)
+        lines.append("| " + " | ".join(cells) + " |")
+    lines += [
+        "",
+        "Success rate in %, mean over seeds ± half-width of the 95% interval; (n=k) marks cells "
+        "with fewer than 3 seeds. Policy call: mean ms per batched call during evaluation.",
+    ]
+    if problems:
+        lines += ["", "**Not in the table** (missing or unfinished runs):", *[f"- {p}" for p in problems]]
+    return "\n".join(lines) + "\n"
+
+
+def to_latex(table, suites, title) -> str:
+    cols = columns(suites, table)
+    best = {k: best_index(table, k) for k, _ in cols if k in [*suites, "average"]}
+    esc = lambda s: str(s).replace("_", r"\_").replace("%", r"\%").replace("±", r"$\pm$")  # noqa: E731
+    out = [
+        r"\begin{table}[t]",
+        r"\centering",
+        f"\\caption{{{esc(title)}}}",
+        r"\begin{tabular}{" + "l" * 2 + "r" * (len(cols) - 2) + "}",
+        r"\toprule",
+        " & ".join(esc(h).replace("Δ", r"$\Delta$") for _, h in cols) + r" \\",
+        r"\midrule",
+    ]
+    for i, line in table.iterrows():
+        cells = []
+        for k, _ in cols:
+            text = esc(render(line[k], k)).replace("Δ", r"$\Delta$")
+            cells.append(f"\\textbf{{{text}}}" if best.get(k) == i else text)
+        out.append(" & ".join(cells) + r" \\")
+    out += [r"\bottomrule", r"\end{tabular}", r"\end{table}"]
+    return "\n".join(out) + "\n"
+
+
+def scaling_plot(table: pd.DataFrame, suites: list[str], path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(5.5, 4))
+    for method, label, colour in (
+        ("df", "Discrete Forcing (2 NFE)", "tab:red"),
+        ("fm", "flow matching (max NFE)", "tab:blue"),
+    ):
+        part = table[table["method"] == method]
+        if method == "fm" and len(part):  # the baseline at its largest NFE, as in the paper's figure
+            part = part[part["nfe"] == part.groupby("row")["nfe"].transform("max")]
+        part = part.sort_values("params_total")
+        if not len(part):
+            continue
+        x, y = part["params_total"].to_numpy(), part["average"].to_numpy() * 100
+        ax.plot(x, y, "-", color=colour, alpha=0.5)
+        ax.scatter(x, y, s=30 + 200 * x / table["params_total"].max(), color=colour, label=label, zorder=3)
+        for xi, yi, ms in zip(x, y, part["policy_call_ms"]):
+            ax.annotate(f"{ms:.1f} ms", (xi, yi), textcoords="offset points", xytext=(5, 5), fontsize=7)
+    ax.set_xscale("log")
+    ax.set_xlabel("total parameters")
+    ax.set_ylabel(f"success rate (%), mean over {', '.join(suites)}")
+    ax.set_title("scaling: marker size = parameters, label = policy call latency", fontsize=9)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=150)
+    plt.close(fig)
+
+
+def problems_of(sweep_dir: Path, runs: list[Run]) -> list[str]:
+    found = {tuple(sorted(r.overrides)): r for r in runs}
+    problems = [f"unfinished: {r.path}" for r in runs if not r.done]
+    for combo in expected_runs(sweep_dir):
+        if tuple(sorted(combo)) not in found:
+            problems.append(f"missing: {' '.join(combo)}")
+    return problems
+
+
+def aggregate(sweep_dir: Path, out_dir: Path | None = None) -> dict[str, Path]:
+    sweep_dir = Path(sweep_dir)
+    if not sweep_dir.is_dir():
+        raise SystemExit(f"no sweep directory {sweep_dir} (run the sweep first, e.g. `make table-{sweep_dir.name}`)")
+    out_dir = Path(out_dir) if out_dir else Path(PROJECT_DIR) / "outputs" / "tables"
+    out_dir.mkdir(parents=True, exist_ok=True)
+    runs = find_runs(sweep_dir)
+    spec = sweep_table_spec(sweep_dir)
+    frame, suites = collect(runs)
+    problems = problems_of(sweep_dir, runs)
+    name = sweep_dir.name
+    paths = {ext: out_dir / f"{name}.{ext}" for ext in ("md", "tex", "csv")}
+    if frame.empty:
+        paths["md"].write_text(f"### {spec['title']}\n\nno finished runs yet\n" + "".join(f"- {p}\n" for p in problems))
+        return {"md": paths["md"]}
+    table = pivot(frame, suites, spec.get("delta_vs"))
+    frame.to_csv(paths["csv"], index=False)
+    paths["md"].write_text(to_markdown(table, suites, spec["title"], problems))
+    paths["tex"].write_text(to_latex(table, suites, spec["title"]))
+    if spec.get("plot") == "scaling":
+        paths["png"] = out_dir / f"{name}.png"
+        scaling_plot(table, suites, paths["png"])
+    return paths
+
+
+def main(argv: list[str] | None = None) -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("sweep_dir", type=Path, help="e.g. outputs/sweeps/alpha")
+    parser.add_argument("--out", type=Path, default=None, help="folder for the tables (default outputs/tables)")
+    args = parser.parse_args(argv)
+    paths = aggregate(args.sweep_dir, args.out)
+    print(paths["md"].read_text())
+    print("wrote " + ", ".join(str(p) for p in paths.values()))
+
+
+if __name__ == "__main__":
+    main()

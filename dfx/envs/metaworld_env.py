@@ -1,0 +1,42 @@
+"""Goal-observable Meta-World environments with seeded, continuous random initial layouts.
+
+Facts (DESIGN.md): ``env.reset(seed=…)`` ignores the seed, so episodes are seeded with
+``env.seed(s)`` before ``reset``; continuous random layouts need ``_freeze_rand_vec=False`` and
+``seeded_rand_vec=True``; building an env is slow, so build one per task (or per batch slot) and
+reseed it between episodes.
+"""
+
+from __future__ import annotations
+
+import warnings
+
+import numpy as np
+
+from dfx.envs.metaworld_tasks import check_tasks
+
+STATE_DIM, ACTION_DIM, FPS, MAX_STEPS = 39, 4, 80, 500
+
+
+def quiet_metaworld() -> None:
+    # Meta-World's scripted experts warn on every step whose gain saturates; the env clips anyway.
+    warnings.filterwarnings("ignore", message=".*Constant\\(s\\) may be too high.*")
+    warnings.filterwarnings("ignore", module="gymnasium")
+
+
+def make_env(task: str):
+    quiet_metaworld()
+    from metaworld.env_dict import ALL_V3_ENVIRONMENTS_GOAL_OBSERVABLE
+
+    check_tasks([task])
+    env = ALL_V3_ENVIRONMENTS_GOAL_OBSERVABLE[f"{task}-goal-observable"](seed=0)
+    env._freeze_rand_vec = False
+    env.seeded_rand_vec = True
+    env.max_path_length = MAX_STEPS
+    return env
+
+
+def reset(env, seed: int) -> np.ndarray:
+    """Reset to the layout of ``seed`` (the same seed always gives the same layout)."""
+    env.seed(int(seed))
+    obs, _ = env.reset()
+    return obs.astype(np.float32)

@@ -1,0 +1,139 @@
+"""Scripted Meta-World experts in four styles, and the demonstration episodes they produce.
+
+- ``clean``: Meta-World's own scripted policy.
+- ``noisy``: plus Gaussian action noise; the executed (noisy, clipped) action is the label.
+- ``multimodal``: per episode a random controller gain and a random via-point near the start,
+  so the same state can be followed by different actions.
+- ``bimodal``: wall tasks only; per episode the expert passes the wall on the left or on the
+  right at low height, so the average of the two routes runs into the wall.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+
+import numpy as np
+from tqdm import tqdm
+
+from dfx.data.writer import Episode
+from dfx.envs.metaworld_env import make_env, reset
+from dfx.envs.metaworld_tasks import INSTRUCTIONS, check_tasks, episode_seed
+
+STYLES = ("clean", "noisy", "multimodal", "bimodal")
+WALL_X = 0.1  # wall centre of the Meta-World wall scenes (x ∈ [-0.02, 0.22])
+BIMODAL_TASKS = {"reach-wall-v3": 0.08, "pick-place-wall-v3": 0.10}  # task → height of the detour
+DEFAULTS = {
+    "noise_std": 0.1,
+    "gain_range": [0.5, 1.5],
+    "via_radius": 0.1,
+    "via_steps": 25,
+    "detour_dx": 0.25,
+    "truncate_after_success": 10,
+    "max_attempts_factor": 3,
+}
+
+
+def _move(hand: np.ndarray, target: np.ndarray, gain: float = 10.0) -> np.ndarray:
+    return np.clip(gain * (target - hand), -1.0, 1.0)
+
+
+class Expert:
+    """One episode's expert: ``act(obs) -> executed action``; ``rng`` draws its per-episode choices."""
+
+    def __init__(self, task: str, style: str, rng: np.random.Generator, options: dict):
+        from metaworld.policies import ENV_POLICY_MAP
+
+        if style not in STYLES:
+            raise ValueError(f"expert style {style!r} is not one of {STYLES}")
+        if style == "bimodal" and task not in BIMODAL_TASKS:
+            raise ValueError(f"the bimodal expert needs a wall task ({sorted(BIMODAL_TASKS)}), got {task}")
+        self.policy = ENV_POLICY_MAP[task]()
+        self.task, self.style, self.rng, self.o = task, style, rng, options
+        self.t = 0
+        if style == "multimodal":
+            self.gain = rng.uniform(*options["gain_range"])
+            self.via_offset = rng.uniform(-1, 1, 3) * options["via_radius"]
+            self.via = None
+        if style == "bimodal":
+            self.side = rng.choice([-1.0, 1.0])  # left or right of the wall, by a fair coin
+            x = WALL_X + self.side * options["detour_dx"]
+            z = BIMODAL_TASKS[task]
+            self.waypoints = [np.array([x, 0.66, z]), np.array([x, 0.84, z])]
+            self.carrying = task == "reach-wall-v3"  # reach has nothing to grasp first
+
+    def act(self, obs: np.ndarray) -> np.ndarray:
+        action = np.clip(self.policy.get_action(obs.astype(np.float64)), -1.0, 1.0)
+        if self.style == "noisy":
+            action = np.clip(action + self.rng.normal(0, self.o["noise_std"], 4), -1.0, 1.0)
+        elif self.style == "multimodal":
+            action = self._multimodal(obs, action)
+        elif self.style == "bimodal":
+            action = self._detour(obs, action)
+        self.t += 1
+        return action.astype(np.float32)
+
+    def _multimodal(self, obs, action):
+        hand = obs[:3]
+        if self.via is None:
+            self.via = hand + self.via_offset
+        if self.t < self.o["via_steps"] and np.linalg.norm(hand - self.via) > 0.02:
+            action[:3] = _move(hand, self.via)
+        else:
+            action[:3] = np.clip(self.gain * action[:3], -1.0, 1.0)
+        return action
+
+    def _detour(self, obs, action):
+        hand, puck, goal = obs[:3], obs[4:7], obs[-3:]
+        if not self.carrying:  # pick-place-wall: Meta-World's expert grasps, then we carry
+            self.carrying = puck[2] > 0.03 and np.linalg.norm(hand - puck) < 0.05
+            if not self.carrying:
+                return action
+        if self.waypoints and np.linalg.norm(hand - self.waypoints[0]) < 0.03:
+            self.waypoints.pop(0)
+        action[:3] = _move(hand, self.waypoints[0] if self.waypoints else goal)
+        action[3] = 1.0 if self.task == "pick-place-wall-v3" else -1.0
+        return action
+
+
+def run_expert_episode(env, task: str, seed: int, style: str, options: dict, max_steps: int):
+    """(states, actions, first success step or None) for one seeded episode."""
+    obs = reset(env, seed)
+    expert = Expert(task, style, np.random.default_rng(seed), options)
+    states, actions, first = [], [], None
+    keep_after = options["truncate_after_success"]
+    for t in range(max_steps):
+        action = expert.act(obs)
+        states.append(obs)
+        actions.append(action)
+        obs, _, _, truncated, info = env.step(action)
+        obs = obs.astype(np.float32)
+        if info["success"] and first is None:
+            first = t
+        if first is not None and t >= first + keep_after:
+            break
+        if truncated:
+            break
+    return np.array(states), np.array(actions), first
+
+
+def expert_episodes(settings: dict, summary: dict) -> Iterator[Episode]:
+    """Successful expert episodes on demonstration seeds; fills ``summary['expert_success']``."""
+    options = {**DEFAULTS, **settings.get("expert_options", {})}
+    style, per_task = settings["expert"], settings["episodes_per_task"]
+    summary["expert_success"] = {}
+    for task in check_tasks(settings["tasks"]):
+        env = make_env(task)
+        kept = attempts = 0
+        bar = tqdm(total=per_task, desc=f"{task:<28}", unit="ep", leave=True)
+        while kept < per_task and attempts < options["max_attempts_factor"] * per_task:
+            states, actions, first = run_expert_episode(
+                env, task, episode_seed(task, "demo", attempts), style, options, settings["max_episode_steps"]
+            )
+            attempts += 1
+            if first is not None:
+                kept += 1
+                bar.update(1)
+                yield Episode(states, actions, INSTRUCTIONS[task])
+        bar.close()
+        summary["expert_success"][task] = {"success": kept / max(attempts, 1), "kept": kept, "attempts": attempts}
+        env.close()

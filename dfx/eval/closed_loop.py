@@ -1,0 +1,123 @@
+"""Closed-loop evaluation on Meta-World (SPEC §7): paired seeds, whole chunks, batched policy calls.
+
+Every checkpoint sees the same evaluation seeds (disjoint from demonstration seeds), so two
+variants are compared episode by episode. The policy predicts a chunk of H actions for all
+running episodes at once; all H are executed before replanning. An episode succeeds if the task
+reports success at any step (it stops there), fails after ``max_steps``, and a simulator fault
+ends only that episode, recorded with its reason.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from dataclasses import asdict, dataclass
+
+import numpy as np
+import torch
+
+from dfx.eval.stats import stratified_bootstrap_ci, wilson_interval
+
+log = logging.getLogger(__name__)
+
+
+@dataclass
+class EpisodeResult:
+    seed: int
+    success: bool
+    steps: int
+    fault: str | None = None
+    done: bool = False
+
+
+def rollout_batch(policy, envs, seeds, instruction, nfe, max_steps, generator, call_times) -> list[EpisodeResult]:
+    """Run ``len(seeds)`` episodes of one task together (one env per episode)."""
+    from dfx.envs.metaworld_env import reset
+
+    results = [EpisodeResult(int(s), False, 0) for s in seeds]
+    obs = {i: reset(env, s) for i, (env, s) in enumerate(zip(envs, seeds))}
+    running = list(obs)
+    while running:
+        state = torch.from_numpy(np.stack([obs[i] for i in running]))
+        start = time.perf_counter()
+        chunk = policy.predict_chunk(state, [instruction] * len(running), nfe=nfe, generator=generator).numpy()
+        call_times.append(time.perf_counter() - start)
+        for row, i in enumerate(list(running)):
+            r = results[i]
+            for action in chunk[row]:
+                try:
+                    if not np.isfinite(action).all():
+                        raise FloatingPointError("policy produced a non-finite action")
+                    obs[i], _, _, truncated, info = envs[i].step(action)
+                    if getattr(envs[i], "_did_see_sim_exception", False):
+                        raise RuntimeError("MuJoCo became unstable (simulator exception)")
+                except Exception as err:  # noqa: BLE001 - any fault ends this episode only
+                    r.fault, r.done = f"{type(err).__name__}: {err}", True
+                    break
+                r.steps += 1
+                r.success = bool(info["success"])
+                if r.success or truncated or r.steps >= max_steps:
+                    r.done = True
+                    break
+            if r.done:
+                running.remove(i)
+    return results
+
+
+def evaluate_policy(
+    policy, tasks: list[str], episodes_per_task: int, nfe: int | None = None, batch_size: int = 20, max_steps: int = 500
+) -> dict:
+    """Success per task (Wilson 95%) and the suite mean (stratified bootstrap 95%)."""
+    from dfx.envs.metaworld_env import make_env
+    from dfx.envs.metaworld_tasks import INSTRUCTIONS, check_tasks, episode_seed
+
+    policy.eval()
+    call_times: list[float] = []
+    per_task = {}
+    for task in check_tasks(tasks):
+        seeds = [episode_seed(task, "eval", i) for i in range(episodes_per_task)]
+        envs = [make_env(task) for _ in range(min(batch_size, episodes_per_task))]
+        generator = torch.Generator().manual_seed(seeds[0])  # same noise policy for every checkpoint
+        episodes = []
+        for b in range(0, len(seeds), len(envs)):
+            batch = seeds[b : b + len(envs)]
+            episodes += rollout_batch(
+                policy, envs[: len(batch)], batch, INSTRUCTIONS[task], nfe, max_steps, generator, call_times
+            )
+        for env in envs:
+            env.close()
+        k = sum(e.success for e in episodes)
+        per_task[task] = {
+            "success": k / len(episodes),
+            "successes": k,
+            "episodes": len(episodes),
+            "ci95": wilson_interval(k, len(episodes)),
+            "faults": [e.fault for e in episodes if e.fault],
+            "episodes_detail": [{k: v for k, v in asdict(e).items() if k != "done"} for e in episodes],
+        }
+        log.info("%-28s success %.2f (%d/%d)", task, k / len(episodes), k, len(episodes))
+    groups = [[e["success"] for e in t["episodes_detail"]] for t in per_task.values()]
+    return {
+        "nfe": nfe if nfe is not None else policy.default_nfe,
+        "success": float(np.mean([t["success"] for t in per_task.values()])),
+        "success_ci95": stratified_bootstrap_ci(groups),
+        "episodes": sum(t["episodes"] for t in per_task.values()),
+        "policy_call_ms": 1000 * float(np.mean(call_times)) if call_times else float("nan"),
+        "policy_calls": len(call_times),
+        "tasks": per_task,
+    }
+
+
+def nfe_list(nfe, default: int) -> list[int]:
+    """``null`` → the method's default, a number → itself, a list → each."""
+    if nfe is None:
+        return [default]
+    if isinstance(nfe, (int, float, str)):
+        return [int(nfe)]
+    return [int(n) for n in nfe]
+
+
+def without_episode_details(result: dict) -> dict:
+    """A result without its per-episode records (for metrics.json; results.json keeps them)."""
+    tasks = {t: {k: v for k, v in d.items() if k != "episodes_detail"} for t, d in result["tasks"].items()}
+    return {**result, "tasks": tasks}

@@ -1,0 +1,147 @@
+"""``python -m dfx.evaluate ckpt=PATH [nfe=...] [episodes_per_task=N] [task=NAME] [out=FILE]``.
+
+Closed-loop Meta-World rollouts of a checkpoint on the evaluation seeds (the same for every
+checkpoint) → ``results.json`` in the checkpoint's run directory (or ``out``), plus TensorBoard
+scalars and a figure of predicted vs demonstrated chunks.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import sys
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from dfx.config import CONF_DIR
+
+log = logging.getLogger("dfx.evaluate")
+
+
+def run_dir_of(ckpt: Path) -> Path:
+    ckpt = Path(ckpt)
+    return ckpt.parent.parent if ckpt.parent.name == "checkpoints" else ckpt.parent
+
+
+def demo_chunks(cfg, n: int = 6, seed: int = 0):
+    """A few demonstration chunks (states, actions, instructions) of the checkpoint's dataset, or None."""
+    from dfx.data.datamodule import open_dataset
+    from dfx.data.demos import default_root, demo_settings
+
+    root = Path(cfg.data.root) if cfg.data.root else default_root(cfg.paths.data_dir, demo_settings(cfg.task))
+    try:
+        meta = open_dataset(root).meta
+    except FileNotFoundError:
+        log.info("no dataset at %s: skipping the chunk figure", root)
+        return None
+    ds = open_dataset(root, {"action": [i / meta.fps for i in range(cfg.data.horizon)]})
+    rows = np.random.default_rng(seed).choice(len(ds), size=min(n, len(ds)), replace=False)
+    items = [ds[int(i)] for i in rows]
+    return (
+        torch.stack([it["observation.state"] for it in items]),
+        torch.stack([it["action"] for it in items]),
+        [it["task"] for it in items],
+    )
+
+
+def chunk_figure(policy, cfg, nfes: list[int]):
+    from dfx.eval.plots import chunk_paths_figure
+
+    chunks = demo_chunks(cfg)
+    if chunks is None:
+        return None
+    state, actions, tasks = chunks
+    preds = {}
+    for n in nfes:
+        g = torch.Generator().manual_seed(0)
+        preds[f"{policy.method}@{n}"] = policy.predict_chunk(state, tasks, nfe=n, generator=g).numpy()
+    return chunk_paths_figure(actions.numpy(), preds, titles=[t[:40] for t in tasks])
+
+
+def log_to_tensorboard(log_dir: Path, results: dict, step: int, figure=None) -> None:
+    from torch.utils.tensorboard import SummaryWriter
+
+    writer = SummaryWriter(log_dir=str(log_dir))
+    for nfe, r in results["by_nfe"].items():
+        writer.add_scalar(f"eval/success_nfe{nfe}", r["success"], step)
+        writer.add_scalar(f"eval/policy_call_ms_nfe{nfe}", r["policy_call_ms"], step)
+        for task, t in r["tasks"].items():
+            writer.add_scalar(f"eval_task_nfe{nfe}/{task}", t["success"], step)
+    if figure is not None:
+        writer.add_figure("eval/chunk_paths", figure, step)
+    writer.close()
+
+
+def evaluate_checkpoint(
+    ckpt,
+    task_cfg=None,
+    nfe=None,
+    episodes_per_task: int = 20,
+    batch_size: int = 20,
+    max_steps: int = 500,
+    out=None,
+    tensorboard: bool = True,
+) -> dict:
+    from dfx.eval.closed_loop import evaluate_policy, nfe_list
+    from dfx.policies.checkpoint import check_compatible, load_policy
+
+    policy, cfg = load_policy(ckpt)
+    task_cfg = task_cfg if task_cfg is not None else cfg.task
+    check_compatible(cfg, task_cfg)
+    nfes = nfe_list(nfe, policy.default_nfe)
+    results = {
+        "checkpoint": str(ckpt),
+        "model": cfg.model.name,
+        "method": cfg.model.method,
+        "suite": task_cfg.name,
+        "episodes_per_task": episodes_per_task,
+        "max_steps": max_steps,
+        "by_nfe": {},
+    }
+    for n in nfes:
+        log.info(
+            "evaluating %s at NFE=%d on %s (%d episodes per task)", cfg.model.name, n, task_cfg.name, episodes_per_task
+        )
+        results["by_nfe"][str(n)] = evaluate_policy(
+            policy, list(task_cfg.tasks), episodes_per_task, n, batch_size, max_steps
+        )
+    run_dir = run_dir_of(ckpt)
+    out = Path(out) if out else run_dir / "results.json"
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps(results, indent=2))
+    log.info("wrote %s", out)
+    if tensorboard:
+        step = int(torch.load(ckpt, map_location="cpu", weights_only=False).get("global_step", 0))
+        log_to_tensorboard(run_dir / "tensorboard", results, step, chunk_figure(policy, cfg, nfes))
+    return results
+
+
+def print_results(results: dict) -> None:
+    for nfe, r in results["by_nfe"].items():
+        lo, hi = r["success_ci95"]
+        print(
+            f"{results['model']} NFE={nfe}: success {r['success']:.3f} [{lo:.3f}, {hi:.3f}], "
+            f"{r['episodes']} episodes, {r['policy_call_ms']:.1f} ms per policy call"
+        )
+        for task, t in r["tasks"].items():
+            faults = f", {len(t['faults'])} simulator faults" if t["faults"] else ""
+            print(f"  {task:<28} {t['success']:.2f} ({t['successes']}/{t['episodes']}){faults}")
+
+
+def main(argv: list[str] | None = None) -> None:
+    from hydra import compose, initialize_config_dir
+
+    logging.basicConfig(level=logging.INFO, format="[%(name)s] %(message)s")
+    with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
+        cfg = compose(config_name="evaluate", overrides=list(sys.argv[1:] if argv is None else argv))
+        task_cfg = compose(config_name="train", overrides=[f"task={cfg.task}"]).task if cfg.task else None
+    results = evaluate_checkpoint(
+        cfg.ckpt, task_cfg, cfg.nfe, cfg.episodes_per_task, cfg.batch_size, cfg.max_steps, cfg.out
+    )
+    print_results(results)
+
+
+if __name__ == "__main__":
+    main()

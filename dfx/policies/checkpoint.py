@@ -1,0 +1,58 @@
+"""Load a policy from a dfx checkpoint (no Lightning needed): the checkpoint carries its config."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import torch
+from omegaconf import DictConfig, OmegaConf
+
+from dfx.policies.factory import build_policy
+
+
+class CheckpointError(RuntimeError):
+    """A checkpoint that is missing, unreadable, not dfx's, or does not fit its config."""
+
+
+def load_policy(path: str | Path, map_location: str = "cpu"):
+    """``(policy, cfg)`` of a checkpoint written by ``dfx.train`` (weights, normalizers and config)."""
+    path = Path(path)
+    if not path.is_file():
+        raise CheckpointError(f"checkpoint {path} does not exist (train one with `python -m dfx.train`)")
+    try:
+        ckpt = torch.load(path, map_location=map_location, weights_only=False)
+    except Exception as err:  # noqa: BLE001
+        raise CheckpointError(f"checkpoint {path} is unreadable or corrupted ({type(err).__name__}: {err})") from err
+    cfg = (ckpt.get("hyper_parameters") or {}).get("cfg") if isinstance(ckpt, dict) else None
+    if cfg is None or "state_dict" not in ckpt:
+        raise CheckpointError(f"{path} is not a dfx checkpoint (no config or weights in it)")
+    cfg = OmegaConf.create(cfg)
+    try:
+        policy = build_policy(cfg)
+    except Exception as err:  # noqa: BLE001
+        raise CheckpointError(f"checkpoint {path}: its config no longer builds a policy ({err})") from err
+    state = {k.removeprefix("policy."): v for k, v in ckpt["state_dict"].items() if k.startswith("policy.")}
+    missing, unexpected = policy.load_state_dict(state, strict=False)
+    if missing or unexpected:
+        raise CheckpointError(
+            f"checkpoint {path} does not match the policy its config builds (model={cfg.model.name}): "
+            f"missing {sorted(missing)[:5]}, unexpected {sorted(unexpected)[:5]}"
+        )
+    try:
+        policy.load_state_dict(state, strict=True)
+    except RuntimeError as err:
+        raise CheckpointError(f"checkpoint {path}: weights do not fit model={cfg.model.name}: {err}") from err
+    policy.eval()
+    return policy, cfg
+
+
+def check_compatible(cfg: DictConfig, task_cfg: DictConfig) -> None:
+    """The checkpoint's shapes must match the task it is evaluated on."""
+    for key in ("state_dim", "action_dim"):
+        if cfg.task[key] != task_cfg[key]:
+            raise CheckpointError(
+                f"the checkpoint was trained on task={cfg.task.name} with {key}={cfg.task[key]}, but "
+                f"task={task_cfg.name} has {key}={task_cfg[key]}: evaluate it on a compatible task"
+            )
+    if task_cfg.env is None:
+        raise CheckpointError(f"task={task_cfg.name} has no simulator to evaluate in (env: null)")

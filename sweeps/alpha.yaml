@@ -1,0 +1,14 @@
+# Paper Table 7 shape: source mix alpha (S = (1 - alpha)·eps + alpha·Q^-1(Z)).
+#   make table-alpha
+defaults:
+  - train
+  - _self_
+table:
+  rows: [alpha]
+  title: "Source mix alpha (success rate, mean over seeds, 95% CI)"
+hydra:
+  mode: MULTIRUN
+  sweeper:
+    params:
+      alpha: 0.3,0.5,0.7
+      seed: 0,1,2

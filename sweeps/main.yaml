@@ -1,0 +1,16 @@
+# Paper Tables 1/5 shape: DF (2 NFE) vs the flow-matching baseline at NFE 10/4/2/1, per suite.
+#   make table-main       (= python -m dfx.train --config-dir sweeps --config-name main, then dfx.aggregate)
+# Any scale: ... model=df_base,fm_base    More suites: ... task=mt10,bimodal,hard
+defaults:
+  - train
+  - _self_
+table:
+  rows: [model]             # what distinguishes rows (besides NFE); columns are the suites (task)
+  title: "DF vs flow-matching baseline (success rate, mean over seeds, 95% CI)"
+hydra:
+  mode: MULTIRUN
+  sweeper:
+    params:
+      seed: 0,1,2           # listed first so that early runs already cover every row
+      task: mt10,bimodal
+      model: df_small,fm_small

@@ -12,6 +12,7 @@ defaults:
   - logger: tensorboard
   - paths: default
   - variant: null            # a named ablation row (conf/variant), used by sweeps/ablation.yaml
+  - launcher: null           # slurm | local: hydra-submitit-launcher (runs each job in its own process)
   - _self_
 
 seed: 0
@@ -43,7 +44,7 @@ hydra:
     config:
       override_dirname:
         # Run identity = overrides minus these; the seed becomes its own path level.
-        exclude_keys: [seed, ckpt_path, paths.output_dir, paths.data_dir, data.num_workers,
+        exclude_keys: [seed, ckpt_path, launcher, paths.output_dir, paths.data_dir, data.num_workers,
                        trainer.enable_progress_bar, trainer.log_every_n_steps, trainer.checkpoint_every_n_steps,
                        trainer.val_every_n_steps]
   run:

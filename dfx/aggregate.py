@@ -30,6 +30,7 @@ class Run:
     overrides: list[str]
     done: bool
     metrics: dict | None = None
+    ignore: tuple[str, ...] = ()  # keys that do not change a run's identity (Hydra's exclude_keys)
 
     @property
     def seed(self) -> str:
@@ -43,7 +44,7 @@ class Run:
 
     @property
     def row(self) -> str:
-        keep = [o for o in self.overrides if o.split("=", 1)[0] not in NOT_IDENTITY]
+        keep = [o for o in self.overrides if o.split("=", 1)[0] not in (*NOT_IDENTITY, *self.ignore)]
         return ",".join(sorted(keep)) or "default"
 
 
@@ -74,7 +75,18 @@ def job_overrides(run_dir: Path) -> list[str] | None:
     return [o for o in yaml.safe_load(path.read_text()) or [] if not o.startswith("hydra")]
 
 
+def identity_free_keys(sweep_dir: Path) -> tuple[str, ...]:
+    """The sweep's ``override_dirname.exclude_keys`` (progress bars, paths...), minus the seed."""
+    path = sweep_dir / "multirun.yaml"
+    if not path.is_file():
+        return ()
+    hydra = (yaml.safe_load(path.read_text()) or {}).get("hydra", {})
+    keys = ((hydra.get("job") or {}).get("config") or {}).get("override_dirname", {}).get("exclude_keys", [])
+    return tuple(k for k in keys if k != "seed")
+
+
 def find_runs(sweep_dir: Path) -> list[Run]:
+    ignore = identity_free_keys(sweep_dir)
     runs = []
     for hydra_dir in sorted(sweep_dir.rglob(".hydra")):
         run_dir = hydra_dir.parent
@@ -83,7 +95,7 @@ def find_runs(sweep_dir: Path) -> list[Run]:
             continue
         done = (run_dir / "done").is_file() and (run_dir / "metrics.json").is_file()
         metrics = json.loads((run_dir / "metrics.json").read_text()) if done else None
-        runs.append(Run(run_dir, overrides, done, metrics))
+        runs.append(Run(run_dir, overrides, done, metrics, ignore))
     return runs
 
 
@@ -303,10 +315,12 @@ def scaling_plot(table: pd.DataFrame, suites: list[str], path: Path) -> None:
 
 
 def problems_of(sweep_dir: Path, runs: list[Run]) -> list[str]:
-    found = {tuple(sorted(r.overrides)): r for r in runs}
+    found = {(r.row, r.suite, r.seed) for r in runs}
     problems = [f"unfinished: {r.path}" for r in runs if not r.done]
+    ignore = identity_free_keys(sweep_dir)
     for combo in expected_runs(sweep_dir):
-        if tuple(sorted(combo)) not in found:
+        expected = Run(sweep_dir, combo, False, None, ignore)
+        if (expected.row, expected.suite, expected.seed) not in found:
             problems.append(f"missing: {' '.join(combo)}")
     return problems
 

@@ -27,7 +27,6 @@ from dfx.models.context import LayerwiseContext
 COLUMNS = [
     "method",
     "nfe",
-    "setting",
     "action_p50_ms",
     "action_p95_ms",
     "e2e_p50_ms",
@@ -265,10 +264,10 @@ def main(argv: list[str] | None = None) -> None:
     table = markdown(rows, header)
     out = Path(cfg.out) if cfg.out else Path(PROJECT_DIR) / "outputs" / "bench" / cfg.model.name
     out.mkdir(parents=True, exist_ok=True)
-    with open(out / "bench.csv", "w", newline="") as f:
+    with open(out / "bench.csv", "w", newline="") as f:  # method names the setting too: "DF (+kv_cache)"
         writer = csv.DictWriter(f, fieldnames=COLUMNS)
         writer.writeheader()
-        writer.writerows({k: r[k] for k in COLUMNS} for r in rows)
+        writer.writerows({**{k: r[k] for k in COLUMNS}, "method": f"{r['method']} ({r['setting']})"} for r in rows)
     notes = [ratios(rows, s.label) for s in settings_for(device, cfg.compile, cfg.bf16, cfg.cuda_graphs)]
     if device.type == "cpu":
         notes.append("peak MB on CPU is the process's peak resident set (shared by all rows).")

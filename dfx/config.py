@@ -101,3 +101,7 @@ def validate_train_config(cfg: DictConfig) -> None:
     _require(0.0 <= cfg.data.val_fraction < 1.0, f"data.val_fraction={cfg.data.val_fraction!r} must be in [0, 1)")
     _require(cfg.trainer.max_steps >= 1, f"trainer.max_steps={cfg.trainer.max_steps!r} must be >= 1")
     _require(cfg.optim.lr > 0, f"optim.lr={cfg.optim.lr!r} must be > 0")
+    if m.encoder.get("type") == "vlm":
+        from dfx.models.vlm import check_vlm_config
+
+        check_vlm_config(m.encoder)

@@ -52,6 +52,8 @@ def main(cfg: DictConfig) -> None:
         print(f"already finished (delete {run_dir} to run it again):\n{summary_table(metrics)}")
         return
     metrics = train(cfg, run_dir)
+    if not metrics["is_global_zero"]:
+        return  # under DDP only rank 0 evaluates and writes the run's records
     if cfg.task.env is not None and cfg.eval.episodes_per_task > 0:
         from dfx.eval.closed_loop import without_episode_details
         from dfx.evaluate import evaluate_checkpoint

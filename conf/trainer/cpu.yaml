@@ -1,6 +1,7 @@
 # Lightning Trainer settings for this 2-core CPU machine.
 accelerator: cpu
 devices: 1
+num_nodes: 1
 strategy: auto
 precision: 32-true
 max_steps: 3000

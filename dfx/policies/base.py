@@ -28,14 +28,17 @@ class ActionPolicy(nn.Module):
     def __init__(self, encoder: nn.Module, *, state_dim: int, action_dim: int, horizon: int):
         super().__init__()
         self.encoder = encoder
+        self.image_keys: list[str] = list(getattr(encoder, "image_keys", []))
         self.state_dim, self.action_dim, self.horizon = state_dim, action_dim, horizon
         self.state_normalizer = MinMaxNormalizer(state_dim)
         self.action_normalizer = MinMaxNormalizer(action_dim)
 
-    def encode(self, state: torch.Tensor, tasks: list[str]) -> LayerwiseContext:
-        """Raw states ``(B, S)`` and instructions → layer-wise context."""
+    def encode(self, state: torch.Tensor, tasks: list[str], images: dict | None = None) -> LayerwiseContext:
+        """Raw states ``(B, S)``, instructions and (for a VLM encoder) camera images → layer-wise context."""
         if state.shape[-1] != self.state_dim:
             raise ValueError(f"state has {state.shape[-1]} dims, the policy was built for {self.state_dim}")
+        if self.image_keys:
+            return self.encoder(self.state_normalizer(state.float()), list(tasks), images)
         return self.encoder(self.state_normalizer(state.float()), list(tasks))
 
     def forward(self, batch: dict) -> tuple[torch.Tensor, dict[str, torch.Tensor]]:
@@ -47,7 +50,8 @@ class ActionPolicy(nn.Module):
             )
         pad = batch.get("action_is_pad")
         valid = torch.ones(actions.shape[:2], dtype=torch.bool, device=actions.device) if pad is None else ~pad
-        context = self.encode(batch["observation.state"], batch["task"])
+        images = {k: batch[k] for k in self.image_keys if k in batch}
+        context = self.encode(batch["observation.state"], batch["task"], images)
         target = self.action_normalizer(actions.float()).clamp(-1.0, 1.0)
         return self.compute_loss(context, target, valid)
 
@@ -66,8 +70,13 @@ class ActionPolicy(nn.Module):
 
     @torch.inference_mode()
     def predict_chunk(
-        self, state: torch.Tensor, tasks: list[str], nfe: int | None = None, generator: torch.Generator | None = None
+        self,
+        state: torch.Tensor,
+        tasks: list[str],
+        nfe: int | None = None,
+        generator: torch.Generator | None = None,
+        images: dict | None = None,
     ) -> torch.Tensor:
         """Raw observations → raw action chunks ``(B, H, D)``, clipped to the training range."""
-        out = self.sample(self.encode(state, tasks), nfe=nfe, generator=generator)
+        out = self.sample(self.encode(state, tasks, images), nfe=nfe, generator=generator)
         return self.action_normalizer.unnormalize(out["actions"].clamp(-1.0, 1.0))

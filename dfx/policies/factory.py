@@ -12,7 +12,28 @@ from dfx.policies.flow_matching import FlowMatchingPolicy
 
 
 def build_encoder(cfg: DictConfig):
+    """The observation encoder named by ``model.encoder.type``: ``state_instruction`` or ``vlm``."""
     m = cfg.model
+    kind = m.encoder.get("type", "state_instruction")
+    if kind == "vlm":
+        from omegaconf import OmegaConf
+
+        from dfx.models.vlm import VLMEncoder, build_vlm
+
+        e = m.encoder
+        config = OmegaConf.to_container(e.vlm.config, resolve=True) if e.vlm.get("config") else None
+        vlm, processor = build_vlm(e.vlm.path, config, e.min_pixels, e.max_pixels)
+        return VLMEncoder(
+            vlm=vlm,
+            processor=processor,
+            state_dim=cfg.task.state_dim,
+            dit_depth=m.depth,
+            context_dim=e.dim,
+            image_keys=list(e.image_keys),
+            freeze=e.freeze,
+        )
+    if kind != "state_instruction":
+        raise ValueError(f"model.encoder.type={kind!r} is not one of ('state_instruction', 'vlm')")
     return StateInstructionEncoder(
         state_dim=cfg.task.state_dim,
         dim=m.encoder.dim,

@@ -29,3 +29,30 @@ class StepTimer(L.Callback):
         # The first steps include warm-up (allocations, lazy init); skip them when there are enough.
         times = self.times[5:] if len(self.times) > 20 else self.times
         return 1000 * statistics.median(times) if times else None
+
+
+class RankConsistency(L.Callback):
+    """After training, checks that every rank holds the same weights (DDP/FSDP sanity) and says so.
+
+    Each rank reduces its parameters to a few float64 checksums; rank 0 compares the gathered
+    values. A mismatch raises, because the checkpoint would then be one rank's weights only.
+    """
+
+    def __init__(self):
+        self.report: dict | None = None
+
+    def on_train_end(self, trainer, pl_module) -> None:
+        import torch
+
+        if trainer.world_size == 1:
+            return
+        with torch.no_grad():
+            flat = [p.detach().double().flatten() for p in pl_module.parameters()]
+            v = torch.cat(flat)
+            idx = torch.arange(v.numel(), dtype=torch.float64, device=v.device)
+            checksum = torch.stack([v.sum(), (v * v).sum(), (v * torch.cos(idx)).sum()])
+        gathered = trainer.strategy.all_gather(checksum).reshape(trainer.world_size, -1).cpu()
+        identical = bool((gathered == gathered[0]).all())
+        self.report = {"world_size": trainer.world_size, "ranks_identical": identical, "checksums": gathered.tolist()}
+        if not identical:
+            raise RuntimeError(f"ranks ended with different weights: {gathered.tolist()}")

@@ -39,7 +39,8 @@ class PolicyModule(L.LightningModule):
         loss, _ = self.policy(batch)
         # Sampled chunks with fixed noise: how far generated actions are from the demonstrations.
         generator = torch.Generator().manual_seed(batch_idx)
-        pred = self.policy.predict_chunk(batch["observation.state"], batch["task"], generator=generator)
+        images = {k: batch[k] for k in self.policy.image_keys if k in batch}
+        pred = self.policy.predict_chunk(batch["observation.state"], batch["task"], generator=generator, images=images)
         valid = ~batch["action_is_pad"]
         mse = masked_mean((pred - batch["action"]) ** 2, valid[..., None])
         self.log_dict({"val/loss": loss, "val/action_mse": mse}, batch_size=n)

@@ -18,7 +18,7 @@ from omegaconf import DictConfig, OmegaConf
 
 from dfx.data.datamodule import ChunkDataModule, DatasetNotFoundError
 from dfx.data.demos import ensure_demos
-from dfx.training.callbacks import StepTimer
+from dfx.training.callbacks import RankConsistency, StepTimer
 from dfx.training.module import PolicyModule
 
 log = logging.getLogger(__name__)
@@ -97,6 +97,24 @@ def make_logger(cfg: DictConfig, run_dir: Path):
     raise ValueError(f"logger={cfg.logger.name!r} is not one of ('tensorboard', 'csv')")
 
 
+def make_strategy(cfg: DictConfig):
+    """DDP needs find_unused_parameters only when a branch is idle (orders d2d and c2c train one branch)."""
+    strategy = cfg.trainer.strategy
+    if strategy == "ddp" and cfg.model.method == "df" and cfg.order.name != "d2c":
+        from lightning.pytorch.strategies import DDPStrategy
+
+        log.info("order=%s trains one branch only: DDP with find_unused_parameters=True", cfg.order.name)
+        return DDPStrategy(find_unused_parameters=True)
+    return strategy
+
+
+def make_plugins() -> list:
+    """Under SLURM (launcher=slurm) Lightning reads the job's environment; submitit owns the requeue."""
+    from lightning.fabric.plugins.environments import SLURMEnvironment
+
+    return [SLURMEnvironment(auto_requeue=False)] if SLURMEnvironment.detect() else []
+
+
 def make_trainer(cfg: DictConfig, run_dir: Path, callbacks: list) -> L.Trainer:
     from lightning.pytorch.callbacks import ModelCheckpoint
 
@@ -135,9 +153,12 @@ def count_parameters(policy) -> dict:
 
 def train(cfg: DictConfig, run_dir: Path) -> dict:
     """Train (or resume) the run in ``run_dir`` and return its metrics (also written to metrics.json)."""
+    from lightning.pytorch.utilities import rank_zero_only
+
     run_dir = Path(run_dir)
     run_dir.mkdir(parents=True, exist_ok=True)
-    (run_dir / "config.yaml").write_text(OmegaConf.to_yaml(cfg, resolve=True))
+    if rank_zero_only.rank == 0:
+        (run_dir / "config.yaml").write_text(OmegaConf.to_yaml(cfg, resolve=True))
     start = time.time()
     L.seed_everything(cfg.seed, workers=True, verbose=False)
     root = dataset_root(cfg)
@@ -152,15 +173,16 @@ def train(cfg: DictConfig, run_dir: Path) -> dict:
     )
     data.setup("fit")
     module = PolicyModule(OmegaConf.to_container(cfg, resolve=True))
-    module.policy.state_normalizer.fit(data.train_set.state)
-    module.policy.action_normalizer.fit(data.train_set.action)
+    states, actions = data.train_states_and_actions()
+    module.policy.state_normalizer.fit(states)
+    module.policy.action_normalizer.fit(actions)
     ckpt = resume_path(cfg, run_dir)
     resumed_from = checked_checkpoint_step(ckpt) if ckpt else None
     if resumed_from is not None:
         log.info("resuming %s from step %d", ckpt, resumed_from)
-    timer = StepTimer()
+    timer, ranks = StepTimer(), RankConsistency()
     quiet_lightning()
-    trainer = make_trainer(cfg, run_dir, [timer])
+    trainer = make_trainer(cfg, run_dir, [timer, ranks])
     trainer.fit(module, datamodule=data, ckpt_path=ckpt)
     last = run_dir / "checkpoints" / "last.ckpt"
     trainer.save_checkpoint(str(last), weights_only=False)
@@ -179,7 +201,11 @@ def train(cfg: DictConfig, run_dir: Path) -> dict:
         "params": count_parameters(module.policy),
         "final": final,
         "checkpoint": str(last),
+        "world_size": trainer.world_size,
+        "is_global_zero": trainer.is_global_zero,
     }
+    if ranks.report:
+        metrics["ranks"] = ranks.report
     return metrics
 
 

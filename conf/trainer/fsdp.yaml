@@ -1,0 +1,6 @@
+# Fully sharded data parallel (Lightning's FSDP strategy) for the paper-scale models.
+defaults:
+  - gpu
+  - _self_
+devices: 4
+strategy: fsdp

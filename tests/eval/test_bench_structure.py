@@ -1,0 +1,65 @@
+"""The latency bench and the structure analysis run end to end and write what they promise."""
+
+import csv
+
+import pytest
+
+from dfx.bench import COLUMNS
+from dfx.training.run import train
+from tests.conftest import make_cfg, run_cli
+
+
+def test_bench_writes_the_table_in_the_papers_shape(tmp_path):
+    out = run_cli("dfx.bench", "model=df_tiny", "calls=3", "warmup=1", f"out={tmp_path}").stdout
+    assert "DF@2 / FM@10" in out and "threads" in out
+    rows = list(csv.DictReader(open(tmp_path / "bench.csv")))
+    assert list(rows[0]) == COLUMNS
+    names = {(r["method"], r["nfe"]) for r in rows}
+    for setting in ("eager", "+kv_cache", "+inference_mode"):
+        assert {(f"DF ({setting})", "2"), *((f"FM ({setting})", n) for n in ("10", "4", "2"))} <= names
+    assert len(rows) == 12
+    assert all(float(r[k]) > 0 for r in rows for k in COLUMNS[2:])
+
+
+@pytest.fixture(scope="module")
+def df_and_fm_checkpoints(tmp_path_factory, synthetic_root):
+    ckpts = {}
+    for model in ("df_tiny", "fm_tiny"):
+        tmp = tmp_path_factory.mktemp(model)
+        cfg = make_cfg(
+            f"model={model}",
+            "task=synthetic",
+            f"data.root={synthetic_root}",
+            "trainer.max_steps=5",
+            "trainer.enable_progress_bar=false",
+        )
+        ckpts[model] = train(cfg, tmp / "run")["checkpoint"]
+    return ckpts
+
+
+def test_structure_analysis_end_to_end(df_and_fm_checkpoints, tmp_path):
+    run_cli(
+        "dfx.structure",
+        f"ckpt={df_and_fm_checkpoints['df_tiny']}",
+        f"baseline={df_and_fm_checkpoints['fm_tiny']}",
+        "chunks_per_task=10",
+        f"out={tmp_path}",
+    )
+    rows = list(csv.DictReader(open(tmp_path / "structure.csv")))
+    assert [r["name"] for r in rows] == ["DF@1", "DF@2", *[f"baseline@{n}" for n in range(1, 11)]]
+    for r in rows:
+        assert float(r["dir_sim_lo"]) <= float(r["dir_sim"]) <= float(r["dir_sim_hi"])
+        assert int(r["chunks"]) == 20  # 2 tasks × 10 chunks
+    assert (tmp_path / "structure_metrics.png").stat().st_size > 0
+    assert (tmp_path / "structure_trajectories.png").stat().st_size > 0
+
+
+def test_structure_refuses_swapped_checkpoints(df_and_fm_checkpoints, tmp_path):
+    proc = run_cli(
+        "dfx.structure",
+        f"ckpt={df_and_fm_checkpoints['fm_tiny']}",
+        f"baseline={df_and_fm_checkpoints['df_tiny']}",
+        f"out={tmp_path}",
+        check=False,
+    )
+    assert proc.returncode != 0 and "must be a DF checkpoint" in proc.stderr

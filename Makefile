@@ -26,6 +26,13 @@ table-%: install ## run a paper table's sweep and aggregate it: table-main table
 	$(PY) -m dfx.train --config-dir sweeps --config-name $* $(ARGS)
 	$(PY) -m dfx.aggregate outputs/sweeps/$*
 
+bench: install ## CPU latency table: DF@2 vs baseline@10/4/2 at the CPU preset (outputs/bench/df_small)
+	$(PY) -m dfx.bench model=df_small $(ARGS)
+
+bench-gpu: install ## CUDA latency table at the paper's LIBERO scale (L=24, d=1024, H=8, D=7), bf16 ± CUDA graphs
+	timeout 300 $(PY) -m dfx.bench model=df_libero task.action_dim=7 context=random context_dim=2048 \
+		context_tokens=300 device=cuda bf16=true cuda_graphs=true calls=100 warmup=20 $(ARGS)
+
 lint: install ## ruff
 	$(PY) -m ruff check dfx tests
 

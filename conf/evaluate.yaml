@@ -1,8 +1,10 @@
 # `python -m dfx.evaluate ckpt=PATH [nfe=...] [episodes_per_task=N] [task=NAME] [out=FILE]`
+defaults:
+  - task: null            # null = the suite the checkpoint was trained on; or any conf/task name
+  - _self_
 ckpt: ???                 # a checkpoint written by dfx.train (e.g. outputs/runs/default/seed=0/checkpoints/last.ckpt)
 nfe: null                 # null = the method's default (DF: 2, baseline: 10); a number; or a list [10,4,2,1]
 episodes_per_task: 20
 batch_size: 20            # episodes stepped together (policy batch)
 max_steps: 500
-task: null                # null = the suite the checkpoint was trained on; or any conf/task name
 out: null                 # null = <run dir>/results.json

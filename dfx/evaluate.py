@@ -37,8 +37,13 @@ def demo_chunks(cfg, n: int = 6, seed: int = 0):
         log.info("no dataset at %s: skipping the chunk figure", root)
         return None
     ds = open_dataset(root, {"action": [i / meta.fps for i in range(cfg.data.horizon)]})
-    rows = np.random.default_rng(seed).choice(len(ds), size=min(n, len(ds)), replace=False)
-    items = [ds[int(i)] for i in rows]
+    items = []
+    for i in np.random.default_rng(seed).permutation(len(ds)):  # whole chunks only (no padding)
+        item = ds[int(i)]
+        if not item["action_is_pad"].any():
+            items.append(item)
+        if len(items) == n:
+            break
     return (
         torch.stack([it["observation.state"] for it in items]),
         torch.stack([it["action"] for it in items]),
@@ -136,7 +141,7 @@ def main(argv: list[str] | None = None) -> None:
     logging.basicConfig(level=logging.INFO, format="[%(name)s] %(message)s")
     with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
         cfg = compose(config_name="evaluate", overrides=list(sys.argv[1:] if argv is None else argv))
-        task_cfg = compose(config_name="train", overrides=[f"task={cfg.task}"]).task if cfg.task else None
+    task_cfg = cfg.get("task")
     results = evaluate_checkpoint(
         cfg.ckpt, task_cfg, cfg.nfe, cfg.episodes_per_task, cfg.batch_size, cfg.max_steps, cfg.out
     )

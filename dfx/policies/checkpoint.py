@@ -32,16 +32,14 @@ def load_policy(path: str | Path, map_location: str = "cpu"):
     except Exception as err:  # noqa: BLE001
         raise CheckpointError(f"checkpoint {path}: its config no longer builds a policy ({err})") from err
     state = {k.removeprefix("policy."): v for k, v in ckpt["state_dict"].items() if k.startswith("policy.")}
-    missing, unexpected = policy.load_state_dict(state, strict=False)
-    if missing or unexpected:
-        raise CheckpointError(
-            f"checkpoint {path} does not match the policy its config builds (model={cfg.model.name}): "
-            f"missing {sorted(missing)[:5]}, unexpected {sorted(unexpected)[:5]}"
-        )
     try:
         policy.load_state_dict(state, strict=True)
-    except RuntimeError as err:
-        raise CheckpointError(f"checkpoint {path}: weights do not fit model={cfg.model.name}: {err}") from err
+    except RuntimeError as err:  # missing/unexpected keys or shapes: the weights are not this config's
+        detail = str(err).split("\n", 1)[-1].strip()[:400]
+        raise CheckpointError(
+            f"checkpoint {path}: its weights do not fit the policy its config builds (model={cfg.model.name}): "
+            f"{detail}"
+        ) from err
     policy.eval()
     return policy, cfg
 

@@ -57,13 +57,18 @@ def test_evaluation_is_paired_and_deterministic(tiny_mw_checkpoint, tmp_path):
 
 
 class NaNPolicy:
-    """Stands in for a policy that breaks: every chunk is NaN for the first episode."""
+    """Stands in for a policy that breaks on the first episode of the batch (its first call only)."""
 
     default_nfe = 1
 
+    def __init__(self):
+        self.calls = 0
+
     def predict_chunk(self, state, tasks, nfe=None, generator=None):
         out = torch.zeros(len(tasks), 8, 4)
-        out[0] = float("nan")
+        if self.calls == 0:
+            out[0] = float("nan")
+        self.calls += 1
         return out
 
 

@@ -1,0 +1,5 @@
+defaults:
+  - _df
+  - _libero
+  - _self_
+name: df_libero

@@ -1,0 +1,5 @@
+defaults:
+  - _fm
+  - _libero
+  - _self_
+name: fm_libero

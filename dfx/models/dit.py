@@ -69,11 +69,15 @@ class DualBranchDiT(nn.Module):
             "continuous_io": [self.continuous_encoder, self.continuous_time, self.continuous_head],
         }
 
-    def precompute_context(self, context: LayerwiseContext) -> KVCache:
-        """Cross-attention keys/values of every block, reusable by both passes of one call."""
+    def precompute_context(
+        self, context: LayerwiseContext, discrete: bool = True, continuous: bool = True
+    ) -> KVCache:
+        """Cross-attention keys/values of the paths a call will run, reusable by all its passes."""
         cache = context_kv(self.shared, 0, context)
-        cache |= context_kv(list(self.discrete_blocks), self.shared_layers, context)
-        cache |= context_kv(list(self.continuous_blocks), self.shared_layers, context)
+        if discrete:
+            cache |= context_kv(list(self.discrete_blocks), self.shared_layers, context)
+        if continuous:
+            cache |= context_kv(list(self.continuous_blocks), self.shared_layers, context)
         return cache
 
     def forward(

@@ -205,7 +205,9 @@ class DiscreteForcingPolicy(ActionPolicy):
         b = context.batch_size
         device = context.layers[0].device
         eps = self.noise(b, device, generator)
-        kv = self.model.precompute_context(context) if use_cache else None
+        # Only the paths this order runs (d2d never runs the continuous branch, c2c never the discrete).
+        paths = {"discrete": self.order != "c2c", "continuous": self.order != "d2d"}
+        kv = self.model.precompute_context(context, **paths) if use_cache else None
         shape = (b, self.horizon, self.action_dim)
         if self.order == "c2c":
             first = self._refine(context, eps, None, kv)

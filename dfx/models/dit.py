@@ -69,9 +69,7 @@ class DualBranchDiT(nn.Module):
             "continuous_io": [self.continuous_encoder, self.continuous_time, self.continuous_head],
         }
 
-    def precompute_context(
-        self, context: LayerwiseContext, discrete: bool = True, continuous: bool = True
-    ) -> KVCache:
+    def precompute_context(self, context: LayerwiseContext, discrete: bool = True, continuous: bool = True) -> KVCache:
         """Cross-attention keys/values of the paths a call will run, reusable by all its passes."""
         cache = context_kv(self.shared, 0, context)
         if discrete:

@@ -37,8 +37,7 @@ def load_policy(path: str | Path, map_location: str = "cpu"):
     except RuntimeError as err:  # missing/unexpected keys or shapes: the weights are not this config's
         detail = str(err).split("\n", 1)[-1].strip()[:400]
         raise CheckpointError(
-            f"checkpoint {path}: its weights do not fit the policy its config builds (model={cfg.model.name}): "
-            f"{detail}"
+            f"checkpoint {path}: its weights do not fit the policy its config builds (model={cfg.model.name}): {detail}"
         ) from err
     policy.eval()
     return policy, cfg

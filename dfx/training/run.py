@@ -16,8 +16,9 @@ import lightning as L
 import torch
 from omegaconf import DictConfig, OmegaConf
 
-from dfx.data.datamodule import ChunkDataModule, DatasetNotFoundError
+from dfx.data.datamodule import ChunkDataModule, require_dataset
 from dfx.data.demos import ensure_demos
+from dfx.params import parameter_report
 from dfx.training.callbacks import RankConsistency, StepTimer
 from dfx.training.module import PolicyModule
 
@@ -28,14 +29,7 @@ DONE = "done"
 def dataset_root(cfg: DictConfig) -> Path:
     """``data.root`` if given (must exist), else the task's generated dataset (created if missing)."""
     if cfg.data.root is not None:
-        root = Path(cfg.data.root)
-        if not (root / "meta" / "info.json").is_file():
-            raise DatasetNotFoundError(
-                f"data.root={root} holds no LeRobotDataset (meta/info.json is missing). "
-                f"Create one with `python -m dfx.generate task={cfg.task.name} root={root}`, "
-                "or set data.root=null to use (and generate) the task's default dataset."
-            )
-        return root
+        return require_dataset(cfg.data.root, cfg.task.name)
     return ensure_demos(cfg.task, cfg.paths.data_dir)
 
 
@@ -145,12 +139,6 @@ def make_trainer(cfg: DictConfig, run_dir: Path, callbacks: list) -> L.Trainer:
     )
 
 
-def count_parameters(policy) -> dict:
-    from dfx.params import parameter_report
-
-    return parameter_report(policy)
-
-
 def train(cfg: DictConfig, run_dir: Path) -> dict:
     """Train (or resume) the run in ``run_dir`` and return its metrics (also written to metrics.json)."""
     from lightning.pytorch.utilities import rank_zero_only
@@ -198,7 +186,7 @@ def train(cfg: DictConfig, run_dir: Path) -> dict:
         "resumed_from_step": resumed_from,
         "train_step_ms_median": timer.median_ms(),
         "train_wall_s": time.time() - start,
-        "params": count_parameters(module.policy),
+        "params": parameter_report(module.policy),
         "final": final,
         "checkpoint": str(last),
         "world_size": trainer.world_size,

@@ -21,7 +21,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from dfx.config import CONF_DIR, PROJECT_DIR
+from dfx.config import CONF_DIR, PROJECT_DIR, quote_paths
 from dfx.models.context import LayerwiseContext
 
 COLUMNS = [
@@ -231,7 +231,7 @@ def main(argv: list[str] | None = None) -> None:
     from hydra import compose, initialize_config_dir
     from omegaconf import open_dict
 
-    overrides = list(sys.argv[1:] if argv is None else argv)
+    overrides = quote_paths(list(sys.argv[1:] if argv is None else argv))
     with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
         cfg = compose(config_name="bench", overrides=overrides)
         with open_dict(cfg):

@@ -26,6 +26,21 @@ def run_name(override_dirname: str) -> str:
     return name
 
 
+PATH_KEYS = ("ckpt", "baseline", "baseline_ckpt", "out", "root", "data.root")
+
+
+def quote_paths(argv: list[str]) -> list[str]:
+    """Quote path values for Hydra's override parser: sweep run directories contain '=' and ','
+    (``outputs/sweeps/main/model=df_small,task=mt10/seed=0``), which would otherwise not parse."""
+    quoted = []
+    for arg in argv:
+        key, sep, value = arg.partition("=")
+        if sep and key in PATH_KEYS and value and value[0] not in "'\"" and any(c in value for c in "=,"):
+            arg = f"{key}='{value}'"
+        quoted.append(arg)
+    return quoted
+
+
 def register_resolvers() -> None:
     if not OmegaConf.has_resolver("dfx_run_name"):
         OmegaConf.register_new_resolver("dfx_run_name", run_name)

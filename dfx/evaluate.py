@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from dfx.config import CONF_DIR
+from dfx.config import CONF_DIR, quote_paths
 
 log = logging.getLogger("dfx.evaluate")
 
@@ -140,7 +140,7 @@ def main(argv: list[str] | None = None) -> None:
 
     logging.basicConfig(level=logging.INFO, format="[%(name)s] %(message)s")
     with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
-        cfg = compose(config_name="evaluate", overrides=list(sys.argv[1:] if argv is None else argv))
+        cfg = compose(config_name="evaluate", overrides=quote_paths(list(sys.argv[1:] if argv is None else argv)))
     task_cfg = cfg.get("task")
     results = evaluate_checkpoint(
         cfg.ckpt, task_cfg, cfg.nfe, cfg.episodes_per_task, cfg.batch_size, cfg.max_steps, cfg.out

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import sys
 
-from dfx.config import CONF_DIR
+from dfx.config import CONF_DIR, quote_paths
 
 
 def main(argv: list[str] | None = None) -> None:
@@ -21,7 +21,7 @@ def main(argv: list[str] | None = None) -> None:
 
     logging.basicConfig(level=logging.INFO, format="[%(name)s] %(message)s")
     with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
-        cfg = compose(config_name="generate", overrides=list(sys.argv[1:] if argv is None else argv))
+        cfg = compose(config_name="generate", overrides=quote_paths(list(sys.argv[1:] if argv is None else argv)))
     root = ensure_demos(cfg.task, cfg.paths.data_dir, cfg.root, cfg.episodes_per_task, cfg.expert)
     manifest = read_manifest(root)
     print(f"dataset {root}: {manifest['episodes']} episodes, {manifest['frames']} frames")

@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from dfx.config import CONF_DIR
+from dfx.config import CONF_DIR, quote_paths
 from dfx.eval.stats import bootstrap_ci
 from dfx.eval.structure_metrics import direction_similarity, normalized_path, shape_error
 
@@ -147,7 +147,7 @@ def main(argv: list[str] | None = None) -> None:
     from dfx.policies.checkpoint import CheckpointError, load_policy
 
     with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
-        args = compose(config_name="structure", overrides=list(sys.argv[1:] if argv is None else argv))
+        args = compose(config_name="structure", overrides=quote_paths(list(sys.argv[1:] if argv is None else argv)))
     df, cfg = load_policy(args.ckpt)
     fm, fm_cfg = load_policy(args.baseline)
     if df.method != "df" or fm.method != "fm":

@@ -81,3 +81,13 @@ def test_run_names_are_never_empty_or_nested():
     assert run_name("") == "default"
     assert "/" not in run_name("data.root=/tmp/x,alpha=0.3")
     assert len(run_name("a=" + "x" * 500)) <= 200
+
+
+def test_sweep_run_paths_are_quoted_for_hydra():
+    from dfx.config import quote_paths
+
+    path = "outputs/sweeps/main/model=df_small,task=mt10/seed=0/checkpoints/last.ckpt"
+    assert quote_paths([f"ckpt={path}", "nfe=[2,1]"]) == [f"ckpt='{path}'", "nfe=[2,1]"]
+    assert quote_paths(["ckpt=plain/last.ckpt", f"out='{path}'"]) == ["ckpt=plain/last.ckpt", f"out='{path}'"]
+    cfg = make_cfg(*quote_paths([f"data.root={path}"]))
+    assert cfg.data.root == path

@@ -4,8 +4,9 @@
 - ``noisy``: plus Gaussian action noise; the executed (noisy, clipped) action is the label.
 - ``multimodal``: per episode a random controller gain and a random via-point near the start,
   so the same state can be followed by different actions.
-- ``bimodal``: wall tasks only; per episode the expert passes the wall on the left or on the
-  right at low height, so the average of the two routes runs into the wall.
+- ``bimodal``: wall tasks only; the expert goes to a point in front of the wall's centre, then per
+  episode passes the wall on the left or on the right at low height, so the average of the two
+  routes stands still or runs into the wall.
 """
 
 from __future__ import annotations
@@ -55,10 +56,13 @@ class Expert:
             self.via_offset = rng.uniform(-1, 1, 3) * options["via_radius"]
             self.via = None
         if style == "bimodal":
-            self.side = rng.choice([-1.0, 1.0])  # left or right of the wall, by a fair coin
+            # Every episode first reaches the same point in front of the wall's centre, then a fair
+            # coin sends it around the left or the right end: at that point the two demonstrated
+            # actions are opposite, and their average (standing still, or pushing into the wall) fails.
+            self.side = rng.choice([-1.0, 1.0])
             x = WALL_X + self.side * options["detour_dx"]
             z = BIMODAL_TASKS[task]
-            self.waypoints = [np.array([x, 0.66, z]), np.array([x, 0.84, z])]
+            self.waypoints = [np.array([WALL_X, 0.66, z]), np.array([x, 0.66, z]), np.array([x, 0.84, z])]
             self.carrying = task == "reach-wall-v3"  # reach has nothing to grasp first
 
     def act(self, obs: np.ndarray) -> np.ndarray:

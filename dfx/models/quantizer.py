@@ -30,7 +30,9 @@ class Quantizer:
         z = torch.floor((x + 1.0) / 2.0 * self.num_bins)
         return z.clamp(0, self.num_bins - 1).long()
 
-    def decode(self, z: torch.Tensor) -> torch.Tensor:
-        if (z == self.mask_id).any():
+    def decode(self, z: torch.Tensor, check: bool = True) -> torch.Tensor:
+        """Bin centres. ``check=False`` skips the [MASK] test (a host sync, not allowed inside a CUDA
+        graph) where tokens come from an argmax over the bins and cannot be [MASK]."""
+        if check and (z == self.mask_id).any():
             raise ValueError("cannot decode [MASK] tokens; predict them first")
         return (z.float() + 0.5) / self.num_bins * 2.0 - 1.0

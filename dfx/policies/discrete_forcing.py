@@ -140,9 +140,9 @@ class DiscreteForcingPolicy(ActionPolicy):
             return eps
         if self.train_source == "predicted":
             with torch.no_grad():
-                coarse = self.quantizer.decode(self._predict_tokens(context, eps)).view_as(actions)
+                coarse = self.quantizer.decode(self._predict_tokens(context, eps), check=False).view_as(actions)
         else:
-            coarse = self.quantizer.decode(self.quantizer.encode(actions))
+            coarse = self.quantizer.decode(self.quantizer.encode(actions), check=False)
         return (1 - self.alpha) * eps + self.alpha * coarse
 
     def continuous_loss(self, context: LayerwiseContext, actions: torch.Tensor, valid: torch.Tensor):
@@ -216,12 +216,12 @@ class DiscreteForcingPolicy(ActionPolicy):
             src = (1 - self.alpha) * self.noise(b, device, generator) + self.alpha * first
             return {"actions": self._refine(context, src, None, kv), "coarse": first, "nfe": 2}
         tokens, logits = self._predict_tokens(context, eps, kv, return_logits=True)
-        coarse = self.quantizer.decode(tokens).view(shape)
+        coarse = self.quantizer.decode(tokens, check=False).view(shape)
         if nfe == 1:
             return {"actions": coarse, "coarse": coarse, "nfe": 1}
         if self.order == "d2d":
             tokens = self._remask_and_predict(context, eps, tokens, logits, kv)
-            return {"actions": self.quantizer.decode(tokens).view(shape), "coarse": coarse, "nfe": 2}
+            return {"actions": self.quantizer.decode(tokens, check=False).view(shape), "coarse": coarse, "nfe": 2}
         src = eps if self.source == "gaussian" else (1 - self.alpha) * eps + self.alpha * coarse
         return {"actions": self._refine(context, src, tokens, kv), "coarse": coarse, "nfe": 2}
 

@@ -11,6 +11,7 @@ Action latency = the expert only (context given); end-to-end = observation encod
 from __future__ import annotations
 
 import contextlib
+import copy
 import csv
 import resource
 import sys
@@ -89,9 +90,10 @@ class Case:
         self.policy, self.nfe, self.setting = policy, nfe, setting
         self.state, self.tasks = state, tasks
         self.context = context if context is not None else self._encode()
-        self.sample = policy.sample
-        if setting.compile:
+        if setting.compile:  # a private copy, so the other rows keep the eager model
+            self.policy = policy = copy.deepcopy(policy)
             policy.model.forward = torch.compile(policy.model.forward, dynamic=False)
+        self.sample = policy.sample
         self.graph = None
 
     def _grad_mode(self):

@@ -4,9 +4,10 @@
 - ``noisy``: plus Gaussian action noise; the executed (noisy, clipped) action is the label.
 - ``multimodal``: per episode a random controller gain and a random via-point near the start,
   so the same state can be followed by different actions.
-- ``bimodal``: wall tasks only; the expert goes to a point in front of the wall's centre, then per
-  episode passes the wall on the left or on the right at low height, so the average of the two
-  routes stands still or runs into the wall.
+- ``bimodal``: wall tasks only; the expert goes to a point in front of the wall's centre, then
+  passes the wall on the left or on the right at low height. Every layout is demonstrated with both
+  routes, so nothing in the state predicts the route, and the average of the two stands still or
+  runs into the wall.
 """
 
 from __future__ import annotations
@@ -41,7 +42,7 @@ def _move(hand: np.ndarray, target: np.ndarray, gain: float = 10.0) -> np.ndarra
 class Expert:
     """One episode's expert: ``act(obs) -> executed action``; ``rng`` draws its per-episode choices."""
 
-    def __init__(self, task: str, style: str, rng: np.random.Generator, options: dict):
+    def __init__(self, task: str, style: str, rng: np.random.Generator, options: dict, side: float | None = None):
         from metaworld.policies import ENV_POLICY_MAP
 
         if style not in STYLES:
@@ -56,10 +57,10 @@ class Expert:
             self.via_offset = rng.uniform(-1, 1, 3) * options["via_radius"]
             self.via = None
         if style == "bimodal":
-            # Every episode first reaches the same point in front of the wall's centre, then a fair
-            # coin sends it around the left or the right end: at that point the two demonstrated
+            # Every episode first reaches the same point in front of the wall's centre, then goes
+            # around the left (side -1) or the right (+1) end: at that point the two demonstrated
             # actions are opposite, and their average (standing still, or pushing into the wall) fails.
-            self.side = rng.choice([-1.0, 1.0])
+            self.side = side if side is not None else rng.choice([-1.0, 1.0])
             x = WALL_X + self.side * options["detour_dx"]
             z = BIMODAL_TASKS[task]
             self.waypoints = [np.array([WALL_X, 0.66, z]), np.array([x, 0.66, z]), np.array([x, 0.84, z])]
@@ -99,10 +100,10 @@ class Expert:
         return action
 
 
-def run_expert_episode(env, task: str, seed: int, style: str, options: dict, max_steps: int):
+def run_expert_episode(env, task: str, seed: int, style: str, options: dict, max_steps: int, side: float | None = None):
     """(states, actions, first success step or None) for one seeded episode."""
     obs = reset(env, seed)
-    expert = Expert(task, style, np.random.default_rng(seed), options)
+    expert = Expert(task, style, np.random.default_rng(seed), options, side)
     states, actions, first = [], [], None
     keep_after = options["truncate_after_success"]
     for t in range(max_steps):
@@ -130,8 +131,11 @@ def expert_episodes(settings: dict, summary: dict) -> Iterator[Episode]:
         kept = attempts = 0
         bar = tqdm(total=per_task, desc=f"{task:<28}", unit="ep", leave=True)
         while kept < per_task and attempts < options["max_attempts_factor"] * per_task:
+            # bimodal: each layout twice, once per route, so that no state feature predicts the route
+            # (with one route per layout, a network can memorise the side as a function of the goal).
+            index, side = (attempts // 2, (-1.0, 1.0)[attempts % 2]) if style == "bimodal" else (attempts, None)
             states, actions, first = run_expert_episode(
-                env, task, episode_seed(task, "demo", attempts), style, options, settings["max_episode_steps"]
+                env, task, episode_seed(task, "demo", index), style, options, settings["max_episode_steps"], side
             )
             attempts += 1
             if first is not None:

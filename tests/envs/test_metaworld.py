@@ -59,6 +59,24 @@ def test_bimodal_expert_goes_around_the_wall_on_both_sides():
     assert any(sides) and not all(sides)
 
 
+def test_bimodal_demos_show_each_layout_with_both_routes(tmp_path):
+    from dfx.data.datamodule import open_dataset
+    from dfx.data.demos import ensure_demos
+    from tests.conftest import make_cfg
+
+    task = make_cfg("task=bimodal", "task.tasks=[reach-wall-v3]", "task.episodes_per_task=4").task
+    ds = open_dataset(ensure_demos(task, tmp_path, root=tmp_path / "bi"))
+    cols = ds.hf_dataset.with_format("numpy")[:]
+    first = [cols["observation.state"][cols["episode_index"] == e][0] for e in range(4)]
+    assert np.allclose(first[0], first[1]) and np.allclose(first[2], first[3])  # same layout, twice
+    assert not np.allclose(first[0], first[2])
+    sides = []
+    for e in range(4):
+        s = cols["observation.state"][cols["episode_index"] == e]
+        sides.append(s[np.argmin(np.abs(s[:, 1] - 0.75)), 0] > WALL_X)
+    assert sides == [False, True, False, True]
+
+
 def test_the_average_route_is_blocked_by_the_wall():
     """Straight through the middle, between the two routes, the hand cannot reach the goal."""
     env = make_env("reach-wall-v3")

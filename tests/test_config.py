@@ -70,10 +70,10 @@ def test_unknown_group_option_lists_the_choices():
         assert option in message
 
 
-def test_exact_commands_compose():
+def test_exact_commands_compose(tmp_path):
     out = run_cli("dfx.train", "model=df_5b", "shared_layers=2", "--cfg", "job").stdout
     assert "name: df_5b" in out and "shared_layers: 2" in out
-    bad = run_cli("dfx.train", "alpha=2.0", check=False)
+    bad = run_cli("dfx.train", "alpha=2.0", f"hydra.run.dir={tmp_path}", check=False)
     assert bad.returncode != 0 and "alpha=2.0" in bad.stderr + bad.stdout
 
 

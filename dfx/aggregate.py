@@ -121,7 +121,15 @@ def sweep_table_spec(sweep_dir: Path) -> dict:
     return {"rows": [], "title": f"sweep {sweep_dir.name}"}
 
 
-def collect(runs: list[Run]) -> tuple[pd.DataFrame, list[str]]:
+def evaluations(run: Run, eval_file: str | None) -> dict:
+    """NFE → evaluation: metrics.json's (the end-of-training evaluation) or ``<run>/<eval_file>``'s."""
+    if eval_file is None:
+        return run.metrics.get("eval") or {}
+    path = run.path / eval_file
+    return json.loads(path.read_text())["by_nfe"] if path.is_file() else {}
+
+
+def collect(runs: list[Run], eval_file: str | None = None) -> tuple[pd.DataFrame, list[str]]:
     """Tidy frame: one line per (row, nfe, suite) with the per-seed successes aggregated."""
     cells: dict[tuple, Cell] = {}
     info: dict[tuple, dict] = {}
@@ -129,7 +137,7 @@ def collect(runs: list[Run]) -> tuple[pd.DataFrame, list[str]]:
         if not run.done:
             continue
         m = run.metrics
-        for nfe, ev in (m.get("eval") or {}).items():
+        for nfe, ev in evaluations(run, eval_file).items():
             key = (run.row, int(nfe), run.suite)
             cell = cells.setdefault(key, Cell())
             cell.values.append(ev["success"])
@@ -325,17 +333,23 @@ def problems_of(sweep_dir: Path, runs: list[Run]) -> list[str]:
     return problems
 
 
-def aggregate(sweep_dir: Path, out_dir: Path | None = None) -> dict[str, Path]:
+def aggregate(
+    sweep_dir: Path, out_dir: Path | None = None, eval_file: str | None = None, only: list[str] | None = None
+) -> dict[str, Path]:
+    """``eval_file``: read each run's evaluation from that file (a later ``dfx.evaluate out=``) instead
+    of metrics.json; ``only``: keep runs whose overrides include each ``key=value``."""
     sweep_dir = Path(sweep_dir)
     if not sweep_dir.is_dir():
         raise SystemExit(f"no sweep directory {sweep_dir} (run the sweep first, e.g. `make table-{sweep_dir.name}`)")
     out_dir = Path(out_dir) if out_dir else Path(PROJECT_DIR) / "outputs" / "tables"
     out_dir.mkdir(parents=True, exist_ok=True)
-    runs = find_runs(sweep_dir)
+    runs = [r for r in find_runs(sweep_dir) if all(o in r.overrides for o in only or [])]
     spec = sweep_table_spec(sweep_dir)
-    frame, suites = collect(runs)
-    problems = problems_of(sweep_dir, runs)
-    name = sweep_dir.name
+    frame, suites = collect(runs, eval_file)
+    problems = [p for p in problems_of(sweep_dir, runs) if all(o in p for o in only or [])]
+    if eval_file:
+        problems += [f"no {eval_file}: {r.path}" for r in runs if r.done and not (r.path / eval_file).is_file()]
+    name = sweep_dir.name + "".join(f"-{o}" for o in only or []) + (f"-{Path(eval_file).stem}" if eval_file else "")
     paths = {ext: out_dir / f"{name}.{ext}" for ext in ("md", "tex", "csv")}
     if frame.empty:
         paths["md"].write_text(f"### {spec['title']}\n\nno finished runs yet\n" + "".join(f"- {p}\n" for p in problems))
@@ -354,8 +368,21 @@ def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("sweep_dir", type=Path, help="e.g. outputs/sweeps/alpha")
     parser.add_argument("--out", type=Path, default=None, help="folder for the tables (default outputs/tables)")
+    parser.add_argument(
+        "--eval-file",
+        default=None,
+        help="read each run's evaluation from this file in its run dir (e.g. a later "
+        "`python -m dfx.evaluate ... out=<run>/results_100ep.json`) instead of metrics.json",
+    )
+    parser.add_argument(
+        "--only",
+        action="append",
+        default=[],
+        metavar="KEY=VALUE",
+        help="keep runs with this override (repeatable), e.g. --only task=bimodal",
+    )
     args = parser.parse_args(argv)
-    paths = aggregate(args.sweep_dir, args.out)
+    paths = aggregate(args.sweep_dir, args.out, args.eval_file, args.only)
     print(paths["md"].read_text())
     print("wrote " + ", ".join(str(p) for p in paths.values()))
 

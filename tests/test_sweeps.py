@@ -113,3 +113,17 @@ def test_killed_sweep_relaunch_skips_finished_and_resumes_partial(synthetic_root
     assert (first / "metrics.json").read_text() == first_metrics  # not retrained
     resumed = json.loads((second / "metrics.json").read_text())
     assert resumed["resumed_from_step"] and resumed["resumed_from_step"] > 0 and resumed["global_step"] == 240
+
+
+def test_aggregate_a_later_evaluation_of_some_runs(tmp_path):
+    sweep = tmp_path / "sweep_mini"
+    shutil.copytree(FIXTURES / "sweep_mini", sweep)
+    for seed, value in ((0, 0.9), (1, 0.8), (2, 0.85)):
+        run = sweep / "model=df_small,task=mt10" / f"seed={seed}"
+        ev = json.loads((run / "metrics.json").read_text())["eval"]["2"] | {"success": value}
+        (run / "results_more.json").write_text(json.dumps({"by_nfe": {"2": ev}}))
+    paths = aggregate(sweep, tmp_path / "tables", eval_file="results_more.json", only=["task=mt10"])
+    table = paths["md"].read_text()
+    assert paths["md"].name == "sweep_mini-task=mt10-results_more.md"
+    assert "85.0 ± " in table and "bimodal" not in table.split("\n")[2]
+    assert "no results_more.json" in table  # the baseline runs have no such file: listed, not averaged

@@ -113,11 +113,13 @@ def expected_runs(sweep_dir: Path) -> list[list[str]]:
 
 
 def sweep_table_spec(sweep_dir: Path) -> dict:
-    path = sweep_dir / "multirun.yaml"
-    if path.is_file():
-        spec = (yaml.safe_load(path.read_text()) or {}).get("table")
-        if spec:
-            return spec
+    """How to present the sweep: the ``table`` block of ``sweeps/<name>.yaml`` (the current source),
+    else of the ``multirun.yaml`` the sweep wrote when it launched."""
+    for path in (Path(PROJECT_DIR) / "sweeps" / f"{sweep_dir.name}.yaml", sweep_dir / "multirun.yaml"):
+        if path.is_file():
+            spec = (yaml.safe_load(path.read_text()) or {}).get("table")
+            if spec:
+                return spec
     return {"rows": [], "title": f"sweep {sweep_dir.name}"}
 
 
@@ -322,6 +324,34 @@ def scaling_plot(table: pd.DataFrame, suites: list[str], path: Path) -> None:
     plt.close(fig)
 
 
+def nfe_plot(frame: pd.DataFrame, suites: list[str], path: Path) -> None:
+    """Success vs NFE per suite: the baseline as a curve, DF@2 as a point (mean over seeds, 95% CI)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, len(suites), figsize=(4.2 * len(suites), 3.4), squeeze=False)
+    for ax, suite in zip(axes[0], suites):
+        part = frame[frame["suite"] == suite]
+        for (row, method), group in part.groupby(["row", "method"]):
+            group = group.sort_values("nfe")
+            # intervals drawn within [0, 1] (a t-interval over few seeds can leave it; the table keeps it)
+            err = [group["success"] - group["ci_low"].clip(0, 1), group["ci_high"].clip(0, 1) - group["success"]]
+            style = dict(fmt="-o", capsize=3) if method == "fm" else dict(fmt="*", ms=12, capsize=3)
+            label = ("baseline " if method == "fm" else "DF ") + row
+            ax.errorbar(group["nfe"], 100 * group["success"], yerr=[100 * e for e in err], label=label, **style)
+        ax.set_xscale("log", base=2)
+        ax.set_xticks([1, 2, 4, 10], ["1", "2", "4", "10"])
+        ax.set_xlabel("NFE")
+        ax.set_ylabel("success rate (%)")
+        ax.set_title(suite, fontsize=10)
+        ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=150)
+    plt.close(fig)
+
+
 def problems_of(sweep_dir: Path, runs: list[Run]) -> list[str]:
     found = {(r.row, r.suite, r.seed) for r in runs}
     problems = [f"unfinished: {r.path}" for r in runs if not r.done]
@@ -361,6 +391,9 @@ def aggregate(
     if spec.get("plot") == "scaling":
         paths["png"] = out_dir / f"{name}.png"
         scaling_plot(table, suites, paths["png"])
+    if spec.get("plot") == "nfe":
+        paths["png"] = out_dir / f"{name}.png"
+        nfe_plot(frame, suites, paths["png"])
     return paths
 
 

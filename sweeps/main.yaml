@@ -6,6 +6,7 @@ defaults:
   - _self_
 table:
   rows: [model]             # what distinguishes rows (besides NFE); columns are the suites (task)
+  plot: nfe                 # outputs/tables/main.png: success vs NFE per suite
   title: "DF vs flow-matching baseline (success rate, mean over seeds, 95% CI)"
 hydra:
   mode: MULTIRUN

@@ -1,0 +1,6 @@
+# Action chunks from a LeRobotDataset root (SPEC §1): H actions per sample via delta_timestamps.
+root: null          # null = the task's generated dataset under paths.data_dir (created if missing)
+horizon: 8          # H, the action chunk length (paper: 8); evaluation replans every H steps
+batch_size: 64
+val_fraction: 0.1   # episodes held out for val/loss and val/action_mse
+num_workers: 0      # chunks of state-only datasets are in memory; >0 helps camera datasets

@@ -1,0 +1,220 @@
+"""Action chunks from a LeRobotDataset root: train/val split by episode, batches for Lightning.
+
+A chunk at frame t is ``observation.state[t]`` with ``action[t : t+H]``, exactly what LeRobot's
+``delta_timestamps`` returns (past the episode's end the last action repeats and
+``action_is_pad`` is true). State-only datasets are small, so their chunks are gathered once
+into tensors (vectorized, from the parquet columns); datasets with cameras are read lazily
+through ``LeRobotDataset.__getitem__`` so images are decoded per batch.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, fields
+from pathlib import Path
+
+import lightning as L
+import numpy as np
+import torch
+from torch.utils.data import DataLoader, Dataset
+
+
+class DatasetNotFoundError(FileNotFoundError):
+    """No LeRobotDataset at the given root."""
+
+
+def _has_dataset(root: Path) -> bool:
+    return (root / "meta" / "info.json").is_file()
+
+
+def require_dataset(root: str | Path, task_name: str) -> Path:
+    root = Path(root)
+    if not _has_dataset(root):
+        raise DatasetNotFoundError(
+            f"no LeRobotDataset at data.root={root} (expected {root / 'meta' / 'info.json'}). Create one with "
+            f"`python -m dfx.generate task={task_name} root={root}`, or leave data.root unset to use "
+            "(and generate if missing) the task's default dataset."
+        )
+    return root
+
+
+def open_dataset(root: str | Path, delta_timestamps: dict | None = None, episodes: list[int] | None = None):
+    """A read-only ``LeRobotDataset`` from a local root (never the hub)."""
+    from lerobot.datasets.lerobot_dataset import LeRobotDataset
+
+    root = Path(root)
+    if not _has_dataset(root):
+        raise DatasetNotFoundError(f"no LeRobotDataset at {root}")
+    return LeRobotDataset(
+        f"local/{root.name}", root=root, delta_timestamps=delta_timestamps, episodes=episodes, video_backend="pyav"
+    )
+
+
+def horizon_timestamps(horizon: int, fps: float) -> dict[str, list[float]]:
+    return {"action": [k / fps for k in range(horizon)]}
+
+
+def task_names(meta) -> list[str]:
+    """Instructions ordered by ``task_index``."""
+    return meta.tasks.sort_values("task_index").index.tolist()
+
+
+@dataclass
+class Chunks:
+    """All chunks of a dataset as tensors; row i is the chunk starting at frame i."""
+
+    state: torch.Tensor  # (N, S)
+    action: torch.Tensor  # (N, H, D)
+    action_is_pad: torch.Tensor  # (N, H) bool
+    task_index: torch.Tensor  # (N,)
+    episode_index: torch.Tensor  # (N,)
+    tasks: list[str]  # task_index → instruction
+
+    def select(self, rows: torch.Tensor) -> Chunks:
+        return Chunks(*(getattr(self, f.name)[rows] for f in fields(self) if f.name != "tasks"), self.tasks)
+
+
+def materialize(ds) -> Chunks:
+    """Every chunk of ``ds`` (opened with ``delta_timestamps`` for ``action``), without per-item reads."""
+    cols = ds.hf_dataset.with_format("numpy")[:]
+    episode = cols["episode_index"]
+    if np.any(np.diff(episode) < 0) or np.any(np.diff(cols["index"]) != 1):
+        raise ValueError("dataset frames are not stored episode by episode in order")
+    offsets = np.round(np.array(ds.delta_timestamps["action"]) * ds.fps).astype(int)
+    # First and last frame (row) of every row's episode.
+    change = np.flatnonzero(np.diff(episode)) + 1
+    starts, ends = np.r_[0, change], np.r_[change, len(episode)] - 1
+    per_row = np.repeat(np.arange(len(starts)), ends - starts + 1)
+    rows = np.arange(len(episode))[:, None] + offsets[None, :]
+    lo, hi = starts[per_row][:, None], ends[per_row][:, None]
+    pad = (rows < lo) | (rows > hi)
+    actions = np.asarray(cols["action"], dtype=np.float32)[np.clip(rows, lo, hi)]
+    return Chunks(
+        state=torch.from_numpy(np.asarray(cols["observation.state"], dtype=np.float32)),
+        action=torch.from_numpy(actions),
+        action_is_pad=torch.from_numpy(pad),
+        task_index=torch.from_numpy(cols["task_index"].astype(np.int64)),
+        episode_index=torch.from_numpy(episode.astype(np.int64)),
+        tasks=task_names(ds.meta),
+    )
+
+
+class ChunkDataset(Dataset):
+    """Chunks held as tensors. ``ds[i]`` is one sample, ``ds[list]`` (and ``__getitems__``) a batch."""
+
+    def __init__(self, chunks: Chunks):
+        self.chunks = chunks
+        self.state, self.action, self.action_is_pad = chunks.state, chunks.action, chunks.action_is_pad
+
+    def __len__(self) -> int:
+        return len(self.state)
+
+    def __getitem__(self, index):
+        c = self.chunks
+        if isinstance(index, int):
+            return {
+                "observation.state": c.state[index],
+                "action": c.action[index],
+                "action_is_pad": c.action_is_pad[index],
+                "task": c.tasks[int(c.task_index[index])],
+            }
+        index = torch.as_tensor(index, dtype=torch.long)
+        return {
+            "observation.state": c.state[index],
+            "action": c.action[index],
+            "action_is_pad": c.action_is_pad[index],
+            "task": [c.tasks[i] for i in c.task_index[index].tolist()],
+        }
+
+    def __getitems__(self, indices: list[int]) -> dict:
+        return self[list(indices)]  # one gather per batch instead of one dict per sample
+
+
+def _already_batched(batch):
+    return batch
+
+
+def split_episodes(n_episodes: int, val_fraction: float, seed: int = 0) -> tuple[list[int], list[int]]:
+    """Disjoint train/val episode lists (a fixed permutation: the same split for every run)."""
+    n_val = round(n_episodes * val_fraction)
+    if val_fraction > 0 and n_episodes >= 2:
+        n_val = min(max(1, n_val), n_episodes - 1)
+    order = np.random.default_rng(seed).permutation(n_episodes)
+    return sorted(order[n_val:].tolist()), sorted(order[:n_val].tolist())
+
+
+class ChunkDataModule(L.LightningDataModule):
+    """Train/val chunks of horizon H from a LeRobotDataset root, split by episode."""
+
+    def __init__(
+        self,
+        root: str | Path,
+        horizon: int,
+        batch_size: int,
+        val_fraction: float = 0.1,
+        state_dim: int | None = None,
+        action_dim: int | None = None,
+        num_workers: int = 0,
+    ):
+        super().__init__()
+        self.root, self.horizon, self.batch_size = Path(root), horizon, batch_size
+        self.val_fraction, self.num_workers = val_fraction, num_workers
+        self.expected = {"observation.state": state_dim, "action": action_dim}
+        self.train_set = self.val_set = None
+
+    def _check_features(self, meta) -> None:
+        for key, dim in self.expected.items():
+            if key not in meta.features:
+                raise ValueError(f"dataset {self.root} has no '{key}' feature (it has {sorted(meta.features)})")
+            shape = tuple(meta.features[key]["shape"])
+            if dim is not None and shape != (dim,):
+                cfg_key = "task.state_dim" if key == "observation.state" else "task.action_dim"
+                raise ValueError(
+                    f"dataset {self.root}: {key} has shape {shape}, but the task config expects ({dim},) "
+                    f"({cfg_key}): train with the task= the dataset was generated for"
+                )
+
+    def setup(self, stage: str | None = None) -> None:
+        if self.train_set is not None:
+            return
+        meta = open_dataset(self.root).meta
+        self._check_features(meta)
+        self.train_episodes, self.val_episodes = split_episodes(meta.total_episodes, self.val_fraction)
+        delta = horizon_timestamps(self.horizon, meta.fps)
+        self.lazy = bool(meta.camera_keys)
+        if self.lazy:  # images: read (and decode) per sample
+            self.train_set = open_dataset(self.root, delta, self.train_episodes)
+            self.val_set = open_dataset(self.root, delta, self.val_episodes) if self.val_episodes else []
+            self._frames = materialize(open_dataset(self.root, delta))
+        else:
+            chunks = materialize(open_dataset(self.root, delta))
+            self._frames = chunks
+            self.train_set = ChunkDataset(chunks.select(self._rows(chunks, self.train_episodes)))
+            self.val_set = ChunkDataset(chunks.select(self._rows(chunks, self.val_episodes)))
+
+    @staticmethod
+    def _rows(chunks: Chunks, episodes: list[int]) -> torch.Tensor:
+        return torch.nonzero(torch.isin(chunks.episode_index, torch.tensor(episodes, dtype=torch.long))).flatten()
+
+    def train_states_and_actions(self) -> tuple[torch.Tensor, torch.Tensor]:
+        """Every training-split frame's state and action (what the normalizers are fitted on)."""
+        rows = self._rows(self._frames, self.train_episodes)
+        return self._frames.state[rows], self._frames.action[rows, 0]
+
+    def _loader(self, dataset, shuffle: bool) -> DataLoader:
+        if self.lazy:
+            return DataLoader(dataset, batch_size=self.batch_size, shuffle=shuffle, num_workers=self.num_workers,
+                              drop_last=shuffle and len(dataset) >= self.batch_size)
+        return DataLoader(
+            dataset,
+            batch_size=self.batch_size,
+            shuffle=shuffle,
+            drop_last=shuffle and len(dataset) >= self.batch_size,
+            collate_fn=_already_batched,  # ChunkDataset.__getitems__ returns whole batches
+            num_workers=self.num_workers,
+        )
+
+    def train_dataloader(self) -> DataLoader:
+        return self._loader(self.train_set, shuffle=True)
+
+    def val_dataloader(self) -> DataLoader:
+        return self._loader(self.val_set, shuffle=False)

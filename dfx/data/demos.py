@@ -1,0 +1,109 @@
+"""Demonstration datasets named by their settings: generated once, reused, never half-written.
+
+``ensure_demos(task_cfg, data_dir)`` returns the dataset for a task config, generating it if it
+is missing. The default root is ``<data_dir>/<suite>-<expert>-<N>ep-<hash of the settings>``, so
+changed settings get another dataset; an explicit ``root`` holding other settings fails clearly.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import logging
+import time
+from pathlib import Path
+
+from omegaconf import DictConfig, OmegaConf
+
+from dfx.data.writer import features, partial_path, read_manifest, write_dataset
+
+log = logging.getLogger(__name__)
+# Bump when a generator changes what it writes for the same settings (old datasets are then not reused).
+GENERATOR_VERSION = {"metaworld": 3, "synthetic": 1}
+
+
+class DatasetSettingsError(ValueError):
+    """A dataset root that holds data generated with other settings (or not by dfx)."""
+
+
+def demo_settings(task_cfg: DictConfig, episodes_per_task: int | None = None, expert: str | None = None) -> dict:
+    """Everything that determines the generated data (and so the dataset's name)."""
+    t = OmegaConf.to_container(task_cfg, resolve=True) if isinstance(task_cfg, DictConfig) else dict(task_cfg)
+    env = t.get("env") or "synthetic"
+    settings = {
+        "suite": t["name"],
+        "env": env,
+        "generator_version": GENERATOR_VERSION[env],
+        "tasks": list(t["tasks"]),
+        "expert": expert or t["expert"],
+        "episodes_per_task": int(episodes_per_task or t["episodes_per_task"]),
+        "max_episode_steps": t["max_episode_steps"],
+        "fps": t["fps"],
+        "state_dim": t["state_dim"],
+        "action_dim": t["action_dim"],
+    }
+    for optional in ("image_size", "expert_options"):
+        if t.get(optional) is not None:
+            settings[optional] = t[optional]
+    return settings
+
+
+def settings_hash(settings: dict) -> str:
+    return hashlib.sha1(json.dumps(settings, sort_keys=True).encode()).hexdigest()[:8]
+
+
+def default_root(data_dir: str | Path, settings: dict) -> Path:
+    name = f"{settings['suite']}-{settings['expert']}-{settings['episodes_per_task']}ep-{settings_hash(settings)}"
+    return Path(data_dir) / name
+
+
+def _episodes(settings: dict, summary: dict):
+    if settings["env"] == "metaworld":
+        from dfx.envs.metaworld_experts import expert_episodes
+
+        return expert_episodes(settings, summary)
+    from dfx.data.synthetic import synthetic_episodes
+
+    return synthetic_episodes(settings, summary)
+
+
+def _check_existing(root: Path, settings: dict) -> None:
+    manifest = read_manifest(root)
+    if manifest is None:
+        raise DatasetSettingsError(
+            f"{root} exists but was not written by dfx.generate (no dfx_manifest.json): "
+            "pass another root=, or train on it directly with data.root=<dir>"
+        )
+    if manifest["settings"] != settings:
+        diff = sorted(k for k in settings.keys() | manifest["settings"].keys()
+                      if settings.get(k) != manifest["settings"].get(k))
+        raise DatasetSettingsError(
+            f"{root} holds a dataset generated with other settings (differs in: {', '.join(diff)}). "
+            "Nothing was changed: leave root= unset (the default name follows the settings), "
+            "pass another root=, or delete that folder to regenerate it."
+        )
+
+
+def ensure_demos(
+    task_cfg: DictConfig,
+    data_dir: str | Path,
+    root: str | Path | None = None,
+    episodes_per_task: int | None = None,
+    expert: str | None = None,
+) -> Path:
+    """The dataset for these settings: reused if complete, (re)generated if missing or half-written."""
+    settings = demo_settings(task_cfg, episodes_per_task, expert)
+    root = Path(root) if root is not None else default_root(data_dir, settings)
+    if root.exists():
+        _check_existing(root, settings)
+        log.info("reusing dataset %s", root)
+        return root
+    if partial_path(root).exists():
+        log.warning("%s was left incomplete by a killed run: rebuilding it", partial_path(root))
+    log.info("generating %s (%d episodes per task, expert=%s)", root, settings["episodes_per_task"], settings["expert"])
+    start, summary = time.time(), {}
+    feats = features(settings["state_dim"], settings["action_dim"], settings.get("image_size"))
+    manifest = {"settings": settings, "summary": summary}
+    write_dataset(root, _episodes(settings, summary), fps=settings["fps"], feats=feats, manifest=manifest)
+    log.info("wrote %s in %.0f s", root, time.time() - start)
+    return root

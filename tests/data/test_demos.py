@@ -1,0 +1,63 @@
+"""Generated datasets: reused when complete, rebuilt when half-written, never mixed up across settings."""
+
+import json
+
+import pytest
+
+from dfx.data.demos import DatasetSettingsError, default_root, demo_settings, ensure_demos
+from dfx.data.writer import MANIFEST, partial_path, read_manifest
+from tests.conftest import make_cfg
+
+
+def small_task(**overrides):
+    args = ["task=synthetic", "task.episodes_per_task=2"] + [f"task.{k}={v}" for k, v in overrides.items()]
+    return make_cfg(*args).task
+
+
+def test_a_generated_dataset_is_reused_not_rewritten(tmp_path):
+    root = ensure_demos(small_task(), tmp_path)
+    assert root == default_root(tmp_path, demo_settings(small_task()))
+    manifest = read_manifest(root)
+    assert manifest["episodes"] == 4 and manifest["frames"] == 4 * 40
+    stamp = (root / MANIFEST).stat().st_mtime_ns
+    assert ensure_demos(small_task(), tmp_path) == root
+    assert (root / MANIFEST).stat().st_mtime_ns == stamp
+
+
+def test_changed_settings_get_another_default_name(tmp_path):
+    a = default_root(tmp_path, demo_settings(small_task()))
+    b = default_root(tmp_path, demo_settings(small_task(max_episode_steps=30)))
+    c = default_root(tmp_path, demo_settings(small_task(), episodes_per_task=3))
+    assert len({a, b, c}) == 3 and "synthetic-clean-3ep-" in c.name
+
+
+def test_changed_settings_at_an_explicit_root_fail_and_keep_the_data(tmp_path):
+    root = ensure_demos(small_task(), tmp_path, root=tmp_path / "mine")
+    before = (root / MANIFEST).read_text()
+    with pytest.raises(DatasetSettingsError, match="differs in: max_episode_steps"):
+        ensure_demos(small_task(max_episode_steps=30), tmp_path, root=root)
+    assert (root / MANIFEST).read_text() == before
+
+
+def test_a_folder_not_written_by_dfx_is_not_overwritten(tmp_path):
+    (tmp_path / "other").mkdir()
+    (tmp_path / "other" / "keep.txt").write_text("x")
+    with pytest.raises(DatasetSettingsError, match="not written by dfx.generate"):
+        ensure_demos(small_task(), tmp_path, root=tmp_path / "other")
+    assert (tmp_path / "other" / "keep.txt").read_text() == "x"
+
+
+def test_a_half_written_dataset_is_rebuilt(tmp_path):
+    root = tmp_path / "ds"
+    partial = partial_path(root)
+    partial.mkdir()
+    (partial / "junk").write_text("left by a killed run")
+    ensure_demos(small_task(), tmp_path, root=root)
+    assert not partial.exists() and json.loads((root / MANIFEST).read_text())["episodes"] == 4
+
+
+def test_the_generate_command_writes_a_dataset_and_prints_its_size(tmp_path):
+    from tests.conftest import run_cli
+
+    proc = run_cli("dfx.generate", "task=synthetic", "episodes_per_task=1", f"root={tmp_path / 'g'}")
+    assert "2 episodes, 80 frames" in proc.stdout

@@ -61,3 +61,43 @@ def test_the_generate_command_writes_a_dataset_and_prints_its_size(tmp_path):
 
     proc = run_cli("dfx.generate", "task=synthetic", "episodes_per_task=1", f"root={tmp_path / 'g'}")
     assert "2 episodes, 80 frames" in proc.stdout
+
+
+def test_a_tiny_meta_world_generation_is_a_lerobot_dataset(tmp_path):
+    from lerobot.datasets.lerobot_dataset import LeRobotDataset
+
+    from dfx.envs.metaworld_tasks import INSTRUCTIONS
+
+    tasks = ["reach-v3", "drawer-close-v3"]
+    task = make_cfg("task=mt10", f"task.tasks=[{','.join(tasks)}]", "task.episodes_per_task=2").task
+    root = ensure_demos(task, tmp_path, root=tmp_path / "mw")
+    ds = LeRobotDataset("local/mw", root=root)
+    assert ds.meta.total_episodes == 4 and ds.fps == 80
+    assert ds.meta.features["observation.state"]["shape"] == (39,) and ds.meta.features["action"]["shape"] == (4,)
+    assert sorted(ds.meta.tasks.index) == sorted(INSTRUCTIONS[t] for t in tasks)
+    assert ds[0]["task"] == INSTRUCTIONS["reach-v3"] and ds[0]["observation.state"].shape == (39,)
+
+
+def test_a_killed_generation_is_detected_and_rebuilt(tmp_path):
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    from dfx.config import PROJECT_DIR
+    from tests.conftest import run_cli
+
+    root = tmp_path / "killed"
+    args = ["dfx.generate", "task=reach-v3", "episodes_per_task=40", f"root={root}"]
+    proc = subprocess.Popen([sys.executable, "-m", *args], cwd=PROJECT_DIR, stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL)
+    deadline = time.time() + 120
+    while not list(partial_path(root).glob("data/**/*.parquet")) and time.time() < deadline:
+        assert proc.poll() is None
+        time.sleep(0.1)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    assert partial_path(root).exists() and not root.exists()  # never under the final name half-written
+    rerun = run_cli(*args)
+    assert "left incomplete by a killed run" in rerun.stderr + rerun.stdout
+    assert read_manifest(root)["episodes"] == 40 and not partial_path(root).exists()

@@ -337,10 +337,11 @@ def nfe_plot(frame: pd.DataFrame, suites: list[str], path: Path) -> None:
         for (row, method), group in part.groupby(["row", "method"]):
             group = group.sort_values("nfe")
             # intervals drawn within [0, 1] (a t-interval over few seeds can leave it; the table keeps it)
-            err = [group["success"] - group["ci_low"].clip(0, 1), group["ci_high"].clip(0, 1) - group["success"]]
+            mean, low, high = (group[k].to_numpy(dtype=float) for k in ("success", "ci_low", "ci_high"))
+            err = [mean - low.clip(0, 1), high.clip(0, 1) - mean]
             style = dict(fmt="-o", capsize=3) if method == "fm" else dict(fmt="*", ms=12, capsize=3)
             label = ("baseline " if method == "fm" else "DF ") + row
-            ax.errorbar(group["nfe"], 100 * group["success"], yerr=[100 * e for e in err], label=label, **style)
+            ax.errorbar(group["nfe"].to_numpy(), 100 * mean, yerr=[100 * e for e in err], label=label, **style)
         ax.set_xscale("log", base=2)
         ax.set_xticks([1, 2, 4, 10], ["1", "2", "4", "10"])
         ax.set_xlabel("NFE")
@@ -359,7 +360,8 @@ def problems_of(sweep_dir: Path, runs: list[Run]) -> list[str]:
     for combo in expected_runs(sweep_dir):
         expected = Run(sweep_dir, combo, False, None, ignore)
         if (expected.row, expected.suite, expected.seed) not in found:
-            problems.append(f"missing: {' '.join(combo)}")
+            shown = [o for o in combo if o.split("=", 1)[0] not in ignore]
+            problems.append(f"missing: {' '.join(shown)}")
     return problems
 
 

@@ -75,7 +75,8 @@ class Chunks:
 
 def materialize(ds) -> Chunks:
     """Every chunk of ``ds`` (opened with ``delta_timestamps`` for ``action``), without per-item reads."""
-    cols = ds.hf_dataset.with_format("numpy")[:]
+    needed = ["observation.state", "action", "episode_index", "index", "task_index"]
+    cols = ds.hf_dataset.select_columns(needed).with_format("numpy")[:]  # never decodes camera images
     episode = cols["episode_index"]
     if np.any(np.diff(episode) < 0) or np.any(np.diff(cols["index"]) != 1):
         raise ValueError("dataset frames are not stored episode by episode in order")

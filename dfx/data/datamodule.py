@@ -182,15 +182,14 @@ class ChunkDataModule(L.LightningDataModule):
         self.train_episodes, self.val_episodes = split_episodes(meta.total_episodes, self.val_fraction)
         delta = horizon_timestamps(self.horizon, meta.fps)
         self.lazy = bool(meta.camera_keys)
-        if self.lazy:  # images: read (and decode) per sample
+        # One chunk table for both splits (and the normalizers); camera datasets are read per sample.
+        self._frames = materialize(open_dataset(self.root, delta))
+        if self.lazy:
             self.train_set = open_dataset(self.root, delta, self.train_episodes)
             self.val_set = open_dataset(self.root, delta, self.val_episodes) if self.val_episodes else []
-            self._frames = materialize(open_dataset(self.root, delta))
         else:
-            chunks = materialize(open_dataset(self.root, delta))
-            self._frames = chunks
-            self.train_set = ChunkDataset(chunks.select(self._rows(chunks, self.train_episodes)))
-            self.val_set = ChunkDataset(chunks.select(self._rows(chunks, self.val_episodes)))
+            self.train_set = ChunkDataset(self._frames.select(self._rows(self._frames, self.train_episodes)))
+            self.val_set = ChunkDataset(self._frames.select(self._rows(self._frames, self.val_episodes)))
 
     @staticmethod
     def _rows(chunks: Chunks, episodes: list[int]) -> torch.Tensor:

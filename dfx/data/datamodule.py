@@ -16,6 +16,7 @@ import lightning as L
 import numpy as np
 import torch
 from torch.utils.data import DataLoader, Dataset
+from torchdata.stateful_dataloader import StatefulDataLoader
 
 
 class DatasetNotFoundError(FileNotFoundError):
@@ -201,17 +202,14 @@ class ChunkDataModule(L.LightningDataModule):
         return self._frames.state[rows], self._frames.action[rows, 0]
 
     def _loader(self, dataset, shuffle: bool) -> DataLoader:
-        if self.lazy:
-            return DataLoader(dataset, batch_size=self.batch_size, shuffle=shuffle, num_workers=self.num_workers,
-                              drop_last=shuffle and len(dataset) >= self.batch_size)
-        return DataLoader(
-            dataset,
-            batch_size=self.batch_size,
-            shuffle=shuffle,
-            drop_last=shuffle and len(dataset) >= self.batch_size,
-            collate_fn=_already_batched,  # ChunkDataset.__getitems__ returns whole batches
-            num_workers=self.num_workers,
-        )
+        batched = {} if self.lazy else {"collate_fn": _already_batched}  # ChunkDataset returns whole batches
+        kwargs = dict(batch_size=self.batch_size, shuffle=shuffle, num_workers=self.num_workers, **batched,
+                      drop_last=shuffle and len(dataset) >= self.batch_size)
+        if not shuffle:  # its own generator: starting a validation pass must not draw from the training RNG
+            return DataLoader(dataset, generator=torch.Generator().manual_seed(0), **kwargs)
+        # Stateful: the checkpoint holds the sampler's generator and position, so a run resumed mid-epoch
+        # sees exactly the batches (this epoch's and every later one's) the uninterrupted run saw.
+        return StatefulDataLoader(dataset, **kwargs)
 
     def train_dataloader(self) -> DataLoader:
         return self._loader(self.train_set, shuffle=True)

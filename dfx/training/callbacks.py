@@ -31,6 +31,40 @@ class StepTimer(L.Callback):
         return 1000 * statistics.median(times) if times else None
 
 
+class RngState(L.Callback):
+    """Saves torch's RNG states (model noise, timesteps) in each checkpoint and restores them on resume.
+
+    Lightning restores weights, optimizer and loop counters but not the RNGs, so without this a resumed
+    run would draw its noise from the re-seeded start of the stream. The states are applied just before
+    the first resumed step, after the trainer's own setup has drawn whatever it draws. (A training step
+    draws from torch only; numpy's and Python's generators are not used there.)
+    """
+
+    def __init__(self):
+        self._pending: dict | None = None
+
+    def state_dict(self) -> dict:
+        import torch
+
+        states = {"torch": torch.get_rng_state()}
+        if torch.cuda.is_available() and torch.cuda.is_initialized():
+            states["cuda"] = torch.cuda.get_rng_state_all()
+        return states
+
+    def load_state_dict(self, state_dict: dict) -> None:
+        self._pending = state_dict
+
+    def on_train_batch_start(self, trainer, pl_module, batch, batch_idx) -> None:
+        if self._pending is None:
+            return
+        import torch
+
+        states, self._pending = self._pending, None
+        torch.set_rng_state(states["torch"])
+        if "cuda" in states and torch.cuda.is_available():
+            torch.cuda.set_rng_state_all(states["cuda"])
+
+
 class RankConsistency(L.Callback):
     """After training, checks that every rank holds the same weights (DDP/FSDP sanity) and says so.
 

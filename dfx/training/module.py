@@ -36,7 +36,12 @@ class PolicyModule(L.LightningModule):
 
     def validation_step(self, batch: dict, batch_idx: int) -> None:
         n = len(batch["task"])
-        loss, _ = self.policy(batch)
+        # Validation must not move the training noise stream (a resumed run would then drift from an
+        # uninterrupted one), and a fixed seed per batch makes val/loss comparable across evaluations.
+        devices = [self.device.index or 0] if self.device.type == "cuda" else []
+        with torch.random.fork_rng(devices=devices):
+            torch.manual_seed(batch_idx)
+            loss, _ = self.policy(batch)
         # Sampled chunks with fixed noise: how far generated actions are from the demonstrations.
         generator = torch.Generator().manual_seed(batch_idx)
         images = {k: batch[k] for k in self.policy.image_keys if k in batch}

@@ -19,7 +19,7 @@ from omegaconf import DictConfig, OmegaConf
 from dfx.data.datamodule import ChunkDataModule, require_dataset
 from dfx.data.demos import ensure_demos
 from dfx.params import parameter_report
-from dfx.training.callbacks import RankConsistency, StepTimer
+from dfx.training.callbacks import RankConsistency, RngState, StepTimer
 from dfx.training.module import PolicyModule
 
 log = logging.getLogger(__name__)
@@ -170,7 +170,7 @@ def train(cfg: DictConfig, run_dir: Path) -> dict:
         log.info("resuming %s from step %d", ckpt, resumed_from)
     timer, ranks = StepTimer(), RankConsistency()
     quiet_lightning()
-    trainer = make_trainer(cfg, run_dir, [timer, ranks])
+    trainer = make_trainer(cfg, run_dir, [timer, ranks, RngState()])
     trainer.fit(module, datamodule=data, ckpt_path=ckpt)
     last = run_dir / "checkpoints" / "last.ckpt"
     trainer.save_checkpoint(str(last), weights_only=False)

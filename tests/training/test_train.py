@@ -105,15 +105,11 @@ def _launch(args, log):
     )
 
 
-def test_killed_run_resumes_from_last_checkpoint(synthetic_root, tmp_path):
-    args = tiny_overrides(
-        synthetic_root,
-        tmp_path,
-        "model=df_tiny",
-        "trainer.max_steps=400",
-        "trainer.checkpoint_every_n_steps=20",
-        "trainer.val_every_n_steps=400",
-    )
+def test_killed_run_resumes_exactly_from_last_checkpoint(synthetic_root, tmp_path):
+    # Validation at every checkpoint (it runs after the save) must not shift the training noise.
+    extra = ("model=df_tiny", "trainer.max_steps=400", "trainer.checkpoint_every_n_steps=20",
+             "trainer.val_every_n_steps=20", "trainer.limit_val_batches=2")
+    args = tiny_overrides(synthetic_root, tmp_path, *extra)
     with open(tmp_path / "first.log", "w") as log:
         proc = _launch(args, log)
         deadline = time.time() + 240
@@ -134,6 +130,15 @@ def test_killed_run_resumes_from_last_checkpoint(synthetic_root, tmp_path):
     assert (run_dir / "done").exists()
     again = run_cli("dfx.train", *args)  # finished: nothing is retrained
     assert "already finished" in again.stdout
+    # Resuming is exact: same data order, same noise, so the same weights as a run never killed.
+    straight = tmp_path / "straight"
+    run_cli("dfx.train", *tiny_overrides(synthetic_root, straight, *extra), timeout=300)
+    (straight_last,) = straight.glob("runs/*/seed=0/checkpoints/last.ckpt")
+    resumed = torch.load(last, map_location="cpu", weights_only=False)["state_dict"]
+    uninterrupted = torch.load(straight_last, map_location="cpu", weights_only=False)["state_dict"]
+    assert resumed.keys() == uninterrupted.keys()
+    for key in resumed:
+        torch.testing.assert_close(resumed[key], uninterrupted[key], rtol=0, atol=0, msg=key)
 
 
 def test_corrupted_checkpoint_fails_clearly_and_is_kept(synthetic_root, tmp_path):

@@ -100,16 +100,21 @@ def find_runs(sweep_dir: Path) -> list[Run]:
 
 
 def expected_runs(sweep_dir: Path) -> list[list[str]]:
-    """Override combinations the sweep launched (from Hydra's ``multirun.yaml``), without hydra.* keys."""
+    """Override combinations any launch of the sweep asked for, without hydra.* keys: every launch
+    recorded in ``launches.yaml``, else (older sweeps, fixtures) the last launch's ``multirun.yaml``."""
     from omegaconf import OmegaConf
 
-    from dfx.sweep import expand_overrides, sweep_overrides
+    from dfx.sweep import LAUNCHES, expand_overrides, sweep_overrides
 
-    path = sweep_dir / "multirun.yaml"
-    if not path.is_file():
+    launches, path = sweep_dir / LAUNCHES, sweep_dir / "multirun.yaml"
+    if launches.is_file():
+        combos = [combo for launch in yaml.safe_load(launches.read_text()) or [] for combo in launch["runs"]]
+    elif path.is_file():
+        combos = expand_overrides(sweep_overrides(OmegaConf.load(path)))
+    else:
         return []
-    cfg = OmegaConf.load(path)
-    return [[o for o in combo if not o.startswith("hydra.")] for combo in expand_overrides(sweep_overrides(cfg))]
+    unique = {tuple(o for o in combo if not o.startswith("hydra.")): None for combo in combos}
+    return [list(combo) for combo in unique]
 
 
 def sweep_table_spec(sweep_dir: Path) -> dict:

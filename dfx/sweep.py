@@ -19,6 +19,7 @@ from hydra.experimental.callback import Callback
 from omegaconf import DictConfig, OmegaConf
 
 log = logging.getLogger("dfx.sweep")
+LAUNCHES = "launches.yaml"
 
 
 def expand_overrides(overrides: list[str]) -> list[list[str]]:
@@ -78,6 +79,23 @@ def eval_seconds(cfg: DictConfig) -> float:
     return 0.25 * len(cfg.task.tasks) * cfg.eval.episodes_per_task * n_nfe
 
 
+def record_launch(sweep_dir: Path, combos: list[list[str]]) -> None:
+    """Append this launch's runs to ``<sweep>/launches.yaml``.
+
+    Hydra rewrites ``multirun.yaml`` at every launch, so a sweep launched in parts (one seed now,
+    the others later) would forget what its earlier launches asked for; the aggregator reads this
+    file to list every run any launch expected but that is missing.
+    """
+    import yaml
+
+    path = Path(sweep_dir) / LAUNCHES
+    path.parent.mkdir(parents=True, exist_ok=True)
+    launches = (yaml.safe_load(path.read_text()) or []) if path.is_file() else []
+    runs = [[o for o in combo if not o.startswith("hydra.")] for combo in combos]
+    launches.append({"time": time.strftime("%Y-%m-%dT%H:%M:%S"), "runs": runs})
+    path.write_text(yaml.safe_dump(launches, sort_keys=False))
+
+
 class SweepPlan(Callback):
     def on_multirun_start(self, config: DictConfig, **kwargs) -> None:
         from hydra import compose
@@ -96,6 +114,7 @@ class SweepPlan(Callback):
             except Exception as err:  # noqa: BLE001 - report any composition/validation failure the same way
                 raise SystemExit(f"sweep not launched: the run with overrides {combo} is invalid:\n  {err}") from err
             cfgs.append((combo, cfg))
+        record_launch(sweep_dir, combos)
         todo, done, step_ms, seconds = [], 0, {}, 0.0
         for combo, cfg in cfgs:
             if is_done(sweep_dir / cfg.hydra.sweep.subdir):

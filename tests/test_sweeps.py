@@ -8,9 +8,11 @@ import sys
 import time
 from pathlib import Path
 
+import yaml
+
 from dfx.aggregate import aggregate
 from dfx.config import PROJECT_DIR
-from dfx.sweep import expand_overrides
+from dfx.sweep import LAUNCHES, expand_overrides, record_launch
 from tests.conftest import run_cli
 
 FIXTURES = Path(__file__).parent / "fixtures"
@@ -27,6 +29,21 @@ def test_aggregate_matches_the_golden_table(tmp_path):
     assert r"\toprule" in tex and r"\textbf{" in tex and r"\bottomrule" in tex
     csv = paths["csv"].read_text().splitlines()
     assert csv[0].startswith("row,nfe,suite") and len(csv) == 1 + 6
+
+
+def test_missing_runs_are_judged_against_every_launch(tmp_path):
+    # The fixture's grid was launched first; a later launch of one extra seed rewrote multirun.yaml.
+    sweep = tmp_path / "sweep_mini"
+    shutil.copytree(FIXTURES / "sweep_mini", sweep)
+    record_launch(sweep, expand_overrides(["model=df_small,fm_small", "seed=0,1,2", "task=mt10,bimodal"]))
+    later = ["model=df_small", "seed=3", "task=mt10"]
+    (sweep / "multirun.yaml").write_text(
+        yaml.safe_dump({"hydra": {"sweeper": {"params": {}}, "overrides": {"task": later}}})
+    )
+    record_launch(sweep, [[*later, "hydra.launcher.n_jobs=2"]])
+    table = aggregate(sweep, tmp_path / "tables")["md"].read_text()
+    missing = [line for line in table.splitlines() if line.startswith("- missing:")]
+    assert missing == ["- missing: model=fm_small seed=2 task=bimodal", "- missing: model=df_small seed=3 task=mt10"]
 
 
 def test_expand_overrides_is_a_cartesian_product():
@@ -51,6 +68,8 @@ def test_tiny_sweep_end_to_end_gives_a_table_with_both_rows(tmp_path):
         timeout=600,
     ).stdout
     assert "2 runs" in out and "2 to run" in out  # the plan printed before launching
+    (launch,) = yaml.safe_load((sweep / LAUNCHES).read_text())
+    assert len(launch["runs"]) == 2
     paths = aggregate(sweep, tmp_path / "tables")
     table = paths["md"].read_text()
     assert "model=df_tiny" in table and "model=fm_tiny" in table and "reach-v3" in table

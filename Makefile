@@ -8,7 +8,8 @@ SWEEPS := $(basename $(notdir $(wildcard sweeps/*.yaml)))
 .PHONY: help install train test test-all lint clean-outputs $(addprefix table-,$(SWEEPS))
 
 help: ## show this help
-	@awk 'BEGIN {FS = ":.*## "} /^[a-zA-Z_%-]+:.*## / {printf "  \033[36m%-16s\033[0m %s\n", $$1, $$2}' $(MAKEFILE_LIST)
+	@awk 'BEGIN {FS = ":.*## "} /^[$$(a-zA-Z_%-][^:]*:.*## / {sub(/^\$$\(addprefix table-.*/, "table-<sweep>", $$1); \
+		printf "  \033[36m%-16s\033[0m %s\n", $$1, $$2}' $(MAKEFILE_LIST)
 
 install: ## create the Python 3.12 environment (.venv) and install dfx into it
 	@scripts/install.sh
@@ -22,7 +23,7 @@ test: install ## the default test suite (fast, CPU)
 test-all: install ## every test, slow ones included
 	$(PY) -m pytest -m "not gpu"
 
-table-%: install ## run a paper table's sweep and aggregate it: table-main table-ablation table-shared_layers table-alpha table-scaling
+$(addprefix table-,$(SWEEPS)): table-%: install ## run a paper table's sweep and aggregate it: table-main table-ablation table-shared_layers table-alpha table-scaling
 	$(PY) -m dfx.train --config-dir sweeps --config-name $* $(ARGS)
 	$(PY) -m dfx.aggregate outputs/sweeps/$*
 

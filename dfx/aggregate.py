@@ -140,6 +140,7 @@ def collect(runs: list[Run], eval_file: str | None = None) -> tuple[pd.DataFrame
     """Tidy frame: one line per (row, nfe, suite) with the per-seed successes aggregated."""
     cells: dict[tuple, Cell] = {}
     info: dict[tuple, dict] = {}
+    call_ms: dict[tuple, list[float]] = {}
     for run in runs:
         if not run.done:
             continue
@@ -155,8 +156,8 @@ def collect(runs: list[Run], eval_file: str | None = None) -> tuple[pd.DataFrame
                 "model": m["model"],
                 "params_total": params["total"],
                 "params_per_path": params.get("continuous_path", params.get("path")),
-                "policy_call_ms": ev["policy_call_ms"],
             }
+            call_ms.setdefault((run.row, int(nfe)), []).append(ev["policy_call_ms"])
     records = []
     for (row, nfe, suite), cell in sorted(cells.items(), key=lambda kv: (kv[0][0], -kv[0][1], kv[0][2])):
         lo, hi = cell.ci()
@@ -166,6 +167,8 @@ def collect(runs: list[Run], eval_file: str | None = None) -> tuple[pd.DataFrame
                 "nfe": nfe,
                 "suite": suite,
                 **info[(row, nfe)],
+                # median over the row's runs (every seed and suite): the machine's load varies between runs
+                "policy_call_ms": float(np.median(call_ms[(row, nfe)])),
                 "success": cell.mean(),
                 "ci_low": lo,
                 "ci_high": hi,
@@ -267,7 +270,8 @@ def to_markdown(table, suites, title, problems) -> str:
     lines += [
         "",
         "Success rate in %, mean over seeds ± half-width of the 95% interval; (n=k) marks cells "
-        "with fewer than 3 seeds. Policy call: mean ms per batched call during evaluation.",
+        "with fewer than 3 seeds. Policy call: ms per batched call during evaluation "
+        "(median over the row's runs of each run's mean).",
     ]
     if problems:
         lines += ["", "**Not in the table** (missing or unfinished runs):", *[f"- {p}" for p in problems]]

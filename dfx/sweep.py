@@ -91,8 +91,7 @@ def record_launch(sweep_dir: Path, combos: list[list[str]]) -> None:
     path = Path(sweep_dir) / LAUNCHES
     path.parent.mkdir(parents=True, exist_ok=True)
     launches = (yaml.safe_load(path.read_text()) or []) if path.is_file() else []
-    runs = [[o for o in combo if not o.startswith("hydra.")] for combo in combos]
-    launches.append({"time": time.strftime("%Y-%m-%dT%H:%M:%S"), "runs": runs})
+    launches.append({"time": time.strftime("%Y-%m-%dT%H:%M:%S"), "runs": combos})
     path.write_text(yaml.safe_dump(launches, sort_keys=False))
 
 

@@ -18,6 +18,8 @@ import torch
 from torch.utils.data import DataLoader, Dataset
 from torchdata.stateful_dataloader import StatefulDataLoader
 
+from dfx.data.writer import VIDEO_BACKEND
+
 
 class DatasetNotFoundError(FileNotFoundError):
     """No LeRobotDataset at the given root."""
@@ -46,7 +48,11 @@ def open_dataset(root: str | Path, delta_timestamps: dict | None = None, episode
     if not _has_dataset(root):
         raise DatasetNotFoundError(f"no LeRobotDataset at {root}")
     return LeRobotDataset(
-        f"local/{root.name}", root=root, delta_timestamps=delta_timestamps, episodes=episodes, video_backend="pyav"
+        f"local/{root.name}",
+        root=root,
+        delta_timestamps=delta_timestamps,
+        episodes=episodes,
+        video_backend=VIDEO_BACKEND,
     )
 
 

@@ -16,6 +16,10 @@ from pathlib import Path
 
 import numpy as np
 
+# dfx writes no videos and decodes any it reads with PyAV. Naming the backend keeps LeRobot from
+# probing torchcodec, which prints a long warning traceback where FFmpeg's shared libraries are missing.
+VIDEO_BACKEND = "pyav"
+
 log = logging.getLogger(__name__)
 MANIFEST = "dfx_manifest.json"
 
@@ -60,7 +64,8 @@ def write_dataset(root: Path, episodes: Iterable[Episode], *, fps: int, feats: d
         log.warning("removing %s, left incomplete by an interrupted run", tmp)
         shutil.rmtree(tmp)
     tmp.parent.mkdir(parents=True, exist_ok=True)
-    ds = LeRobotDataset.create(f"local/{root.name}", fps=fps, features=feats, root=tmp, use_videos=False)
+    ds = LeRobotDataset.create(f"local/{root.name}", fps=fps, features=feats, root=tmp, use_videos=False,
+                               video_backend=VIDEO_BACKEND)
     n_episodes = n_frames = 0
     for ep in episodes:
         for t in range(len(ep.actions)):

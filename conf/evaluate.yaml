@@ -4,7 +4,8 @@ defaults:
   - _self_
 ckpt: ???                 # a checkpoint written by dfx.train (e.g. outputs/runs/default/seed=0/checkpoints/last.ckpt)
 nfe: null                 # null = the method's default (DF: 2, baseline: 10); a number; or a list [10,4,2,1]
-episodes_per_task: 20
-batch_size: 20            # episodes stepped together (policy batch)
+episodes_per_task: 50     # the paper's protocol: 50 rollouts per task
+batch_size: 50            # episodes stepped together (policy batch)
 max_steps: 500
-out: null                 # null = <run dir>/results.json
+out: null                 # null = <run dir>/evals/<suite>-nfe<...>-<N>ep.json (the run's results.json is training's)
+overwrite: false          # replace an existing out file

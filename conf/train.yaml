@@ -29,9 +29,9 @@ optim:                      # SPEC §4.6: AdamW + warm-up + cosine; lr set by th
   warmup_steps: ${model.warmup_steps}
 
 eval:                       # closed-loop evaluation after training (skipped for tasks without an env)
-  episodes_per_task: 20
+  episodes_per_task: 50     # the paper's protocol: 50 rollouts per task, replanning every H = 8 actions
   nfe: ${model.eval_nfe}    # NFE settings to evaluate (DF: [2]; baseline: [10, 4, 2, 1])
-  batch_size: 20            # environments stepped together, so the policy runs at batch > 1
+  batch_size: 50            # environments stepped together, so the policy runs at batch > 1
 
 ckpt_path: last             # resume from <run dir>/checkpoints/last.ckpt when it exists; null = fresh
 
@@ -43,10 +43,11 @@ hydra:
     chdir: false
     config:
       override_dirname:
-        # Run identity = overrides minus these; the seed becomes its own path level.
+        # Run identity = overrides minus these; the seed becomes its own path level. Evaluation
+        # settings (every eval.* key) are not identity: re-evaluating a run never means retraining it.
         exclude_keys: [seed, ckpt_path, launcher, paths.output_dir, paths.data_dir, data.num_workers,
                        trainer.enable_progress_bar, trainer.log_every_n_steps, trainer.checkpoint_every_n_steps,
-                       trainer.val_every_n_steps]
+                       trainer.val_every_n_steps, eval.episodes_per_task, eval.nfe, eval.batch_size]
   run:
     dir: ${paths.output_dir}/runs/${dfx_run_name:${hydra.job.override_dirname}}/seed=${seed}
   sweep:

@@ -20,6 +20,7 @@ import pandas as pd
 import yaml
 
 from dfx.config import PROJECT_DIR
+from dfx.errors import report_errors
 
 NOT_IDENTITY = ("seed", "task")  # the seed is averaged over; the task (suite) is a column
 
@@ -408,6 +409,7 @@ def aggregate(
     return paths
 
 
+@report_errors
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("sweep_dir", type=Path, help="e.g. outputs/sweeps/alpha")

@@ -23,6 +23,7 @@ import numpy as np
 import torch
 
 from dfx.config import CONF_DIR, PROJECT_DIR, quote_paths
+from dfx.errors import report_errors
 from dfx.models.context import LayerwiseContext
 
 COLUMNS = [
@@ -229,6 +230,7 @@ def build_pair(cfg, device):
     return policies["df"], policies["fm"]
 
 
+@report_errors
 def main(argv: list[str] | None = None) -> None:
     from hydra import compose, initialize_config_dir
     from omegaconf import open_dict

@@ -7,14 +7,14 @@ from pathlib import Path
 
 from omegaconf import DictConfig, OmegaConf
 
+from dfx.errors import ConfigError
 from dfx.policies.discrete_forcing import ORDERS, SOURCES, TRAIN_SOURCES
 
 PROJECT_DIR = str(Path(__file__).resolve().parent.parent)
 CONF_DIR = str(Path(PROJECT_DIR) / "conf")
 
 
-class ConfigError(ValueError):
-    """An invalid configuration value; the message names the key, the value and what is allowed."""
+__all__ = ["ConfigError", "CONF_DIR", "PROJECT_DIR", "checked_nfes", "validate_train_config"]
 
 
 def run_name(override_dirname: str) -> str:
@@ -68,9 +68,39 @@ def _require(ok: bool, message: str) -> None:
         raise ConfigError(message)
 
 
+def _is_int(value) -> bool:
+    return isinstance(value, int) and not isinstance(value, bool)
+
+
+def checked_nfes(nfe, method: str, key: str = "eval.nfe") -> list[int] | None:
+    """The NFE settings ``nfe`` asks for (None = the method's default), or a ConfigError naming ``key``.
+
+    DF runs 2 function evaluations (1 = its coarse pass alone); the baseline any number of Euler steps >= 1.
+    """
+    if nfe is None:
+        return None
+    values = [nfe] if _is_int(nfe) else list(nfe) if not isinstance(nfe, (str, float, bool)) else None
+    allowed = "1 or 2 (DF: 2 = discrete pass + refinement, 1 = the coarse pass alone)" if method == "df" else (
+        "integers >= 1 (Euler steps of the flow-matching baseline)"
+    )
+    _require(
+        values is not None and all(_is_int(v) for v in values),
+        f"{key}={nfe!r} must be a number or a list of numbers: {allowed}",
+    )
+    _require(len(values) > 0, f"{key}=[] is empty: give at least one NFE setting, {allowed}")
+    bad = [v for v in values if (v not in (1, 2) if method == "df" else v < 1)]
+    _require(not bad, f"{key}={list(values)} has {bad}: method {method} allows {allowed}")
+    return [int(v) for v in values]
+
+
 def validate_train_config(cfg: DictConfig) -> None:
     """Fail before any data or model work, naming the key, the value and the allowed range."""
     m = cfg.model
+    _require(
+        "method" in m and not str(m.get("name", "")).startswith("_"),
+        f"model={m.get('name', '?')} is not a model preset (names starting with '_' are shared parts of presets): "
+        "choose one of `python -m dfx.train --help`'s model options, e.g. model=df_small",
+    )
     _require(m.method in ("df", "fm"), f"model.method={m.method!r} must be 'df' or 'fm'")
     _require(isinstance(m.depth, int) and m.depth >= 1, f"model.depth={m.depth!r} must be an integer >= 1")
     _require(
@@ -105,6 +135,12 @@ def validate_train_config(cfg: DictConfig) -> None:
             not cfg.comm.branch_comm or cfg.order.name == "d2c",
             f"comm=on (branch communication) is defined for order=d2c only, got order={cfg.order.name}",
         )
+        _require(
+            not cfg.comm.branch_comm or cfg.train_source == "gt",
+            "comm=on with train_source=predicted is refused: branch communication feeds the continuous pass the "
+            "tokens its source is built from, so training would mix ground-truth tokens with a predicted source "
+            "(at inference both come from the prediction). Use comm=on with train_source=gt, or comm=off.",
+        )
         for key in ("lambda_1step", "lambda_disc", "w_vis"):
             _require(m[key] >= 0, f"model.{key}={m[key]!r} must be >= 0")
         _require(0.0 <= m.p_1step <= 1.0, f"model.p_1step={m.p_1step!r} must be in [0, 1]")
@@ -116,6 +152,15 @@ def validate_train_config(cfg: DictConfig) -> None:
     _require(0.0 <= cfg.data.val_fraction < 1.0, f"data.val_fraction={cfg.data.val_fraction!r} must be in [0, 1)")
     _require(cfg.trainer.max_steps >= 1, f"trainer.max_steps={cfg.trainer.max_steps!r} must be >= 1")
     _require(cfg.optim.lr > 0, f"optim.lr={cfg.optim.lr!r} must be > 0")
+    ev = cfg.eval
+    _require(
+        _is_int(ev.episodes_per_task) and ev.episodes_per_task >= 0,
+        f"eval.episodes_per_task={ev.episodes_per_task!r} must be an integer >= 0 (0 = train without evaluating)",
+    )
+    _require(
+        _is_int(ev.batch_size) and ev.batch_size >= 1, f"eval.batch_size={ev.batch_size!r} must be an integer >= 1"
+    )
+    checked_nfes(ev.nfe, m.method)
     if m.encoder.get("type") == "vlm":
         from dfx.models.vlm import check_vlm_config
 

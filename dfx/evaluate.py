@@ -1,8 +1,10 @@
 """``python -m dfx.evaluate ckpt=PATH [nfe=...] [episodes_per_task=N] [task=NAME] [out=FILE]``.
 
 Closed-loop Meta-World rollouts of a checkpoint on the evaluation seeds (the same for every
-checkpoint) → ``results.json`` in the checkpoint's run directory (or ``out``), plus TensorBoard
-scalars and a figure of predicted vs demonstrated chunks.
+checkpoint) → a results file, plus TensorBoard scalars and a figure of predicted vs demonstrated
+chunks. The training run's own record is ``<run dir>/results.json``; a re-evaluation writes
+``<run dir>/evals/<suite>-nfe<...>-<N>ep.json`` next to it and never overwrites an existing file
+unless ``overwrite=true``.
 """
 
 from __future__ import annotations
@@ -16,6 +18,7 @@ import numpy as np
 import torch
 
 from dfx.config import CONF_DIR, quote_paths
+from dfx.errors import report_errors
 
 log = logging.getLogger("dfx.evaluate")
 
@@ -79,23 +82,40 @@ def log_to_tensorboard(log_dir: Path, results: dict, step: int, figure=None) -> 
     writer.close()
 
 
+def reevaluation_path(run_dir: Path, suite: str, nfes: list[int], episodes_per_task: int) -> Path:
+    """Where ``dfx.evaluate`` writes by default: beside the training record, named by its settings."""
+    return Path(run_dir) / "evals" / f"{suite}-nfe{'_'.join(map(str, nfes))}-{episodes_per_task}ep.json"
+
+
 def evaluate_checkpoint(
     ckpt,
     task_cfg=None,
     nfe=None,
-    episodes_per_task: int = 20,
-    batch_size: int = 20,
+    episodes_per_task: int = 50,
+    batch_size: int = 50,
     max_steps: int = 500,
     out=None,
     tensorboard: bool = True,
+    overwrite: bool = True,
 ) -> dict:
+    """Roll out ``ckpt`` and write the results to ``out`` (default: the run's ``results.json``).
+
+    Every argument is checked before any rollout; with ``overwrite=False`` an existing ``out`` is an error.
+    """
+    from dfx.config import ConfigError, checked_nfes
     from dfx.eval.closed_loop import evaluate_policy, nfe_list
     from dfx.policies.checkpoint import check_compatible, load_policy
 
+    for key, value in (("episodes_per_task", episodes_per_task), ("batch_size", batch_size), ("max_steps", max_steps)):
+        if isinstance(value, bool) or not isinstance(value, int) or value < 1:
+            raise ConfigError(f"{key}={value!r} must be an integer >= 1")
     policy, cfg = load_policy(ckpt)
     task_cfg = task_cfg if task_cfg is not None else cfg.task
     check_compatible(cfg, task_cfg)
-    nfes = nfe_list(nfe, policy.default_nfe)
+    nfes = nfe_list(checked_nfes(nfe, cfg.model.method, key="nfe"), policy.default_nfe)
+    out = Path(out) if out else run_dir_of(ckpt) / "results.json"
+    if out.exists() and not overwrite:
+        raise ConfigError(f"{out} exists: pass overwrite=true to replace it, or out=<another file>")
     results = {
         "checkpoint": str(ckpt),
         "model": cfg.model.name,
@@ -113,7 +133,6 @@ def evaluate_checkpoint(
             policy, list(task_cfg.tasks), episodes_per_task, n, batch_size, max_steps
         )
     run_dir = run_dir_of(ckpt)
-    out = Path(out) if out else run_dir / "results.json"
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(results, indent=2))
     log.info("wrote %s", out)
@@ -135,6 +154,7 @@ def print_results(results: dict) -> None:
             print(f"  {task:<28} {t['success']:.2f} ({t['successes']}/{t['episodes']}){faults}")
 
 
+@report_errors
 def main(argv: list[str] | None = None) -> None:
     from hydra import compose, initialize_config_dir
 
@@ -142,8 +162,18 @@ def main(argv: list[str] | None = None) -> None:
     with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
         cfg = compose(config_name="evaluate", overrides=quote_paths(list(sys.argv[1:] if argv is None else argv)))
     task_cfg = cfg.get("task")
+    out = cfg.out
+    if out is None:  # a re-evaluation never lands on the training run's own results.json
+        from dfx.config import checked_nfes
+        from dfx.policies.checkpoint import load_policy
+
+        policy, ckpt_cfg = load_policy(cfg.ckpt)
+        nfes = checked_nfes(cfg.nfe, ckpt_cfg.model.method, key="nfe") or [policy.default_nfe]
+        suite = (task_cfg or ckpt_cfg.task).name
+        out = reevaluation_path(run_dir_of(Path(cfg.ckpt)), suite, nfes, cfg.episodes_per_task)
     results = evaluate_checkpoint(
-        cfg.ckpt, task_cfg, cfg.nfe, cfg.episodes_per_task, cfg.batch_size, cfg.max_steps, cfg.out
+        cfg.ckpt, task_cfg, cfg.nfe, cfg.episodes_per_task, cfg.batch_size, cfg.max_steps, out,
+        overwrite=bool(cfg.overwrite),
     )
     print_results(results)
 

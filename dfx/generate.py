@@ -9,8 +9,10 @@ from __future__ import annotations
 import sys
 
 from dfx.config import CONF_DIR, quote_paths
+from dfx.errors import report_errors
 
 
+@report_errors
 def main(argv: list[str] | None = None) -> None:
     import logging
 

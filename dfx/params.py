@@ -12,6 +12,7 @@ import torch
 from torch import nn
 
 from dfx.config import validate_train_config
+from dfx.errors import report_errors
 
 
 def _count(modules: list[nn.Module]) -> int:
@@ -79,6 +80,7 @@ def format_table(name: str, cfg, report: dict) -> str:
     return "\n".join(lines)
 
 
+@report_errors
 def main(argv: list[str] | None = None) -> None:
     from hydra import compose, initialize_config_dir
 

@@ -16,6 +16,7 @@ import numpy as np
 import torch
 
 from dfx.config import CONF_DIR, quote_paths
+from dfx.errors import report_errors
 from dfx.eval.stats import bootstrap_ci
 from dfx.eval.structure_metrics import direction_similarity, normalized_path, shape_error
 
@@ -139,6 +140,7 @@ def markdown(rows: list[dict]) -> str:
     return "\n".join(lines)
 
 
+@report_errors
 def main(argv: list[str] | None = None) -> None:
     from hydra import compose, initialize_config_dir
     from torch.utils.tensorboard import SummaryWriter

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import json
 import logging
+import shutil
 from pathlib import Path
 
 import hydra
@@ -19,6 +20,7 @@ from hydra.core.hydra_config import HydraConfig
 from omegaconf import DictConfig
 
 from dfx.config import CONF_DIR, validate_train_config
+from dfx.errors import BusyError, report_errors
 
 log = logging.getLogger("dfx.train")
 
@@ -41,12 +43,15 @@ def summary_table(metrics: dict) -> str:
     return "\n".join(lines)
 
 
-@hydra.main(config_path=CONF_DIR, config_name="train", version_base="1.3")
-def main(cfg: DictConfig) -> None:
+def remove_if_nothing_written(run_dir: Path) -> None:
+    """A run that failed before any work leaves no directory behind (only Hydra's own files were there)."""
+    if run_dir.is_dir() and {p.name for p in run_dir.iterdir()} <= {".hydra", "train.log", ".lock"}:
+        shutil.rmtree(run_dir, ignore_errors=True)
+
+
+def run(cfg: DictConfig, run_dir: Path) -> None:
     from dfx.training.run import is_done, mark_done, train, write_metrics
 
-    validate_train_config(cfg)
-    run_dir = Path(HydraConfig.get().runtime.output_dir)
     if is_done(run_dir):
         metrics = json.loads((run_dir / "metrics.json").read_text())
         print(f"already finished (delete {run_dir} to run it again):\n{summary_table(metrics)}")
@@ -70,6 +75,26 @@ def main(cfg: DictConfig) -> None:
     write_metrics(run_dir, metrics)
     mark_done(run_dir)
     print(summary_table(metrics))
+
+
+@hydra.main(config_path=CONF_DIR, config_name="train", version_base="1.3")
+@report_errors
+def main(cfg: DictConfig) -> None:
+    from dfx.locks import path_lock
+    from dfx.training.run import launcher_rank
+
+    run_dir = Path(HydraConfig.get().runtime.output_dir)
+    try:
+        validate_train_config(cfg)
+        if launcher_rank() != 0:  # a DDP worker: rank 0 holds the run directory's lock
+            return run(cfg, run_dir)
+        with path_lock(run_dir / ".lock", f"run directory {run_dir}", wait=False):
+            run(cfg, run_dir)
+    except BusyError:
+        raise  # the directory is another process's: leave it alone
+    except Exception:
+        remove_if_nothing_written(run_dir)
+        raise
 
 
 if __name__ == "__main__":

@@ -1,6 +1,6 @@
 # Meta-World defaults shared by every suite (goal-observable, 39-dim state, 4-dim action).
 env: metaworld
-expert: clean             # clean | noisy | multimodal | bimodal
+expert: clean             # clean | noisy | multimodal | mixed | bimodal
 episodes_per_task: 50     # demonstrations generated per task
 state_dim: 39
 action_dim: 4

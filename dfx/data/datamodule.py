@@ -15,13 +15,14 @@ from pathlib import Path
 import lightning as L
 import numpy as np
 import torch
-from torch.utils.data import DataLoader, Dataset
+from torch.utils.data import DataLoader, Dataset, Sampler
 from torchdata.stateful_dataloader import StatefulDataLoader
 
 from dfx.data.writer import VIDEO_BACKEND
+from dfx.errors import DfxError
 
 
-class DatasetNotFoundError(FileNotFoundError):
+class DatasetNotFoundError(DfxError, FileNotFoundError):
     """No LeRobotDataset at the given root."""
 
 
@@ -37,6 +38,9 @@ def require_dataset(root: str | Path, task_name: str) -> Path:
             f"`python -m dfx.generate task={task_name} root={root}`, or leave data.root unset to use "
             "(and generate if missing) the task's default dataset."
         )
+    from dfx.data.demos import check_dataset_files
+
+    check_dataset_files(root)
     return root
 
 
@@ -137,6 +141,32 @@ class ChunkDataset(Dataset):
         return self[list(indices)]  # one gather per batch instead of one dict per sample
 
 
+class EpochStream(Sampler[int]):
+    """Training indices for a whole run: ``total`` indices, epoch after epoch of the data.
+
+    Epoch e is a permutation drawn from ``(seed, e)`` alone, and the epochs are concatenated into one
+    stream, so Lightning sees a single epoch of ``max_steps`` batches. A checkpoint therefore never
+    falls on an epoch boundary, where a resumed data loader would restart from an exhausted iterator
+    and skip an epoch; mid-stream positions resume exactly (the loader fast-forwards to them).
+    """
+
+    def __init__(self, n: int, total: int, seed: int):
+        if n < 1:
+            raise ValueError("cannot sample from an empty training split")
+        self.n, self.total, self.seed = n, total, seed
+
+    def __len__(self) -> int:
+        return self.total
+
+    def __iter__(self):
+        left, epoch = self.total, 0
+        while left > 0:
+            seed = int(np.random.SeedSequence([self.seed, epoch]).generate_state(1)[0])
+            perm = torch.randperm(self.n, generator=torch.Generator().manual_seed(seed))[:left]
+            yield from perm.tolist()
+            left, epoch = left - len(perm), epoch + 1
+
+
 def _already_batched(batch):
     return batch
 
@@ -162,8 +192,11 @@ class ChunkDataModule(L.LightningDataModule):
         state_dim: int | None = None,
         action_dim: int | None = None,
         num_workers: int = 0,
+        seed: int = 0,
+        steps: int | None = None,
     ):
         super().__init__()
+        self.seed, self.steps = seed, steps
         self.root, self.horizon, self.batch_size = Path(root), horizon, batch_size
         self.val_fraction, self.num_workers = val_fraction, num_workers
         self.expected = {"observation.state": state_dim, "action": action_dim}
@@ -209,13 +242,16 @@ class ChunkDataModule(L.LightningDataModule):
 
     def _loader(self, dataset, shuffle: bool) -> DataLoader:
         batched = {} if self.lazy else {"collate_fn": _already_batched}  # ChunkDataset returns whole batches
-        kwargs = dict(batch_size=self.batch_size, shuffle=shuffle, num_workers=self.num_workers, **batched,
-                      drop_last=shuffle and len(dataset) >= self.batch_size)
-        if not shuffle:  # its own generator: starting a validation pass must not draw from the training RNG
-            return DataLoader(dataset, generator=torch.Generator().manual_seed(0), **kwargs)
-        # Stateful: the checkpoint holds the sampler's generator and position, so a run resumed mid-epoch
-        # sees exactly the batches (this epoch's and every later one's) the uninterrupted run saw.
-        return StatefulDataLoader(dataset, **kwargs)
+        # Own generators: starting a pass must never draw from torch's global (training noise) RNG.
+        kwargs = dict(batch_size=self.batch_size, num_workers=self.num_workers, **batched,
+                      generator=torch.Generator().manual_seed(self.seed))
+        if not shuffle:
+            return DataLoader(dataset, shuffle=False, **kwargs)
+        # One stream of batches for the whole run (see EpochStream); stateful, so the checkpoint holds the
+        # position and a resumed run sees exactly the batches the uninterrupted run saw.
+        steps = self.steps or max(1, len(dataset) // self.batch_size)
+        sampler = EpochStream(len(dataset), steps * self.batch_size, self.seed)
+        return StatefulDataLoader(dataset, sampler=sampler, **kwargs)
 
     def train_dataloader(self) -> DataLoader:
         return self._loader(self.train_set, shuffle=True)

@@ -16,14 +16,22 @@ from pathlib import Path
 from omegaconf import DictConfig, OmegaConf
 
 from dfx.data.writer import features, partial_path, read_manifest, write_dataset
+from dfx.errors import ConfigError, DfxError
+from dfx.locks import path_lock
 
 log = logging.getLogger(__name__)
 # Bump when a generator changes what it writes for the same settings (old datasets are then not reused).
 GENERATOR_VERSION = {"metaworld": 3, "synthetic": 1}
 
 
-class DatasetSettingsError(ValueError):
+class DatasetSettingsError(DfxError, ValueError):
     """A dataset root that holds data generated with other settings (or not by dfx)."""
+
+
+def _checked_count(n) -> int:
+    if isinstance(n, bool) or not isinstance(n, int) or n < 1:
+        raise ConfigError(f"episodes_per_task={n!r} must be an integer >= 1 (demonstrations generated per task)")
+    return n
 
 
 def demo_settings(task_cfg: DictConfig, episodes_per_task: int | None = None, expert: str | None = None) -> dict:
@@ -36,7 +44,7 @@ def demo_settings(task_cfg: DictConfig, episodes_per_task: int | None = None, ex
         "generator_version": GENERATOR_VERSION[env],
         "tasks": list(t["tasks"]),
         "expert": expert or t["expert"],
-        "episodes_per_task": int(episodes_per_task or t["episodes_per_task"]),
+        "episodes_per_task": _checked_count(t["episodes_per_task"] if episodes_per_task is None else episodes_per_task),
         "max_episode_steps": t["max_episode_steps"],
         "fps": t["fps"],
         "state_dim": t["state_dim"],
@@ -55,6 +63,47 @@ def settings_hash(settings: dict) -> str:
 def default_root(data_dir: str | Path, settings: dict) -> Path:
     name = f"{settings['suite']}-{settings['expert']}-{settings['episodes_per_task']}ep-{settings_hash(settings)}"
     return Path(data_dir) / name
+
+
+class DatasetCorruptError(DfxError):
+    """A dataset whose files cannot be read (truncated parquet, missing metadata)."""
+
+
+def check_dataset_files(root: str | Path) -> None:
+    """Every parquet file of ``root`` opens and the row count matches its metadata, or a clear error.
+
+    Reads only the files' footers (cheap): a truncated or half-copied file fails here, naming it,
+    instead of deep inside training.
+    """
+    import pyarrow.parquet as pq
+
+    root = Path(root)
+    how = (
+        "Nothing was deleted: delete that folder and generate it again "
+        f"(`python -m dfx.generate ... root={root}`, or leave data.root unset), or copy it again."
+    )
+    info_path = root / "meta" / "info.json"
+    try:
+        info = json.loads(info_path.read_text())
+    except (OSError, ValueError) as err:
+        raise DatasetCorruptError(f"dataset {root} is damaged: {info_path} cannot be read ({err}). {how}") from err
+    files = sorted((root / "data").rglob("*.parquet"))
+    if not files:
+        raise DatasetCorruptError(f"dataset {root} is damaged: no parquet files under {root / 'data'}. {how}")
+    rows = 0
+    for path in files:
+        try:
+            rows += pq.ParquetFile(path).metadata.num_rows
+        except Exception as err:  # noqa: BLE001 - any failure to open means the same thing here
+            raise DatasetCorruptError(
+                f"dataset {root} is damaged: {path.relative_to(root)} cannot be read "
+                f"({type(err).__name__}: {err}). {how}"
+            ) from err
+    if info.get("total_frames") is not None and rows != info["total_frames"]:
+        raise DatasetCorruptError(
+            f"dataset {root} is damaged: its parquet files hold {rows} frames, meta/info.json says "
+            f"{info['total_frames']}. {how}"
+        )
 
 
 def _episodes(settings: dict, summary: dict):
@@ -91,11 +140,21 @@ def ensure_demos(
     episodes_per_task: int | None = None,
     expert: str | None = None,
 ) -> Path:
-    """The dataset for these settings: reused if complete, (re)generated if missing or half-written."""
+    """The dataset for these settings: reused if complete, (re)generated if missing or half-written.
+
+    The root is locked while this runs: a second process asking for the same dataset waits for the
+    first and then reuses what it wrote (it never deletes the first one's ``.partial`` folder).
+    """
     settings = demo_settings(task_cfg, episodes_per_task, expert)
     root = Path(root) if root is not None else default_root(data_dir, settings)
+    with path_lock(root.with_name(root.name + ".lock"), f"dataset {root}", wait=True):
+        return _ensure_locked(root, settings)
+
+
+def _ensure_locked(root: Path, settings: dict) -> Path:
     if root.exists():
         _check_existing(root, settings)
+        check_dataset_files(root)
         log.info("reusing dataset %s", root)
         return root
     if partial_path(root).exists():

@@ -4,6 +4,9 @@
 - ``noisy``: plus Gaussian action noise; the executed (noisy, clipped) action is the label.
 - ``multimodal``: per episode a random controller gain and a random via-point near the start,
   so the same state can be followed by different actions.
+- ``mixed``: in the spirit of robomimic's "mixed human" data, per episode one of several
+  operators (``operators``: a via-point offset from the start and a speed gain each), so the
+  demonstrations hold discrete modes of route and speed rather than one smooth style.
 - ``bimodal``: wall tasks only; the expert goes to a point in front of the wall's centre, then
   passes the wall on the left or on the right at low height. Every layout is demonstrated with both
   routes, so nothing in the state predicts the route, and the average of the two stands still or
@@ -21,7 +24,7 @@ from dfx.data.writer import Episode
 from dfx.envs.metaworld_env import make_env, reset
 from dfx.envs.metaworld_tasks import INSTRUCTIONS, check_tasks, episode_seed
 
-STYLES = ("clean", "noisy", "multimodal", "bimodal")
+STYLES = ("clean", "noisy", "multimodal", "mixed", "bimodal")
 WALL_X = 0.1  # wall centre of the Meta-World wall scenes (x ∈ [-0.02, 0.22])
 BIMODAL_TASKS = {"reach-wall-v3": 0.08, "pick-place-wall-v3": 0.10}  # task → height of the detour
 DEFAULTS = {
@@ -32,6 +35,13 @@ DEFAULTS = {
     "detour_dx": 0.25,
     "truncate_after_success": 10,
     "max_attempts_factor": 3,
+    # mixed: operator k leaves towards start + via (metres) for up to via_steps, then follows the
+    # scripted policy at gain × its speed. Direct / slow over the left / fast over the right.
+    "operators": [
+        {"via": [0.0, 0.0, 0.0], "gain": 1.0},
+        {"via": [-0.1, 0.0, 0.08], "gain": 0.6},
+        {"via": [0.1, 0.0, 0.08], "gain": 1.4},
+    ],
 }
 
 
@@ -56,6 +66,12 @@ class Expert:
             self.gain = rng.uniform(*options["gain_range"])
             self.via_offset = rng.uniform(-1, 1, 3) * options["via_radius"]
             self.via = None
+        if style == "mixed":
+            operators = options["operators"]
+            self.operator = int(rng.integers(len(operators)))
+            self.gain = float(operators[self.operator]["gain"])
+            self.via_offset = np.asarray(operators[self.operator]["via"], dtype=np.float64)
+            self.via = None
         if style == "bimodal":
             # Every episode first reaches the same point in front of the wall's centre, then goes
             # around the left (side -1) or the right (+1) end: at that point the two demonstrated
@@ -70,7 +86,7 @@ class Expert:
         action = np.clip(self.policy.get_action(obs.astype(np.float64)), -1.0, 1.0)
         if self.style == "noisy":
             action = np.clip(action + self.rng.normal(0, self.o["noise_std"], 4), -1.0, 1.0)
-        elif self.style == "multimodal":
+        elif self.style in ("multimodal", "mixed"):
             action = self._multimodal(obs, action)
         elif self.style == "bimodal":
             action = self._detour(obs, action)

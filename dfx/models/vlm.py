@@ -18,13 +18,14 @@ from pathlib import Path
 import torch
 from torch import nn
 
+from dfx.errors import ConfigError
 from dfx.models.context import LayerwiseContext
 
 IMAGE_SLOT = "<|vision_start|><|image_pad|><|vision_end|>"
 SPECIAL = ["[PAD]", "[UNK]", "<|vision_start|>", "<|image_pad|>", "<|vision_end|>", "<|video_pad|>"]
 
 
-class VLMConfigError(ValueError):
+class VLMConfigError(ConfigError):
     """A VLM path or config that cannot work; raised before any training."""
 
 

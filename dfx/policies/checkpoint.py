@@ -7,10 +7,11 @@ from pathlib import Path
 import torch
 from omegaconf import DictConfig, OmegaConf
 
+from dfx.errors import DfxError
 from dfx.policies.factory import build_policy
 
 
-class CheckpointError(RuntimeError):
+class CheckpointError(DfxError, RuntimeError):
     """A checkpoint that is missing, unreadable, not dfx's, or does not fit its config."""
 
 

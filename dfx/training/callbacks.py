@@ -2,10 +2,14 @@
 
 from __future__ import annotations
 
+import logging
 import statistics
 import time
 
 import lightning as L
+from lightning.pytorch.callbacks import TQDMProgressBar
+
+log = logging.getLogger("dfx.train")
 
 
 class StepTimer(L.Callback):
@@ -31,17 +35,40 @@ class StepTimer(L.Callback):
         return 1000 * statistics.median(times) if times else None
 
 
+class RankSeed(L.Callback):
+    """Under DDP, rank r > 0 draws its noise, masks and times from seed + r (rank 0 keeps the run's seed).
+
+    Every rank is seeded alike before the model is built, so their initial weights agree; after that
+    identical streams would give every rank the same noise for different data. Rank 0 is left as it
+    is, so a one-process run is unchanged.
+    """
+
+    def __init__(self, seed: int):
+        self.seed = seed
+
+    def on_fit_start(self, trainer, pl_module) -> None:
+        if trainer.global_rank > 0:
+            import torch
+
+            torch.manual_seed(self.seed + trainer.global_rank)
+
+
 class RngState(L.Callback):
     """Saves torch's RNG states (model noise, timesteps) in each checkpoint and restores them on resume.
 
     Lightning restores weights, optimizer and loop counters but not the RNGs, so without this a resumed
     run would draw its noise from the re-seeded start of the stream. The states are applied just before
     the first resumed step, after the trainer's own setup has drawn whatever it draws. (A training step
-    draws from torch only; numpy's and Python's generators are not used there.)
+    draws from torch only; numpy's and Python's generators are not used there.) Under DDP every rank's
+    state is gathered into the checkpoint and each rank gets its own back.
     """
 
     def __init__(self):
         self._pending: dict | None = None
+        self._trainer = None
+
+    def setup(self, trainer, pl_module, stage: str) -> None:
+        self._trainer = trainer
 
     def state_dict(self) -> dict:
         import torch
@@ -49,6 +76,10 @@ class RngState(L.Callback):
         states = {"torch": torch.get_rng_state()}
         if torch.cuda.is_available() and torch.cuda.is_initialized():
             states["cuda"] = torch.cuda.get_rng_state_all()
+        trainer = self._trainer
+        if trainer is not None and trainer.world_size > 1:  # every rank calls state_dict when saving
+            gathered = trainer.strategy.all_gather(states["torch"].to(pl_module_device(trainer)))
+            states["torch_per_rank"] = [g.cpu() for g in gathered]
         return states
 
     def load_state_dict(self, state_dict: dict) -> None:
@@ -60,9 +91,88 @@ class RngState(L.Callback):
         import torch
 
         states, self._pending = self._pending, None
-        torch.set_rng_state(states["torch"])
+        per_rank = states.get("torch_per_rank")
+        if per_rank is not None and len(per_rank) == trainer.world_size:
+            torch.set_rng_state(per_rank[trainer.global_rank].to(torch.uint8))
+        elif trainer.global_rank == 0:
+            torch.set_rng_state(states["torch"])
+        # else: resumed with another world size; RankSeed's per-rank stream stands
         if "cuda" in states and torch.cuda.is_available():
             torch.cuda.set_rng_state_all(states["cuda"])
+
+
+def pl_module_device(trainer):
+    return trainer.strategy.root_device
+
+
+class StepProgressBar(TQDMProgressBar):
+    """Training progress in optimizer steps of ``max_steps`` (not epochs), with loss and time left.
+
+    Lightning's bar counts batches of the current epoch (``Epoch 49/-2 1/1`` when an epoch is one
+    batch). This one runs once from the resumed step to ``max_steps``; with the bar disabled
+    (``trainer.enable_progress_bar=false``) it logs one line every ``every_n_steps`` steps instead.
+    """
+
+    def __init__(self, every_n_steps: int = 25, enabled: bool = True):
+        super().__init__()
+        self.every_n_steps, self.enabled = max(1, every_n_steps), enabled
+        self._start_time = self._start_step = None
+
+    def on_train_start(self, trainer, pl_module) -> None:
+        self._start_time, self._start_step = time.perf_counter(), trainer.global_step
+        if self.enabled:
+            self.train_progress_bar = self.init_train_tqdm()
+            self.train_progress_bar.reset(total=trainer.max_steps)
+            self.train_progress_bar.initial = trainer.global_step
+            self.train_progress_bar.n = trainer.global_step
+            self.train_progress_bar.set_description("train steps")
+
+    def on_train_epoch_start(self, trainer, *_) -> None:
+        pass  # one bar over steps, not one per epoch
+
+    def on_train_batch_end(self, trainer, pl_module, outputs, batch, batch_idx) -> None:
+        step, total = trainer.global_step, trainer.max_steps
+        loss = trainer.callback_metrics.get("train/loss")
+        if self.enabled:
+            self.train_progress_bar.n = step
+            if loss is not None:
+                self.train_progress_bar.set_postfix(loss=f"{float(loss):.4f}", refresh=False)
+            self.train_progress_bar.refresh()
+        elif step % self.every_n_steps == 0 or step == total:
+            done = step - self._start_step
+            rate = done / max(time.perf_counter() - self._start_time, 1e-9)
+            left = (total - step) / rate if rate > 0 else float("nan")
+            text = f"loss {float(loss):.4f}, " if loss is not None else ""
+            log.info("step %d/%d: %s%.0f ms/step, %s left", step, total, text, 1000 / max(rate, 1e-9), _minutes(left))
+
+    def on_train_epoch_end(self, trainer, pl_module) -> None:
+        pass
+
+    def on_train_end(self, trainer, pl_module) -> None:
+        if self.enabled and self.train_progress_bar is not None:
+            self.train_progress_bar.close()
+
+    def on_validation_batch_end(self, *args, **kwargs) -> None:
+        if self.enabled:
+            super().on_validation_batch_end(*args, **kwargs)
+
+    def on_validation_start(self, trainer, pl_module) -> None:
+        if self.enabled:
+            super().on_validation_start(trainer, pl_module)
+
+    def on_validation_end(self, trainer, pl_module) -> None:
+        if self.enabled:
+            super().on_validation_end(trainer, pl_module)
+
+    def on_validation_batch_start(self, *args, **kwargs) -> None:
+        if self.enabled:
+            super().on_validation_batch_start(*args, **kwargs)
+
+
+def _minutes(seconds: float) -> str:
+    if seconds != seconds:  # nan
+        return "?"
+    return f"{int(seconds // 60)} min {int(seconds % 60):02d} s"
 
 
 class RankConsistency(L.Callback):

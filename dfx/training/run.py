@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import logging
+import os
 import time
 from pathlib import Path
 
@@ -16,21 +17,49 @@ import lightning as L
 import torch
 from omegaconf import DictConfig, OmegaConf
 
-from dfx.data.datamodule import ChunkDataModule, require_dataset
+from dfx.data.datamodule import ChunkDataModule, open_dataset, require_dataset, task_names
 from dfx.data.demos import ensure_demos
+from dfx.errors import ConfigError
 from dfx.params import parameter_report
-from dfx.training.callbacks import RankConsistency, RngState, StepTimer
+from dfx.training.callbacks import RankConsistency, RankSeed, RngState, StepProgressBar, StepTimer
 from dfx.training.module import PolicyModule
 
 log = logging.getLogger(__name__)
 DONE = "done"
 
 
+def launcher_rank() -> int:
+    """This process's rank as its launcher (torchrun, SLURM, Lightning's DDP) set it; 0 when alone."""
+    for key in ("RANK", "SLURM_PROCID", "NODE_RANK", "LOCAL_RANK"):
+        if int(os.environ.get(key) or 0) != 0:
+            return int(os.environ[key])
+    return 0
+
+
 def dataset_root(cfg: DictConfig) -> Path:
     """``data.root`` if given (must exist), else the task's generated dataset (created if missing)."""
     if cfg.data.root is not None:
-        return require_dataset(cfg.data.root, cfg.task.name)
+        root = require_dataset(cfg.data.root, cfg.task.name)
+        check_dataset_tasks(root, cfg.task)
+        return root
     return ensure_demos(cfg.task, cfg.paths.data_dir)
+
+
+def check_dataset_tasks(root: Path, task_cfg: DictConfig) -> None:
+    """A simulator task trains on demonstrations of its own tasks (else it would evaluate what it never saw)."""
+    if task_cfg.env != "metaworld":
+        return  # the user's own data: nothing to evaluate against
+    from dfx.envs.metaworld_tasks import INSTRUCTIONS, check_tasks
+
+    expected = {INSTRUCTIONS[t] for t in check_tasks(task_cfg.tasks)}
+    held = set(task_names(open_dataset(root).meta))
+    if held != expected:
+        by_text = {v: k for k, v in INSTRUCTIONS.items()}
+        names = sorted(by_text.get(t, repr(t)) for t in held)
+        raise ConfigError(
+            f"data.root={root} holds demonstrations of {names}, but task={task_cfg.name} trains and evaluates "
+            f"{list(task_cfg.tasks)}: pass the task= the dataset was generated for, or leave data.root unset"
+        )
 
 
 def resume_path(cfg: DictConfig, run_dir: Path) -> str | None:
@@ -40,20 +69,38 @@ def resume_path(cfg: DictConfig, run_dir: Path) -> str | None:
         last = run_dir / "checkpoints" / "last.ckpt"
         return str(last) if last.is_file() else None
     if not Path(cfg.ckpt_path).is_file():
-        raise FileNotFoundError(f"ckpt_path={cfg.ckpt_path} does not exist (use ckpt_path=last or null)")
+        raise ConfigError(f"ckpt_path={cfg.ckpt_path} does not exist (use ckpt_path=last or null, or an existing file)")
     return str(cfg.ckpt_path)
 
 
-def checked_checkpoint_step(path: str) -> int:
-    """Global step stored in a checkpoint; a clear error (nothing deleted) if it cannot be read."""
+ARCHITECTURE_KEYS = ("model.name", "model.method", "shared_layers", "order.name", "comm.branch_comm")
+
+
+def checked_checkpoint_step(path: str, cfg: DictConfig | None = None) -> int:
+    """Global step stored in a checkpoint; a clear error (nothing deleted) if it cannot be read or
+    holds another model than ``cfg`` builds."""
+    from dfx.policies.checkpoint import CheckpointError
+
     try:
         ckpt = torch.load(path, map_location="cpu", weights_only=False)
-        return int(ckpt["global_step"])
+        step = int(ckpt["global_step"])
     except Exception as err:  # noqa: BLE001 - any failure to read means the same thing to the user
-        raise RuntimeError(
+        raise CheckpointError(
             f"cannot resume from {path}: the checkpoint is unreadable or corrupted ({type(err).__name__}: {err}). "
             "Nothing was deleted: move it away to start this run afresh, or pass ckpt_path=<another checkpoint>."
         ) from err
+    held = (ckpt.get("hyper_parameters") or {}).get("cfg")
+    if cfg is not None and held is not None:
+        held = OmegaConf.create(held)
+        differ = [k for k in ARCHITECTURE_KEYS if OmegaConf.select(held, k) != OmegaConf.select(cfg, k)]
+        if differ:
+            have = ", ".join(f"{k}={OmegaConf.select(held, k)}" for k in ARCHITECTURE_KEYS)
+            want = ", ".join(f"{k}={OmegaConf.select(cfg, k)}" for k in differ)
+            raise CheckpointError(
+                f"cannot resume from {path}: it holds {have}; this run asks for {want}. "
+                "Pass the checkpoint's own settings, or another ckpt_path=."
+            )
+    return step
 
 
 class _DropNoise(logging.Filter):
@@ -119,10 +166,13 @@ def make_trainer(cfg: DictConfig, run_dir: Path, callbacks: list) -> L.Trainer:
         save_top_k=0,
         every_n_train_steps=t.checkpoint_every_n_steps,
     )
+    progress = [StepProgressBar(every_n_steps=t.log_every_n_steps, enabled=t.enable_progress_bar)]
     return L.Trainer(
         accelerator=t.accelerator,
         devices=t.devices,
-        strategy=t.strategy,
+        num_nodes=t.num_nodes,
+        strategy=make_strategy(cfg),
+        plugins=make_plugins(),
         precision=t.precision,
         max_steps=t.max_steps,
         gradient_clip_val=t.gradient_clip_val,
@@ -132,8 +182,8 @@ def make_trainer(cfg: DictConfig, run_dir: Path, callbacks: list) -> L.Trainer:
         num_sanity_val_steps=0,
         limit_val_batches=t.limit_val_batches,
         logger=make_logger(cfg, run_dir),
-        callbacks=[checkpoint, *callbacks],
-        enable_progress_bar=t.enable_progress_bar,
+        callbacks=[checkpoint, *progress, *callbacks],
+        enable_progress_bar=True,  # StepProgressBar: a bar, or with enable_progress_bar=false a log line
         enable_model_summary=False,
         default_root_dir=str(run_dir),
     )
@@ -144,12 +194,14 @@ def train(cfg: DictConfig, run_dir: Path) -> dict:
     from lightning.pytorch.utilities import rank_zero_only
 
     run_dir = Path(run_dir)
-    run_dir.mkdir(parents=True, exist_ok=True)
-    if rank_zero_only.rank == 0:
-        (run_dir / "config.yaml").write_text(OmegaConf.to_yaml(cfg, resolve=True))
     start = time.time()
     L.seed_everything(cfg.seed, workers=True, verbose=False)
     root = dataset_root(cfg)
+    ckpt = resume_path(cfg, run_dir)
+    resumed_from = checked_checkpoint_step(ckpt, cfg) if ckpt else None
+    run_dir.mkdir(parents=True, exist_ok=True)
+    if rank_zero_only.rank == 0:
+        (run_dir / "config.yaml").write_text(OmegaConf.to_yaml(cfg, resolve=True))
     data = ChunkDataModule(
         root,
         horizon=cfg.data.horizon,
@@ -158,19 +210,19 @@ def train(cfg: DictConfig, run_dir: Path) -> dict:
         state_dim=cfg.task.state_dim,
         action_dim=cfg.task.action_dim,
         num_workers=cfg.data.num_workers,
+        seed=cfg.seed,
+        steps=cfg.trainer.max_steps,
     )
     data.setup("fit")
     module = PolicyModule(OmegaConf.to_container(cfg, resolve=True))
     states, actions = data.train_states_and_actions()
     module.policy.state_normalizer.fit(states)
     module.policy.action_normalizer.fit(actions)
-    ckpt = resume_path(cfg, run_dir)
-    resumed_from = checked_checkpoint_step(ckpt) if ckpt else None
     if resumed_from is not None:
         log.info("resuming %s from step %d", ckpt, resumed_from)
     timer, ranks = StepTimer(), RankConsistency()
     quiet_lightning()
-    trainer = make_trainer(cfg, run_dir, [timer, ranks, RngState()])
+    trainer = make_trainer(cfg, run_dir, [timer, ranks, RankSeed(cfg.seed), RngState()])
     trainer.fit(module, datamodule=data, ckpt_path=ckpt)
     last = run_dir / "checkpoints" / "last.ckpt"
     trainer.save_checkpoint(str(last), weights_only=False)

@@ -1,0 +1,51 @@
+"""Errors a user can fix, and how the command-line tools report them.
+
+Every such error subclasses :class:`DfxError` and says what was wrong and how to fix it; the CLIs
+print that message alone on stderr and exit with status 1 (``HYDRA_FULL_ERROR=1`` shows the
+traceback too). Anything else is a bug and keeps its traceback.
+"""
+
+from __future__ import annotations
+
+import functools
+import os
+import sys
+
+
+class DfxError(Exception):
+    """An error whose message names what was wrong and how to fix it."""
+
+
+class ConfigError(DfxError, ValueError):
+    """An invalid configuration value; the message names the key, the value and what is allowed."""
+
+
+class BusyError(DfxError):
+    """Another process holds the lock of a dataset root or a run directory."""
+
+
+def full_errors() -> bool:
+    return os.environ.get("HYDRA_FULL_ERROR") == "1"
+
+
+def is_user_error(err: BaseException) -> bool:
+    """dfx's own clear errors, and Hydra's composition errors (a bad override, an unknown option)."""
+    from hydra.errors import HydraException
+
+    return isinstance(err, (DfxError, HydraException))
+
+
+def report_errors(func):
+    """Decorate a CLI entry point: a :class:`DfxError` becomes one line on stderr and exit status 1."""
+
+    @functools.wraps(func)
+    def wrapper(*args, **kwargs):
+        try:
+            return func(*args, **kwargs)
+        except Exception as err:
+            if full_errors() or not is_user_error(err):
+                raise
+            print(f"error: {err}", file=sys.stderr, flush=True)
+            raise SystemExit(1) from None
+
+    return wrapper

@@ -2,9 +2,13 @@
 
 One record per run (``metrics.json``, trusted only with its ``done`` marker); the row key is the
 run's overrides minus the seed (and minus the suite, which becomes the column). Every cell is the
-mean over seeds with a 95% Student-t interval (one seed: the run's own bootstrap interval).
-Runs that the sweep expects but that are missing or unfinished are listed, never averaged.
-Writes ``outputs/tables/<sweep>.{md,tex,csv}`` (and ``.png`` for ``plot: scaling``).
+mean over seeds with a 95% Student-t interval across seeds (a one-seed cell has no interval and
+says n=1). Where the sweep names a reference row (``table.delta_vs``), every row also gets its
+paired Δ against it per suite, with a paired-bootstrap 95% interval and rliable's probability of
+improvement (``dfx.eval.paired``), from the per-episode records in each run's ``results.json``.
+Runs that the sweep expects but that are missing, unfinished or broken are listed, never averaged.
+Writes ``<tables>/<sweep>.{md,tex,csv}`` (and ``.png`` for ``plot: scaling``/``nfe``): ``outputs/tables``
+for the project's own ``outputs/sweeps/<name>``, else a ``tables/`` folder inside the sweep folder.
 """
 
 from __future__ import annotations
@@ -32,6 +36,7 @@ class Run:
     done: bool
     metrics: dict | None = None
     ignore: tuple[str, ...] = ()  # keys that do not change a run's identity (Hydra's exclude_keys)
+    broken: str | None = None  # why a finished run's records cannot be used
 
     @property
     def seed(self) -> str:
@@ -52,17 +57,16 @@ class Run:
 @dataclass
 class Cell:
     values: list[float] = field(default_factory=list)
-    own_ci: tuple[float, float] | None = None
+    episodes: dict = field(default_factory=dict)  # seed → task → evaluation seed → success
 
     def mean(self) -> float:
         return float(np.mean(self.values)) if self.values else math.nan
 
     def ci(self) -> tuple[float, float]:
+        """Student-t 95% interval across seeds; none for one seed (one kind of interval per column)."""
         n = len(self.values)
-        if n == 0:
+        if n < 2:
             return (math.nan, math.nan)
-        if n == 1:
-            return tuple(self.own_ci) if self.own_ci else (math.nan, math.nan)
         from scipy import stats
 
         half = stats.t.ppf(0.975, n - 1) * np.std(self.values, ddof=1) / math.sqrt(n)
@@ -86,6 +90,21 @@ def identity_free_keys(sweep_dir: Path) -> tuple[str, ...]:
     return tuple(k for k in keys if k != "seed")
 
 
+REQUIRED_METRICS = ("model", "method", "params", "eval")
+
+
+def read_metrics(path: Path) -> tuple[dict | None, str | None]:
+    """(metrics, None), or (None, why it cannot be used): unreadable, truncated, or missing keys."""
+    try:
+        metrics = json.loads(path.read_text())
+    except (OSError, ValueError) as err:
+        return None, f"{path} cannot be read ({type(err).__name__}: {err})"
+    missing = [k for k in REQUIRED_METRICS if not isinstance(metrics, dict) or k not in metrics]
+    if missing:
+        return None, f"{path} lacks {', '.join(missing)}"
+    return metrics, None
+
+
 def find_runs(sweep_dir: Path) -> list[Run]:
     ignore = identity_free_keys(sweep_dir)
     runs = []
@@ -94,9 +113,9 @@ def find_runs(sweep_dir: Path) -> list[Run]:
         overrides = job_overrides(run_dir)
         if overrides is None:
             continue
-        done = (run_dir / "done").is_file() and (run_dir / "metrics.json").is_file()
-        metrics = json.loads((run_dir / "metrics.json").read_text()) if done else None
-        runs.append(Run(run_dir, overrides, done, metrics, ignore))
+        finished = (run_dir / "done").is_file()
+        metrics, broken = read_metrics(run_dir / "metrics.json") if finished else (None, None)
+        runs.append(Run(run_dir, overrides, finished and broken is None, metrics, ignore, broken))
     return runs
 
 
@@ -114,14 +133,27 @@ def expected_runs(sweep_dir: Path) -> list[list[str]]:
         combos = expand_overrides(sweep_overrides(OmegaConf.load(path)))
     else:
         return []
-    unique = {tuple(o for o in combo if not o.startswith("hydra.")): None for combo in combos}
+    unique = {tuple(o for o in combo if not o.startswith("hydra.")): None for combo in combos if combo}
     return [list(combo) for combo in unique]
 
 
+def launched_config_name(sweep_dir: Path) -> str | None:
+    path = sweep_dir / "multirun.yaml"
+    if not path.is_file():
+        return None
+    hydra = (yaml.safe_load(path.read_text()) or {}).get("hydra") or {}
+    return (hydra.get("job") or {}).get("config_name")
+
+
 def sweep_table_spec(sweep_dir: Path) -> dict:
-    """How to present the sweep: the ``table`` block of ``sweeps/<name>.yaml`` (the current source),
-    else of the ``multirun.yaml`` the sweep wrote when it launched."""
-    for path in (Path(PROJECT_DIR) / "sweeps" / f"{sweep_dir.name}.yaml", sweep_dir / "multirun.yaml"):
+    """How to present the sweep: the ``table`` block of the sweep config it was launched from
+    (``sweeps/<config name>.yaml``, the current source), else of the ``multirun.yaml`` it wrote. A
+    folder is never taken for a sweep because of its name alone."""
+    name = launched_config_name(sweep_dir)
+    candidates = [sweep_dir / "multirun.yaml"]
+    if name:
+        candidates.insert(0, Path(PROJECT_DIR) / "sweeps" / f"{name}.yaml")
+    for path in candidates:
         if path.is_file():
             spec = (yaml.safe_load(path.read_text()) or {}).get("table")
             if spec:
@@ -137,7 +169,25 @@ def evaluations(run: Run, eval_file: str | None) -> dict:
     return json.loads(path.read_text())["by_nfe"] if path.is_file() else {}
 
 
-def collect(runs: list[Run], eval_file: str | None = None) -> tuple[pd.DataFrame, list[str]]:
+def episode_records(run: Run, eval_file: str | None) -> dict[str, dict[str, dict[int, float]]]:
+    """NFE → task → evaluation seed → success, from the run's results file (empty if it has none)."""
+    path = run.path / (eval_file or "results.json")
+    if not path.is_file():
+        return {}
+    try:
+        by_nfe = json.loads(path.read_text())["by_nfe"]
+    except (OSError, ValueError, KeyError):
+        return {}
+    return {
+        str(nfe): {
+            task: {int(e["seed"]): float(e["success"]) for e in t.get("episodes_detail") or []}
+            for task, t in ev["tasks"].items()
+        }
+        for nfe, ev in by_nfe.items()
+    }
+
+
+def collect(runs: list[Run], eval_file: str | None = None) -> tuple[pd.DataFrame, list[str], dict]:
     """Tidy frame: one line per (row, nfe, suite) with the per-seed successes aggregated."""
     cells: dict[tuple, Cell] = {}
     info: dict[tuple, dict] = {}
@@ -146,11 +196,13 @@ def collect(runs: list[Run], eval_file: str | None = None) -> tuple[pd.DataFrame
         if not run.done:
             continue
         m = run.metrics
+        details = episode_records(run, eval_file)
         for nfe, ev in evaluations(run, eval_file).items():
             key = (run.row, int(nfe), run.suite)
             cell = cells.setdefault(key, Cell())
             cell.values.append(ev["success"])
-            cell.own_ci = tuple(ev["success_ci95"])
+            if details.get(str(nfe)) and all(details[str(nfe)].values()):
+                cell.episodes[run.seed] = details[str(nfe)]
             params = m["params"]
             info[(run.row, int(nfe))] = {
                 "method": m["method"],
@@ -177,11 +229,39 @@ def collect(runs: list[Run], eval_file: str | None = None) -> tuple[pd.DataFrame
             }
         )
     suites = sorted({r["suite"] for r in records})
-    return pd.DataFrame.from_records(records), suites
+    return pd.DataFrame.from_records(records), suites, cells
 
 
-def pivot(frame: pd.DataFrame, suites: list[str], delta_vs: str | None) -> pd.DataFrame:
-    """Rows (row, nfe) × suites, plus the average over suites and the difference to a reference row."""
+def reference_key(delta_vs: str | None, frame: pd.DataFrame) -> tuple[str, int] | None:
+    """``"row"`` or ``"row@nfe"`` → (row, nfe); without @nfe the reference row's largest NFE."""
+    if not delta_vs:
+        return None
+    row, _, nfe = str(delta_vs).partition("@")
+    hit = frame[frame["row"] == row]
+    if not len(hit):
+        return None
+    return row, int(nfe) if nfe else int(hit["nfe"].max())
+
+
+def paired_columns(frame: pd.DataFrame, cells: dict, suites: list[str], delta_vs: str | None) -> dict:
+    """(row, nfe, suite) → Paired against the reference row of the same suite (same seeds, same episodes)."""
+    from dfx.eval.paired import paired_delta
+
+    ref = reference_key(delta_vs, frame)
+    if ref is None:
+        return {}
+    out = {}
+    for (row, nfe, suite), cell in cells.items():
+        if (row, nfe) == ref:
+            continue
+        base = cells.get((*ref, suite))
+        if base is not None and cell.episodes and base.episodes:
+            out[(row, nfe, suite)] = paired_delta(cell.episodes, base.episodes)
+    return out
+
+
+def pivot(frame: pd.DataFrame, suites: list[str], paired: dict, ref: tuple | None = None) -> pd.DataFrame:
+    """Rows (row, nfe) × suites (+ each suite's paired Δ and P(improvement)), and the average over suites."""
     rows = []
     for (row, nfe), group in frame.groupby(["row", "nfe"], sort=False):
         first = group.iloc[0]
@@ -196,14 +276,15 @@ def pivot(frame: pd.DataFrame, suites: list[str], delta_vs: str | None) -> pd.Da
         for s in suites:
             hit = group[group["suite"] == s]
             line[s] = tuple(hit[["success", "ci_low", "ci_high", "seeds"]].iloc[0]) if len(hit) else None
+            if paired:
+                p = paired.get((row, nfe, s))
+                is_ref = ref is not None and (row, nfe) == tuple(ref)
+                line[f"delta:{s}"] = "ref" if is_ref else p
+                line[f"p_imp:{s}"] = "ref" if is_ref else p.p_improvement if p is not None else math.nan
         present = [line[s][0] for s in suites if line[s] is not None]
         line["average"] = float(np.mean(present)) if len(present) == len(suites) else math.nan
         rows.append(line)
-    table = pd.DataFrame(rows)
-    if delta_vs and len(table):
-        ref = table[table["row"] == delta_vs]
-        table["delta"] = table["average"] - (ref["average"].iloc[0] if len(ref) else math.nan)
-    return table
+    return pd.DataFrame(rows)
 
 
 def fmt_cell(cell) -> str:
@@ -229,21 +310,26 @@ def columns(suites, table) -> list[tuple[str, str]]:
         ("params_per_path", "per path"),
         ("nfe", "NFE"),
     ]
-    cols += [(s, s) for s in suites] + [("average", "avg")]
-    if "delta" in table:
-        cols.append(("delta", "Δ vs ref"))
+    for s in suites:
+        cols.append((s, s))
+        if f"delta:{s}" in table:
+            cols += [(f"delta:{s}", f"Δ {s} [95% CI]"), (f"p_imp:{s}", f"P(>ref) {s}")]
+    cols.append(("average", "avg"))
     return cols + [("policy_call_ms", "policy call ms")]
 
 
 def render(value, key) -> str:
-    if key in ("average", "delta"):
-        return (
-            "—"
-            if value is None or math.isnan(value)
-            else f"{100 * value:+.1f}"
-            if key == "delta"
-            else f"{100 * value:.1f}"
-        )
+    if isinstance(value, str):
+        return value
+    if key.startswith("delta:"):
+        if value is None or math.isnan(value.delta):
+            return "—"
+        lo, hi = value.ci
+        return f"{100 * value.delta:+.1f} [{100 * lo:+.1f}, {100 * hi:+.1f}]"
+    if key.startswith("p_imp:"):
+        return "—" if value is None or math.isnan(value) else f"{value:.2f}"
+    if key == "average":
+        return "—" if value is None or math.isnan(value) else f"{100 * value:.1f}"
     if key in ("params_total", "params_per_path"):
         return f"{value / 1e6:.2f}M"
     if key == "policy_call_ms":
@@ -253,7 +339,21 @@ def render(value, key) -> str:
     return str(value)
 
 
-def to_markdown(table, suites, title, problems) -> str:
+def power_lines(paired: dict, ref) -> list[str]:
+    """The smallest Δ this table detects with 80% power, per suite (from the measured variance)."""
+    lines = []
+    for suite in sorted({k[2] for k in paired}):
+        mdes = [p.mde80 for (row, nfe, s), p in paired.items() if s == suite and (row, nfe) != tuple(ref)]
+        mdes = [m for m in mdes if not math.isnan(m)]
+        if mdes:
+            seeds = max(p.seeds for k, p in paired.items() if k[2] == suite)
+            pairs = max(p.episodes for k, p in paired.items() if k[2] == suite)
+            span = f"{100 * min(mdes):.1f}" + (f"-{100 * max(mdes):.1f}" if max(mdes) - min(mdes) >= 5e-4 else "")
+            lines.append(f"- {suite}: {span} points ({seeds} seeds × {pairs} paired episodes)")
+    return lines
+
+
+def to_markdown(table, suites, title, problems, paired=None, ref=None) -> str:
     cols = columns(suites, table)
     lines = [
         f"### {title}",
@@ -270,10 +370,21 @@ def to_markdown(table, suites, title, problems) -> str:
         lines.append("| " + " | ".join(cells) + " |")
     lines += [
         "",
-        "Success rate in %, mean over seeds ± half-width of the 95% interval; (n=k) marks cells "
-        "with fewer than 3 seeds. Policy call: ms per batched call during evaluation "
-        "(median over the row's runs of each run's mean).",
+        "Success rate in %, mean over seeds ± half-width of the 95% Student-t interval across seeds; "
+        "(n=k) marks cells with fewer than 3 seeds (one seed: no interval). Policy call: ms per batched "
+        "call during evaluation (median over the row's runs of each run's mean).",
     ]
+    if paired:
+        ref_text = f"{ref[0]} at NFE {ref[1]}"
+        lines += [
+            "",
+            f"Δ: paired difference to the reference row ({ref_text}) of the same suite, in points, with the 95% "
+            "interval of a paired bootstrap over training seeds and, within each seed, evaluation episodes "
+            "(same seed index, same evaluation seeds). P(>ref): rliable's probability of improvement over "
+            "per-seed task success rates. Smallest Δ detectable with 80% power (2.80 × the bootstrap "
+            "standard error of Δ):",
+            *power_lines(paired, ref),
+        ]
     if problems:
         lines += ["", "**Not in the table** (missing or unfinished runs):", *[f"- {p}" for p in problems]]
     return "\n".join(lines) + "\n"
@@ -363,9 +474,32 @@ def nfe_plot(frame: pd.DataFrame, suites: list[str], path: Path) -> None:
     plt.close(fig)
 
 
+def paired_csv(frame: pd.DataFrame, paired: dict) -> pd.DataFrame:
+    """The tidy frame plus the paired columns (in fractions, like ``success``)."""
+    frame = frame.copy()
+    for col in ("delta", "delta_low", "delta_high", "p_improvement", "mde80"):
+        frame[col] = math.nan
+    for i, r in frame.iterrows():
+        p = paired.get((r["row"], r["nfe"], r["suite"]))
+        if p is not None:
+            frame.loc[i, ["delta", "delta_low", "delta_high", "p_improvement", "mde80"]] = [
+                p.delta, p.ci[0], p.ci[1], p.p_improvement, p.mde80
+            ]
+    return frame
+
+
+def default_tables_dir(sweep_dir: Path) -> Path:
+    """``outputs/tables`` for the project's own sweeps; any other folder keeps its tables inside it,
+    so aggregating a copy never overwrites the project's tables."""
+    own = Path(PROJECT_DIR) / "outputs" / "sweeps"
+    if sweep_dir.resolve().parent == own.resolve():
+        return Path(PROJECT_DIR) / "outputs" / "tables"
+    return sweep_dir / "tables"
+
+
 def problems_of(sweep_dir: Path, runs: list[Run]) -> list[str]:
     found = {(r.row, r.suite, r.seed) for r in runs}
-    problems = [f"unfinished: {r.path}" for r in runs if not r.done]
+    problems = [f"broken: {r.broken}" if r.broken else f"unfinished: {r.path}" for r in runs if not r.done]
     ignore = identity_free_keys(sweep_dir)
     for combo in expected_runs(sweep_dir):
         expected = Run(sweep_dir, combo, False, None, ignore)
@@ -383,11 +517,11 @@ def aggregate(
     sweep_dir = Path(sweep_dir)
     if not sweep_dir.is_dir():
         raise SystemExit(f"no sweep directory {sweep_dir} (run the sweep first, e.g. `make table-{sweep_dir.name}`)")
-    out_dir = Path(out_dir) if out_dir else Path(PROJECT_DIR) / "outputs" / "tables"
+    out_dir = Path(out_dir) if out_dir else default_tables_dir(sweep_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     runs = [r for r in find_runs(sweep_dir) if all(o in r.overrides for o in only or [])]
     spec = sweep_table_spec(sweep_dir)
-    frame, suites = collect(runs, eval_file)
+    frame, suites, cells = collect(runs, eval_file)
     problems = [p for p in problems_of(sweep_dir, runs) if all(o in p for o in only or [])]
     if eval_file:
         problems += [f"no {eval_file}: {r.path}" for r in runs if r.done and not (r.path / eval_file).is_file()]
@@ -396,9 +530,11 @@ def aggregate(
     if frame.empty:
         paths["md"].write_text(f"### {spec['title']}\n\nno finished runs yet\n" + "".join(f"- {p}\n" for p in problems))
         return {"md": paths["md"]}
-    table = pivot(frame, suites, spec.get("delta_vs"))
-    frame.to_csv(paths["csv"], index=False)
-    paths["md"].write_text(to_markdown(table, suites, spec["title"], problems))
+    paired = paired_columns(frame, cells, suites, spec.get("delta_vs"))
+    ref = reference_key(spec.get("delta_vs"), frame)
+    table = pivot(frame, suites, paired, ref)
+    paired_csv(frame, paired).to_csv(paths["csv"], index=False)
+    paths["md"].write_text(to_markdown(table, suites, spec["title"], problems, paired, ref))
     paths["tex"].write_text(to_latex(table, suites, spec["title"]))
     if spec.get("plot") == "scaling":
         paths["png"] = out_dir / f"{name}.png"

@@ -5,6 +5,7 @@ defaults:
   - _self_
 table:
   rows: [alpha]
+  delta_vs: alpha=0.3       # the paper's default
   title: "Source mix alpha (success rate, mean over seeds, 95% CI)"
 hydra:
   mode: MULTIRUN

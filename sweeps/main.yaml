@@ -7,6 +7,7 @@ defaults:
 table:
   rows: [model]             # what distinguishes rows (besides NFE); columns are the suites (task)
   plot: nfe                 # outputs/tables/main.png: success vs NFE per suite
+  delta_vs: model=fm_small@10   # paired Δ per suite against the baseline at 10 steps
   title: "DF vs flow-matching baseline (success rate, mean over seeds, 95% CI)"
 hydra:
   mode: MULTIRUN

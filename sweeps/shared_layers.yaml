@@ -6,6 +6,7 @@ defaults:
   - _self_
 table:
   rows: [shared_layers]
+  delta_vs: shared_layers=1 # df_small's default L_s
   title: "Shared layers L_s of L=4 (success rate, mean over seeds, 95% CI)"
 hydra:
   mode: MULTIRUN

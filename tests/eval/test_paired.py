@@ -1,0 +1,78 @@
+"""Paired Δ, its bootstrap interval, rliable's probability of improvement and the power figure."""
+
+import math
+
+import numpy as np
+import pytest
+
+from dfx.eval.paired import paired_delta, probability_of_improvement
+from dfx.eval.stats import stratified_bootstrap_ci
+
+
+def episodes(successes_by_seed):
+    """seed → task → list of 0/1 → the nested mapping with evaluation seeds 0..n-1."""
+    return {s: {t: dict(enumerate(v)) for t, v in tasks.items()} for s, tasks in successes_by_seed.items()}
+
+
+def test_delta_is_the_mean_over_seeds_of_task_means_of_paired_differences():
+    row = episodes({"0": {"a": [1, 1, 0, 0], "b": [1, 1]}, "1": {"a": [1, 1, 1, 1], "b": [0, 0]}})
+    ref = episodes({"0": {"a": [1, 0, 0, 0], "b": [1, 1]}, "1": {"a": [0, 0, 1, 1], "b": [0, 0]}})
+    # seed 0: tasks a +1/4, b 0 → 1/8; seed 1: a +2/4, b 0 → 1/4; mean 3/16
+    p = paired_delta(row, ref)
+    assert p.delta == pytest.approx(3 / 16)
+    assert p.seeds == 2 and p.episodes == 6
+    assert p.ci[0] <= p.delta <= p.ci[1]
+
+
+def test_only_common_seeds_and_evaluation_seeds_are_paired():
+    row = {"0": {"a": {10: 1.0, 11: 1.0, 12: 1.0}}, "5": {"a": {10: 1.0}}}
+    ref = {"0": {"a": {11: 0.0, 12: 1.0, 13: 0.0}}}
+    p = paired_delta(row, ref)
+    assert p.seeds == 1 and p.episodes == 2 and p.delta == pytest.approx(0.5)
+
+
+def test_identical_rows_give_a_zero_interval_and_even_odds():
+    row = episodes({"0": {"a": [1, 0, 1, 0]}, "1": {"a": [1, 1, 0, 0]}})
+    p = paired_delta(row, row)
+    assert p.delta == 0 and p.ci == (0.0, 0.0) and p.se == 0 and p.mde80 == 0
+    assert p.p_improvement == 0.5
+
+
+def test_probability_of_improvement_against_a_hand_count():
+    # one task; row seeds 0.5, 1.0 vs ref seeds 0.5, 0.0: pairs (tie, >, >, >) → 3.5 / 4
+    assert probability_of_improvement({"0": {"a": 0.5}, "1": {"a": 1.0}}, {"0": {"a": 0.5}, "1": {"a": 0.0}}) == 0.875
+    # averaged over tasks: task b always worse → (0.875 + 0) / 2
+    row = {"0": {"a": 0.5, "b": 0.0}, "1": {"a": 1.0, "b": 0.0}}
+    ref = {"0": {"a": 0.5, "b": 1.0}, "1": {"a": 0.0, "b": 1.0}}
+    assert probability_of_improvement(row, ref) == pytest.approx(0.4375)
+
+
+def test_paired_interval_excludes_zero_where_unpaired_intervals_overlap():
+    """Seeds differ a lot (60/75/90%), the row fixes the same 4 failed episodes of 100 on every seed."""
+    from scipy import stats
+
+    rng = np.random.default_rng(0)
+    ref, row = {}, {}
+    for seed, rate in zip("012", (0.60, 0.75, 0.90)):
+        base = (rng.random(100) < rate).astype(float)
+        better = base.copy()
+        better[np.flatnonzero(base == 0)[:4]] = 1.0
+        ref[seed], row[seed] = {"t": dict(enumerate(base))}, {"t": dict(enumerate(better))}
+
+    def t_interval(runs):
+        values = [np.mean(list(r["t"].values())) for r in runs.values()]
+        half = stats.t.ppf(0.975, 2) * np.std(values, ddof=1) / math.sqrt(3)
+        return np.mean(values) - half, np.mean(values) + half
+
+    (rlo, rhi), (flo, fhi) = t_interval(row), t_interval(ref)
+    assert rlo < fhi and flo < rhi  # unpaired 95% intervals overlap
+    # per-seed episode bootstrap intervals overlap too
+    for s in "012":
+        a = stratified_bootstrap_ci([list(row[s]["t"].values())])
+        b = stratified_bootstrap_ci([list(ref[s]["t"].values())])
+        assert a[0] < b[1]
+    p = paired_delta(row, ref)
+    assert p.delta == pytest.approx(0.04)
+    assert p.ci[0] > 0  # the paired interval excludes 0
+    assert p.p_improvement > 0.5
+    assert 0 < p.mde80 < 0.04

@@ -1,0 +1,92 @@
+"""The aggregator's paired Δ columns and its handling of broken records (issues 10 and 11)."""
+
+import json
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from dfx.aggregate import aggregate
+
+
+def write_run(sweep: Path, row: str, seed: int, successes: dict[str, list[int]], method="fm", nfe=10):
+    run = sweep / row / f"seed={seed}"
+    (run / ".hydra").mkdir(parents=True)
+    (run / ".hydra" / "overrides.yaml").write_text(yaml.safe_dump([row, f"seed={seed}", "task=toy"]))
+    tasks = {
+        t: {"success": float(np.mean(v)), "successes": int(sum(v)), "episodes": len(v),
+            "episodes_detail": [{"seed": 1000 + i, "success": bool(x), "steps": 10} for i, x in enumerate(v)]}
+        for t, v in successes.items()
+    }
+    ev = {"nfe": nfe, "success": float(np.mean([t["success"] for t in tasks.values()])), "success_ci95": [0, 1],
+          "episodes": sum(len(v) for v in successes.values()), "policy_call_ms": 1.0, "tasks": tasks}
+    (run / "results.json").write_text(json.dumps({"by_nfe": {str(nfe): ev}}))
+    summary = {**ev, "tasks": {t: {k: v for k, v in d.items() if k != "episodes_detail"} for t, d in tasks.items()}}
+    metrics = {"model": "fm_small", "method": method, "suite": "toy", "params": {"total": 1, "path": 1},
+               "eval": {str(nfe): summary}}
+    (run / "metrics.json").write_text(json.dumps(metrics))
+    (run / "done").write_text("")
+    return run
+
+
+def write_sweep(tmp_path, name="toy"):
+    sweep = tmp_path / name
+    sweep.mkdir()
+    (sweep / "multirun.yaml").write_text(yaml.safe_dump({
+        "table": {"rows": ["variant"], "delta_vs": "variant=ref", "title": "toy table"},
+        "hydra": {"job": {"config_name": name}, "sweeper": {"params": {}}, "overrides": {"task": []}},
+    }))
+    rng = np.random.default_rng(0)
+    for seed, rate in enumerate((0.60, 0.75, 0.90)):
+        base = (rng.random(100) < rate).astype(int)
+        better = base.copy()
+        better[np.flatnonzero(base == 0)[:4]] = 1
+        write_run(sweep, "variant=ref", seed, {"a": base[:50].tolist(), "b": base[50:].tolist()})
+        write_run(sweep, "variant=new", seed, {"a": better[:50].tolist(), "b": better[50:].tolist()})
+    return sweep
+
+
+def test_paired_delta_column_excludes_zero_where_the_success_intervals_overlap(tmp_path):
+    sweep = write_sweep(tmp_path)
+    md = aggregate(sweep)["md"].read_text()
+    assert md.count("|") and "Δ toy [95% CI]" in md and "P(>ref) toy" in md
+    lines = {line.split(" | ")[0].strip("| "): line.split(" | ") for line in md.splitlines() if "variant=" in line}
+    header = next(line for line in md.splitlines() if line.startswith("| run")).split(" | ")
+    new, ref = lines["variant=new"], lines["variant=ref"]
+    col = header.index("Δ toy [95% CI]")
+    lo, hi = (float(x) for x in new[col].split("[")[1].rstrip("]").split(","))
+    assert new[col].startswith("+4.0") and lo > 0
+    assert ref[col] == "ref"
+    # the unpaired success intervals of the two rows overlap
+    mean_new, half_new = (float(x) for x in new[header.index("toy")].strip("*").split(" ± "))
+    mean_ref, half_ref = (float(x) for x in ref[header.index("toy")].strip("*").split(" ± "))
+    assert mean_new - half_new < mean_ref + half_ref
+    assert "80% power" in md and "- toy:" in md
+    # tables of a folder outside outputs/sweeps stay inside it
+    assert (sweep / "tables" / "toy.md").is_file()
+    csv = (sweep / "tables" / "toy.csv").read_text().splitlines()
+    assert "delta_low" in csv[0] and "p_improvement" in csv[0]
+
+
+def test_broken_metrics_are_listed_not_averaged_and_not_raised(tmp_path):
+    sweep = write_sweep(tmp_path)
+    (sweep / "variant=new" / "seed=1" / "metrics.json").write_text('{"model": "fm_sm')  # truncated
+    (sweep / "variant=new" / "seed=2" / "metrics.json").write_text("{}")
+    md = aggregate(sweep)["md"].read_text()
+    assert "- broken: " in md and "seed=1/metrics.json cannot be read" in md
+    assert "seed=2/metrics.json lacks model, method, params, eval" in md
+    assert "(n=1)" in md  # variant=new keeps its one readable seed, and says so
+
+
+def test_a_folder_named_like_a_project_sweep_takes_neither_its_title_nor_its_tables(tmp_path):
+    from dfx.config import PROJECT_DIR
+
+    sweep = write_sweep(tmp_path, name="main")
+    spec = yaml.safe_load((sweep / "multirun.yaml").read_text())
+    spec["hydra"]["job"]["config_name"] = "toy"  # launched from another config than the folder's name
+    (sweep / "multirun.yaml").write_text(yaml.safe_dump(spec))
+    before = Path(PROJECT_DIR, "outputs", "tables", "main.md")
+    stamp = before.stat().st_mtime if before.exists() else None
+    md = aggregate(sweep)["md"]
+    assert md == sweep / "tables" / "main.md" and "### toy table" in md.read_text()
+    assert (before.stat().st_mtime if before.exists() else None) == stamp

@@ -36,6 +36,21 @@ eval:                       # closed-loop evaluation after training (skipped for
 ckpt_path: last             # resume from <run dir>/checkpoints/last.ckpt when it exists; null = fresh
 
 hydra:
+  help:
+    app_name: python -m dfx.train
+    template: |
+      ${hydra.help.header}
+      == Configuration groups ==
+      Compose your configuration from those groups (group=option)
+
+      ${dfx_config_groups:}
+
+      == Config ==
+      Override anything in the config (foo.bar=value)
+
+      $CONFIG
+
+      ${hydra.help.footer}
   callbacks:
     plan:                   # before a -m sweep: validate every run, count finished ones, estimate time
       _target_: dfx.sweep.SweepPlan

@@ -235,6 +235,9 @@ def main(argv: list[str] | None = None) -> None:
     from hydra import compose, initialize_config_dir
     from omegaconf import open_dict
 
+    from dfx.threads import choose_threads
+
+    print(f"[dfx.bench] {choose_threads(apply=True)[1]}", flush=True)  # before any torch work
     overrides = quote_paths(list(sys.argv[1:] if argv is None else argv))
     with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
         cfg = compose(config_name="bench", overrides=overrides)

@@ -41,7 +41,22 @@ def quote_paths(argv: list[str]) -> list[str]:
     return quoted
 
 
+def config_groups() -> str:
+    """``group: option, ...`` for ``--help``: the choosable options only (``_*`` files are shared parts)."""
+    from dfx.envs.metaworld_tasks import TASKS
+
+    lines = []
+    for group in sorted(p for p in Path(CONF_DIR).iterdir() if p.is_dir()):
+        options = sorted(f.stem for f in group.glob("*.yaml") if not f.stem.startswith("_"))
+        if group.name == "task":
+            options.append(f"or any of the {len(TASKS)} Meta-World task names, e.g. reach-wall-v3")
+        lines.append(f"{group.name}: {', '.join(options)}")
+    return "\n".join(lines)
+
+
 def register_resolvers() -> None:
+    if not OmegaConf.has_resolver("dfx_config_groups"):
+        OmegaConf.register_new_resolver("dfx_config_groups", config_groups)
     if not OmegaConf.has_resolver("dfx_run_name"):
         OmegaConf.register_new_resolver("dfx_run_name", run_name)
     if not OmegaConf.has_resolver("dfx_project_dir"):
@@ -66,6 +81,19 @@ register_single_tasks()
 def _require(ok: bool, message: str) -> None:
     if not ok:
         raise ConfigError(message)
+
+
+def _choice(cfg, group: str) -> str:
+    """The option the user chose for ``group`` (Hydra's runtime choices), else the node's own name."""
+    choice = OmegaConf.select(cfg, f"hydra.runtime.choices.{group}", default=None)
+    if choice is None:
+        try:
+            from hydra.core.hydra_config import HydraConfig
+
+            choice = HydraConfig.get().runtime.choices[group]
+        except Exception:  # noqa: BLE001 - outside a Hydra run (compose API): fall back
+            choice = cfg[group].get("name", "?")
+    return choice
 
 
 def _is_int(value) -> bool:
@@ -97,9 +125,9 @@ def validate_train_config(cfg: DictConfig) -> None:
     """Fail before any data or model work, naming the key, the value and the allowed range."""
     m = cfg.model
     _require(
-        "method" in m and not str(m.get("name", "")).startswith("_"),
-        f"model={m.get('name', '?')} is not a model preset (names starting with '_' are shared parts of presets): "
-        "choose one of `python -m dfx.train --help`'s model options, e.g. model=df_small",
+        all(k in m for k in ("name", "method", "depth", "dim")) and not str(m.name).startswith("_"),
+        f"model={_choice(cfg, 'model')} is not a model preset (files starting with '_' are shared parts of "
+        "presets): choose one of the model options `python -m dfx.train --help` lists, e.g. model=df_small",
     )
     _require(m.method in ("df", "fm"), f"model.method={m.method!r} must be 'df' or 'fm'")
     _require(isinstance(m.depth, int) and m.depth >= 1, f"model.depth={m.depth!r} must be an integer >= 1")

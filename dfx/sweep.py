@@ -96,6 +96,18 @@ def record_launch(sweep_dir: Path, combos: list[list[str]]) -> None:
 
 
 class SweepPlan(Callback):
+    def on_run_start(self, config: DictConfig, **kwargs) -> None:
+        """A single run is validated before Hydra creates its directory: a bad value leaves nothing behind."""
+        from dfx.config import ConfigError, validate_train_config
+        from dfx.errors import full_errors
+
+        try:
+            validate_train_config(config)
+        except ConfigError as err:
+            if full_errors():
+                raise
+            raise SystemExit(f"error: {err}") from None
+
     def on_multirun_start(self, config: DictConfig, **kwargs) -> None:
         from hydra import compose
 
@@ -111,7 +123,8 @@ class SweepPlan(Callback):
                 cfg = compose(config_name=name, overrides=combo, return_hydra_config=True)
                 validate_train_config(cfg)
             except Exception as err:  # noqa: BLE001 - report any composition/validation failure the same way
-                raise SystemExit(f"sweep not launched: the run with overrides {combo} is invalid:\n  {err}") from err
+                message = f"error: sweep not launched: the run with overrides {combo} is invalid: {err}"
+                raise SystemExit(message) from None
             cfgs.append((combo, cfg))
         record_launch(sweep_dir, combos)
         todo, done, step_ms, seconds = [], 0, {}, 0.0

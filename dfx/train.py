@@ -47,6 +47,9 @@ def remove_if_nothing_written(run_dir: Path) -> None:
     """A run that failed before any work leaves no directory behind (only Hydra's own files were there)."""
     if run_dir.is_dir() and {p.name for p in run_dir.iterdir()} <= {".hydra", "train.log", ".lock"}:
         shutil.rmtree(run_dir, ignore_errors=True)
+        parent = run_dir.parent  # the <overrides> level above seed=<s>, if nothing else is in it
+        if parent.is_dir() and not any(parent.iterdir()):
+            parent.rmdir()
 
 
 def run(cfg: DictConfig, run_dir: Path) -> None:

@@ -30,7 +30,9 @@ class EpisodeResult:
     done: bool = False
 
 
-def rollout_batch(policy, envs, seeds, instruction, nfe, max_steps, generator, call_times) -> list[EpisodeResult]:
+def rollout_batch(
+    policy, envs, seeds, instruction, nfe, max_steps, generator, call_times, progress=None
+) -> list[EpisodeResult]:
     """Run ``len(seeds)`` episodes of one task together (one env per episode)."""
     from dfx.envs.metaworld_env import reset
 
@@ -61,6 +63,8 @@ def rollout_batch(policy, envs, seeds, instruction, nfe, max_steps, generator, c
                     break
             if r.done:
                 running.remove(i)
+                if progress is not None:
+                    progress.update(1)
     return results
 
 
@@ -68,6 +72,8 @@ def evaluate_policy(
     policy, tasks: list[str], episodes_per_task: int, nfe: int | None = None, batch_size: int = 20, max_steps: int = 500
 ) -> dict:
     """Success per task (Wilson 95%) and the suite mean (stratified bootstrap 95%)."""
+    from tqdm import tqdm
+
     from dfx.envs.metaworld_env import make_env
     from dfx.envs.metaworld_tasks import INSTRUCTIONS, check_tasks, episode_seed
 
@@ -79,11 +85,14 @@ def evaluate_policy(
         envs = [make_env(task) for _ in range(min(batch_size, episodes_per_task))]
         generator = torch.Generator().manual_seed(seeds[0])  # same noise policy for every checkpoint
         episodes = []
+        # episodes done of this task (a terminal only: disable=None turns the bar off in logs and CI)
+        bar = tqdm(total=len(seeds), desc=f"eval {task} NFE={nfe}", unit="ep", leave=False, disable=None)
         for b in range(0, len(seeds), len(envs)):
             batch = seeds[b : b + len(envs)]
             episodes += rollout_batch(
-                policy, envs[: len(batch)], batch, INSTRUCTIONS[task], nfe, max_steps, generator, call_times
+                policy, envs[: len(batch)], batch, INSTRUCTIONS[task], nfe, max_steps, generator, call_times, bar
             )
+        bar.close()
         for env in envs:
             env.close()
         k = sum(e.success for e in episodes)

@@ -197,6 +197,8 @@ class RankConsistency(L.Callback):
             checksum = torch.stack([v.sum(), (v * v).sum(), (v * torch.cos(idx)).sum()])
         gathered = trainer.strategy.all_gather(checksum).reshape(trainer.world_size, -1).cpu()
         identical = bool((gathered == gathered[0]).all())
-        self.report = {"world_size": trainer.world_size, "ranks_identical": identical, "checksums": gathered.tolist()}
+        seeds = trainer.strategy.all_gather(torch.tensor([torch.initial_seed()], device=v.device)).flatten().tolist()
+        self.report = {"world_size": trainer.world_size, "ranks_identical": identical, "checksums": gathered.tolist(),
+                       "torch_seeds": seeds}
         if not identical:
             raise RuntimeError(f"ranks ended with different weights: {gathered.tolist()}")

@@ -193,8 +193,12 @@ def train(cfg: DictConfig, run_dir: Path) -> dict:
     """Train (or resume) the run in ``run_dir`` and return its metrics (also written to metrics.json)."""
     from lightning.pytorch.utilities import rank_zero_only
 
+    from dfx.threads import choose_threads
+
     run_dir = Path(run_dir)
     start = time.time()
+    threads, note = choose_threads(apply=False)  # training keeps its thread count (reproducibility); warns
+    (log.warning if "oversubscribe" in note else log.info)("training with %s", note)
     L.seed_everything(cfg.seed, workers=True, verbose=False)
     root = dataset_root(cfg)
     ckpt = resume_path(cfg, run_dir)

@@ -2,13 +2,18 @@
 
 import json
 
+import pytest
+
 from tests.conftest import run_cli
 
 
-def test_ddp_on_cpu_ends_with_identical_weights_on_both_ranks(synthetic_root, tmp_path):
+@pytest.mark.parametrize("order", ["d2c", "d2d"])
+def test_ddp_on_cpu_ends_with_identical_weights_on_both_ranks(synthetic_root, tmp_path, order):
+    # d2d trains one branch only: DDP then needs find_unused_parameters (make_strategy), or step 2 fails.
     run_cli(
         "dfx.train",
         "trainer=ddp",
+        f"order={order}",
         "trainer.accelerator=cpu",
         "trainer.devices=2",
         "trainer.precision=32-true",
@@ -23,6 +28,27 @@ def test_ddp_on_cpu_ends_with_identical_weights_on_both_ranks(synthetic_root, tm
     metrics = json.loads((tmp_path / "metrics.json").read_text())
     assert metrics["world_size"] == 2 and metrics["global_step"] == 6
     assert metrics["ranks"]["ranks_identical"] and len(metrics["ranks"]["checksums"]) == 2
+    assert len(set(metrics["ranks"]["torch_seeds"])) == 2  # each rank draws its own noise
+
+
+def test_trainer_gets_num_nodes_strategy_and_slurm_plugin(monkeypatch, tmp_path):
+    from lightning.fabric.plugins.environments import SLURMEnvironment
+    from lightning.pytorch.strategies import DDPStrategy
+
+    from dfx.training.run import make_plugins, make_strategy, make_trainer
+    from tests.conftest import make_cfg
+
+    cfg = make_cfg("trainer=ddp", "trainer.accelerator=cpu", "trainer.devices=1", "trainer.num_nodes=2",
+                   "trainer.precision=32-true", "model=df_tiny", "order=d2d", "task=synthetic")
+    strategy = make_strategy(cfg)
+    assert isinstance(strategy, DDPStrategy) and strategy._ddp_kwargs.get("find_unused_parameters") is True
+    trainer = make_trainer(cfg, tmp_path, [])
+    assert trainer.num_nodes == 2 and isinstance(trainer.strategy, DDPStrategy)
+    for key, value in {"SLURM_NTASKS": "2", "SLURM_JOB_NAME": "dfx", "SLURM_NODELIST": "n1", "SLURM_PROCID": "0",
+                       "SLURM_LOCALID": "0", "SLURM_NODEID": "0", "SLURM_NTASKS_PER_NODE": "1"}.items():
+        monkeypatch.setenv(key, value)
+    (plugin,) = make_plugins()
+    assert isinstance(plugin, SLURMEnvironment) and plugin.auto_requeue is False
 
 
 def test_two_job_sweep_through_the_submitit_local_executor(synthetic_root, tmp_path):

@@ -1,0 +1,111 @@
+"""Bad input fails before any work with one clear line, a non-zero exit, and nothing left behind (issue 10)."""
+
+import json
+
+import pytest
+
+from dfx.config import ConfigError
+from dfx.data.demos import ensure_demos
+from dfx.policies.checkpoint import CheckpointError
+from dfx.training.run import train
+from tests.conftest import make_cfg, run_cli
+
+
+def one_clear_line(proc, *fragments):
+    assert proc.returncode == 1, proc.stderr[-2000:]
+    lines = [line for line in proc.stderr.splitlines() if line.strip()]
+    assert "Traceback" not in proc.stderr and lines and lines[-1].startswith("error: "), proc.stderr[-2000:]
+    for fragment in fragments:
+        assert fragment in lines[-1], lines[-1]
+
+
+@pytest.mark.parametrize(
+    ("overrides", "fragments"),
+    [
+        (["eval.nfe=[3]"], ["eval.nfe=[3]", "1 or 2"]),
+        (["eval.nfe=[]"], ["eval.nfe=[] is empty"]),
+        (["shared_layers=9"], ["shared_layers=9", "0..4"]),
+        (["model=_tiny"], ["model=_tiny is not a model preset"]),
+        (["comm=on", "train_source=predicted"], ["comm=on with train_source=predicted"]),
+        (["eval.episodes_per_task=-1"], ["eval.episodes_per_task=-1"]),
+    ],
+)
+def test_invalid_training_values_fail_before_any_directory_is_made(tmp_path, overrides, fragments):
+    proc = run_cli("dfx.train", *overrides, f"paths.output_dir={tmp_path}", check=False)
+    one_clear_line(proc, *fragments)
+    assert not any(tmp_path.iterdir())  # no stray run directory
+
+
+def test_generate_needs_a_positive_episode_count(tmp_path):
+    for n in (0, -1):
+        proc = run_cli("dfx.generate", "task=synthetic", f"episodes_per_task={n}", f"root={tmp_path / 'x'}",
+                       check=False)
+        one_clear_line(proc, f"episodes_per_task={n} must be an integer >= 1")
+    assert not (tmp_path / "x").exists()
+
+
+def test_help_lists_only_choosable_options():
+    out = run_cli("dfx.train", "--help").stdout
+    groups = {
+        line.split(":")[0]: line.split(": ", 1)[1].split(", ")
+        for line in out.splitlines() if ": " in line and not line.startswith(" ")
+    }
+    assert "df_small" in groups["model"] and not [o for o in groups["model"] if o.startswith("_")]
+    assert "mt10" in groups["task"] and not [o for o in groups["task"] if o.startswith("_")]
+
+
+@pytest.fixture(scope="module")
+def reach(tmp_path_factory):
+    """A 2-episode reach-v3 dataset and df_tiny / fm_tiny checkpoints trained on it for 2 steps."""
+    base = tmp_path_factory.mktemp("reach")
+    root = ensure_demos(make_cfg("task=reach-v3").task, base, root=base / "reach", episodes_per_task=2)
+    ckpts = {}
+    for model in ("df_tiny", "fm_tiny"):
+        cfg = make_cfg("task=reach-v3", f"model={model}", f"data.root={root}", "trainer.max_steps=2",
+                       "trainer.val_every_n_steps=2", "trainer.enable_progress_bar=false", "data.batch_size=8")
+        ckpts[model] = train(cfg, base / model)["checkpoint"]
+    return root, ckpts
+
+
+def test_a_dataset_of_other_tasks_is_refused(reach, tmp_path):
+    root, _ = reach
+    cfg = make_cfg("task=push-v3", "model=df_tiny", f"data.root={root}")
+    with pytest.raises(ConfigError, match=r"holds demonstrations of \['reach-v3'\].*task=push-v3"):
+        train(cfg, tmp_path / "run")
+    assert not (tmp_path / "run").exists()
+
+
+def test_resuming_from_a_checkpoint_of_another_model_names_both(reach, tmp_path):
+    root, ckpts = reach
+    cfg = make_cfg("task=reach-v3", "model=df_tiny", f"data.root={root}", f"ckpt_path={ckpts['fm_tiny']}")
+    with pytest.raises(CheckpointError, match=r"model.name=fm_tiny, model.method=fm.*model.name=df_tiny"):
+        train(cfg, tmp_path / "run")
+
+
+def test_evaluate_refuses_bad_settings_and_keeps_the_results_file(reach):
+    from dfx.evaluate import evaluate_checkpoint, run_dir_of
+
+    _, ckpts = reach
+    results = run_dir_of(ckpts["df_tiny"]) / "results.json"
+    results.write_text('{"kept": true}')
+    for kwargs, match in (({"nfe": []}, r"nfe=\[\] is empty"), ({"nfe": [3]}, "1 or 2"),
+                          ({"episodes_per_task": 0}, "episodes_per_task=0")):
+        with pytest.raises(ConfigError, match=match):
+            evaluate_checkpoint(ckpts["df_tiny"], **kwargs)
+    assert json.loads(results.read_text()) == {"kept": True}
+    proc = run_cli("dfx.evaluate", f"ckpt={ckpts['df_tiny']}", "nfe=[]", check=False)
+    one_clear_line(proc, "nfe=[] is empty")
+
+
+def test_a_reevaluation_writes_beside_the_training_record_never_over_it(reach):
+    from dfx.evaluate import run_dir_of
+
+    _, ckpts = reach
+    run_dir = run_dir_of(ckpts["fm_tiny"])
+    (run_dir / "results.json").write_text('{"training": true}')
+    run_cli("dfx.evaluate", f"ckpt={ckpts['fm_tiny']}", "nfe=[1]", "episodes_per_task=2")
+    out = run_dir / "evals" / "reach-v3-nfe1-2ep.json"
+    assert json.loads(out.read_text())["by_nfe"]["1"]["episodes"] == 2
+    assert json.loads((run_dir / "results.json").read_text()) == {"training": True}
+    again = run_cli("dfx.evaluate", f"ckpt={ckpts['fm_tiny']}", "nfe=[1]", "episodes_per_task=2", check=False)
+    one_clear_line(again, "exists: pass overwrite=true")

@@ -11,13 +11,12 @@ from __future__ import annotations
 
 import json
 import logging
-import sys
 from pathlib import Path
 
 import numpy as np
 import torch
 
-from dfx.config import CONF_DIR, quote_paths
+from dfx.cli import compose_cli
 from dfx.errors import report_errors
 
 log = logging.getLogger("dfx.evaluate")
@@ -156,11 +155,8 @@ def print_results(results: dict) -> None:
 
 @report_errors
 def main(argv: list[str] | None = None) -> None:
-    from hydra import compose, initialize_config_dir
-
     logging.basicConfig(level=logging.INFO, format="[%(name)s] %(message)s")
-    with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
-        cfg = compose(config_name="evaluate", overrides=quote_paths(list(sys.argv[1:] if argv is None else argv)))
+    cfg = compose_cli("evaluate", argv)
     task_cfg = cfg.get("task")
     out = cfg.out
     if out is None:  # a re-evaluation never lands on the training run's own results.json

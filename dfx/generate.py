@@ -6,9 +6,7 @@ with the same settings; a dataset left half-written by a killed run is rebuilt).
 
 from __future__ import annotations
 
-import sys
-
-from dfx.config import CONF_DIR, quote_paths
+from dfx.cli import compose_cli
 from dfx.errors import report_errors
 
 
@@ -16,14 +14,11 @@ from dfx.errors import report_errors
 def main(argv: list[str] | None = None) -> None:
     import logging
 
-    from hydra import compose, initialize_config_dir
-
     from dfx.data.demos import ensure_demos
     from dfx.data.writer import read_manifest
 
     logging.basicConfig(level=logging.INFO, format="[%(name)s] %(message)s")
-    with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
-        cfg = compose(config_name="generate", overrides=quote_paths(list(sys.argv[1:] if argv is None else argv)))
+    cfg = compose_cli("generate", argv)
     root = ensure_demos(cfg.task, cfg.paths.data_dir, cfg.root, cfg.episodes_per_task, cfg.expert)
     manifest = read_manifest(root)
     print(f"dataset {root}: {manifest['episodes']} episodes, {manifest['frames']} frames")

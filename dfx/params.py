@@ -6,11 +6,11 @@ Built on the meta device, so paper-scale configs are counted without allocating 
 from __future__ import annotations
 
 import json
-import sys
 
 import torch
 from torch import nn
 
+from dfx.cli import compose_cli
 from dfx.config import validate_train_config
 from dfx.errors import report_errors
 
@@ -82,12 +82,7 @@ def format_table(name: str, cfg, report: dict) -> str:
 
 @report_errors
 def main(argv: list[str] | None = None) -> None:
-    from hydra import compose, initialize_config_dir
-
-    from dfx.config import CONF_DIR
-
-    with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
-        cfg = compose(config_name="params", overrides=list(sys.argv[1:] if argv is None else argv))
+    cfg = compose_cli("params", argv)
     validate_train_config(cfg)
     if cfg.format not in ("table", "json"):
         raise SystemExit(f"format={cfg.format!r} must be 'table' or 'json'")

@@ -9,13 +9,12 @@ Chunks: 5 tasks × 40 chunks without padding, fixed seed; 95% percentile bootstr
 from __future__ import annotations
 
 import csv
-import sys
 from pathlib import Path
 
 import numpy as np
 import torch
 
-from dfx.config import CONF_DIR, quote_paths
+from dfx.cli import compose_cli
 from dfx.errors import report_errors
 from dfx.eval.stats import bootstrap_ci
 from dfx.eval.structure_metrics import direction_similarity, normalized_path, shape_error
@@ -142,14 +141,12 @@ def markdown(rows: list[dict]) -> str:
 
 @report_errors
 def main(argv: list[str] | None = None) -> None:
-    from hydra import compose, initialize_config_dir
     from torch.utils.tensorboard import SummaryWriter
 
     from dfx.evaluate import run_dir_of
     from dfx.policies.checkpoint import CheckpointError, load_policy
 
-    with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
-        args = compose(config_name="structure", overrides=quote_paths(list(sys.argv[1:] if argv is None else argv)))
+    args = compose_cli("structure", argv)
     df, cfg = load_policy(args.ckpt)
     fm, fm_cfg = load_policy(args.baseline)
     if df.method != "df" or fm.method != "fm":

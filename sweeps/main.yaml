@@ -1,6 +1,6 @@
 # Paper Tables 1/5 shape: DF (2 NFE) vs the flow-matching baseline at NFE 10/4/2/1, per suite.
 #   make table-main       (= python -m dfx.train --config-dir sweeps --config-name main, then dfx.aggregate)
-# Any scale: ... model=df_base,fm_base    More suites: ... task=mt10,bimodal,hard
+# Any scale: ... model=df_base,fm_base    More suites: ... task=mt10,hard_mixed,bimodal
 defaults:
   - train
   - _self_
@@ -14,5 +14,5 @@ hydra:
   sweeper:
     params:
       seed: 0,1,2           # listed first so that early runs already cover every row
-      task: mt10,bimodal
+      task: mt10,hard_mixed
       model: df_small,fm_small

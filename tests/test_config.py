@@ -91,3 +91,18 @@ def test_sweep_run_paths_are_quoted_for_hydra():
     assert quote_paths(["ckpt=plain/last.ckpt", f"out='{path}'"]) == ["ckpt=plain/last.ckpt", f"out='{path}'"]
     cfg = make_cfg(*quote_paths([f"data.root={path}"]))
     assert cfg.data.root == path
+
+
+def test_evaluation_settings_are_not_part_of_a_run_identity():
+    from hydra import compose, initialize_config_dir
+
+    from dfx.config import CONF_DIR
+
+    with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
+        cfg = compose("train", overrides=["eval.episodes_per_task=10"], return_hydra_config=True)
+    excluded = set(cfg.hydra.job.config.override_dirname.exclude_keys)
+    assert {f"eval.{k}" for k in cfg.eval} <= excluded
+    assert cfg.eval.episodes_per_task == 10
+    with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
+        assert compose("evaluate", overrides=["ckpt=x"]).episodes_per_task == 50  # the paper's protocol
+        assert compose("train").eval.episodes_per_task == 50

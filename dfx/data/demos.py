@@ -22,6 +22,7 @@ from dfx.locks import path_lock
 log = logging.getLogger(__name__)
 # Bump when a generator changes what it writes for the same settings (old datasets are then not reused).
 GENERATOR_VERSION = {"metaworld": 3, "synthetic": 1}
+STYLE_VERSION = {"mixed": 2}  # bump when an expert style's defaults change (only its datasets are renamed)
 
 
 class DatasetSettingsError(DfxError, ValueError):
@@ -50,6 +51,8 @@ def demo_settings(task_cfg: DictConfig, episodes_per_task: int | None = None, ex
         "state_dim": t["state_dim"],
         "action_dim": t["action_dim"],
     }
+    if settings["expert"] in STYLE_VERSION:
+        settings["style_version"] = STYLE_VERSION[settings["expert"]]
     for optional in ("image_size", "expert_options"):
         if t.get(optional) is not None:
             settings[optional] = t[optional]

@@ -36,11 +36,12 @@ DEFAULTS = {
     "truncate_after_success": 10,
     "max_attempts_factor": 3,
     # mixed: operator k leaves towards start + via (metres) for up to via_steps, then follows the
-    # scripted policy at gain × its speed. Direct / slow over the left / fast over the right.
+    # scripted policy at gain × its speed. Direct / over the left / over the right and faster.
+    # (A slower operator, gain 0.6, failed every stick-push and shelf-place episode: too weak to push.)
     "operators": [
         {"via": [0.0, 0.0, 0.0], "gain": 1.0},
-        {"via": [-0.1, 0.0, 0.08], "gain": 0.6},
-        {"via": [0.1, 0.0, 0.08], "gain": 1.4},
+        {"via": [-0.08, 0.0, 0.05], "gain": 1.0},
+        {"via": [0.08, 0.0, 0.05], "gain": 1.4},
     ],
 }
 

@@ -35,7 +35,20 @@ def test_seeded_resets_are_continuous_and_repeatable():
     assert a.shape == (39,)
 
 
-@pytest.mark.parametrize("style", ["clean", "noisy", "multimodal"])
+def test_mixed_operators_take_different_routes_from_one_layout():
+    """Each operator of the mixed expert succeeds, and their first moves point different ways."""
+    env = make_env("push-v3")
+    seed = episode_seed("push-v3", "demo", 0)
+    first_moves = []
+    for op in OPTIONS["operators"]:
+        states, actions, first = run_expert_episode(env, "push-v3", seed, "mixed", {**OPTIONS, "operators": [op]}, 500)
+        assert first is not None
+        first_moves.append(actions[0, :3])
+    direct, left, right = first_moves
+    assert left[0] < direct[0] - 0.3 and right[0] > direct[0] + 0.3  # away from the start along x, opposite ways
+
+
+@pytest.mark.parametrize("style", ["clean", "noisy", "multimodal", "mixed"])
 def test_expert_styles_succeed(style):
     env = make_env("reach-v3")
     firsts = [

@@ -30,9 +30,23 @@ def one_clear_line(proc, *fragments):
         (["eval.episodes_per_task=-1"], ["eval.episodes_per_task=-1"]),
     ],
 )
-def test_invalid_training_values_fail_before_any_directory_is_made(tmp_path, overrides, fragments):
+def test_invalid_training_values_name_the_key(overrides, fragments):
+    from hydra import compose, initialize_config_dir
+
+    from dfx.config import CONF_DIR, validate_train_config
+
+    with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
+        cfg = compose("train", overrides=overrides, return_hydra_config=True)
+    with pytest.raises(ConfigError) as err:
+        validate_train_config(cfg)
+    for fragment in fragments:
+        assert fragment in str(err.value)
+
+
+@pytest.mark.parametrize("overrides", [["eval.nfe=[3]"], ["model=_tiny"]])
+def test_invalid_values_fail_with_one_line_before_any_directory_is_made(tmp_path, overrides):
     proc = run_cli("dfx.train", *overrides, f"paths.output_dir={tmp_path}", check=False)
-    one_clear_line(proc, *fragments)
+    one_clear_line(proc, overrides[0].split("[")[0])
     assert not any(tmp_path.iterdir())  # no stray run directory
 
 

@@ -197,7 +197,7 @@ def train(cfg: DictConfig, run_dir: Path) -> dict:
 
     run_dir = Path(run_dir)
     start = time.time()
-    threads, note = choose_threads(apply=False)  # training keeps its thread count (reproducibility); warns
+    _, note = choose_threads(apply=False)  # training keeps its thread count (reproducibility); warns
     (log.warning if "oversubscribe" in note else log.info)("training with %s", note)
     L.seed_everything(cfg.seed, workers=True, verbose=False)
     root = dataset_root(cfg)

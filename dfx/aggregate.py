@@ -349,7 +349,8 @@ def power_lines(paired: dict, ref) -> list[str]:
             seeds = max(p.seeds for k, p in paired.items() if k[2] == suite)
             pairs = max(p.episodes for k, p in paired.items() if k[2] == suite)
             span = f"{100 * min(mdes):.1f}" + (f"-{100 * max(mdes):.1f}" if max(mdes) - min(mdes) >= 5e-4 else "")
-            lines.append(f"- {suite}: {span} points ({seeds} seeds × {pairs} paired episodes)")
+            plural = "s" if seeds != 1 else ""
+            lines.append(f"- {suite}: {span} points ({seeds} seed{plural} × {pairs} paired episodes)")
     return lines
 
 

@@ -96,8 +96,10 @@ def evaluate_checkpoint(
     out=None,
     tensorboard: bool = True,
     overwrite: bool = True,
+    reevaluation: bool = False,
 ) -> dict:
-    """Roll out ``ckpt`` and write the results to ``out`` (default: the run's ``results.json``).
+    """Roll out ``ckpt`` and write the results to ``out``; without ``out``, to the run's ``results.json``
+    (the training record) or, with ``reevaluation``, to :func:`reevaluation_path` beside it.
 
     Every argument is checked before any rollout; with ``overwrite=False`` an existing ``out`` is an error.
     """
@@ -112,7 +114,12 @@ def evaluate_checkpoint(
     task_cfg = task_cfg if task_cfg is not None else cfg.task
     check_compatible(cfg, task_cfg)
     nfes = nfe_list(checked_nfes(nfe, cfg.model.method, key="nfe"), policy.default_nfe)
-    out = Path(out) if out else run_dir_of(ckpt) / "results.json"
+    if out:
+        out = Path(out)
+    elif reevaluation:
+        out = reevaluation_path(run_dir_of(ckpt), task_cfg.name, nfes, episodes_per_task)
+    else:
+        out = run_dir_of(ckpt) / "results.json"
     if out.exists() and not overwrite:
         raise ConfigError(f"{out} exists: pass overwrite=true to replace it, or out=<another file>")
     results = {
@@ -157,19 +164,10 @@ def print_results(results: dict) -> None:
 def main(argv: list[str] | None = None) -> None:
     logging.basicConfig(level=logging.INFO, format="[%(name)s] %(message)s")
     cfg = compose_cli("evaluate", argv)
-    task_cfg = cfg.get("task")
-    out = cfg.out
-    if out is None:  # a re-evaluation never lands on the training run's own results.json
-        from dfx.config import checked_nfes
-        from dfx.policies.checkpoint import load_policy
-
-        policy, ckpt_cfg = load_policy(cfg.ckpt)
-        nfes = checked_nfes(cfg.nfe, ckpt_cfg.model.method, key="nfe") or [policy.default_nfe]
-        suite = (task_cfg or ckpt_cfg.task).name
-        out = reevaluation_path(run_dir_of(Path(cfg.ckpt)), suite, nfes, cfg.episodes_per_task)
     results = evaluate_checkpoint(
-        cfg.ckpt, task_cfg, cfg.nfe, cfg.episodes_per_task, cfg.batch_size, cfg.max_steps, out,
+        cfg.ckpt, cfg.get("task"), cfg.nfe, cfg.episodes_per_task, cfg.batch_size, cfg.max_steps, cfg.out,
         overwrite=bool(cfg.overwrite),
+        reevaluation=True,  # never onto the training run's own results.json unless out= says so
     )
     print_results(results)
 

@@ -78,7 +78,7 @@ class RngState(L.Callback):
             states["cuda"] = torch.cuda.get_rng_state_all()
         trainer = self._trainer
         if trainer is not None and trainer.world_size > 1:  # every rank calls state_dict when saving
-            gathered = trainer.strategy.all_gather(states["torch"].to(pl_module_device(trainer)))
+            gathered = trainer.strategy.all_gather(states["torch"].to(trainer.strategy.root_device))
             states["torch_per_rank"] = [g.cpu() for g in gathered]
         return states
 
@@ -101,10 +101,6 @@ class RngState(L.Callback):
             torch.cuda.set_rng_state_all(states["cuda"])
 
 
-def pl_module_device(trainer):
-    return trainer.strategy.root_device
-
-
 class StepProgressBar(TQDMProgressBar):
     """Training progress in optimizer steps of ``max_steps`` (not epochs), with loss and time left.
 
@@ -115,12 +111,14 @@ class StepProgressBar(TQDMProgressBar):
 
     def __init__(self, every_n_steps: int = 25, enabled: bool = True):
         super().__init__()
-        self.every_n_steps, self.enabled = max(1, every_n_steps), enabled
+        if not enabled:
+            self.disable()  # Lightning's own bars (validation) then stay silent too
+        self.every_n_steps = max(1, every_n_steps)
         self._start_time = self._start_step = None
 
     def on_train_start(self, trainer, pl_module) -> None:
         self._start_time, self._start_step = time.perf_counter(), trainer.global_step
-        if self.enabled:
+        if self.is_enabled:
             self.train_progress_bar = self.init_train_tqdm()
             self.train_progress_bar.reset(total=trainer.max_steps)
             self.train_progress_bar.initial = trainer.global_step
@@ -133,7 +131,7 @@ class StepProgressBar(TQDMProgressBar):
     def on_train_batch_end(self, trainer, pl_module, outputs, batch, batch_idx) -> None:
         step, total = trainer.global_step, trainer.max_steps
         loss = trainer.callback_metrics.get("train/loss")
-        if self.enabled:
+        if self.is_enabled:
             self.train_progress_bar.n = step
             if loss is not None:
                 self.train_progress_bar.set_postfix(loss=f"{float(loss):.4f}", refresh=False)
@@ -149,24 +147,8 @@ class StepProgressBar(TQDMProgressBar):
         pass
 
     def on_train_end(self, trainer, pl_module) -> None:
-        if self.enabled and self.train_progress_bar is not None:
+        if self.is_enabled:
             self.train_progress_bar.close()
-
-    def on_validation_batch_end(self, *args, **kwargs) -> None:
-        if self.enabled:
-            super().on_validation_batch_end(*args, **kwargs)
-
-    def on_validation_start(self, trainer, pl_module) -> None:
-        if self.enabled:
-            super().on_validation_start(trainer, pl_module)
-
-    def on_validation_end(self, trainer, pl_module) -> None:
-        if self.enabled:
-            super().on_validation_end(trainer, pl_module)
-
-    def on_validation_batch_start(self, *args, **kwargs) -> None:
-        if self.enabled:
-            super().on_validation_batch_start(*args, **kwargs)
 
 
 def _minutes(seconds: float) -> str:

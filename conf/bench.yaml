@@ -1,7 +1,13 @@
 # `python -m dfx.bench model=df_small [ckpt=...] [out=DIR]`: DF@2 vs the baseline at NFE 10/4/2.
+# `python -m dfx.bench mode=train model=df_small [trainer.precision=bf16-mixed]`: training step time,
+#   dfx's Lightning loop next to a bare PyTorch loop (same policy, optimizer, batches).
 defaults:
   - train
   - _self_
+mode: latency         # latency (inference, batch 1) | train (training step throughput)
+train_steps: 40       # mode=train: steps per timed block
+train_rounds: 3       # mode=train: Lightning and bare blocks, alternating
+train_skip: 5         # mode=train: warm-up steps dropped at the start of each block
 ckpt: null            # DF checkpoint (null = random weights: latency does not depend on them)
 baseline_ckpt: null   # baseline checkpoint (null = random weights)
 nfe: [10, 4, 2]       # baseline NFE settings

@@ -27,6 +27,7 @@ optim:                      # SPEC §4.6: AdamW + warm-up + cosine; lr set by th
   eps: 1.0e-8
   weight_decay: 1.0e-8
   warmup_steps: ${model.warmup_steps}
+  fused: false              # true: AdamW as one fused kernel (measured: docs in RESULTS.md, training throughput)
 
 eval:                       # closed-loop evaluation after training (skipped for tasks without an env)
   episodes_per_task: 50     # the paper's protocol: 50 rollouts per task, replanning every H = 8 actions

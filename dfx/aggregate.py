@@ -232,35 +232,48 @@ def collect(runs: list[Run], eval_file: str | None = None) -> tuple[pd.DataFrame
     return pd.DataFrame.from_records(records), suites, cells
 
 
-def reference_key(delta_vs: str | None, frame: pd.DataFrame) -> tuple[str, int] | None:
-    """``"row"`` or ``"row@nfe"`` → (row, nfe); without @nfe the reference row's largest NFE."""
-    if not delta_vs:
-        return None
-    row, _, nfe = str(delta_vs).partition("@")
+def row_key(name: str, frame: pd.DataFrame) -> tuple[str, int] | None:
+    """``"row"`` or ``"row@nfe"`` → (row, nfe) of the table; without @nfe the row's largest NFE."""
+    row, _, nfe = str(name).partition("@")
     hit = frame[frame["row"] == row]
     if not len(hit):
         return None
     return row, int(nfe) if nfe else int(hit["nfe"].max())
 
 
-def paired_columns(frame: pd.DataFrame, cells: dict, suites: list[str], delta_vs: str | None) -> dict:
-    """(row, nfe, suite) → Paired against the reference row of the same suite (same seeds, same episodes)."""
+def reference_keys(delta_vs, frame: pd.DataFrame) -> dict[tuple[str, int], tuple[str, int]]:
+    """(row, nfe) → the (row, nfe) its Δ is taken against. ``delta_vs`` is one reference for every row
+    (``"model=fm_small@10"``) or one per row (``{model=df_tiny: model=fm_tiny@10, ...}``: DF of each
+    scale against the baseline of that scale); rows without a reference get no Δ."""
+    if not delta_vs:
+        return {}
+    pairs = delta_vs.items() if isinstance(delta_vs, dict) else [(None, delta_vs)]
+    keys = [tuple(k) for k in frame[["row", "nfe"]].drop_duplicates().itertuples(index=False)]
+    out = {}
+    for row, ref_name in pairs:
+        ref = row_key(ref_name, frame)
+        if ref is None:
+            continue
+        for key in keys:
+            if key != ref and (row is None or key[0] == row):
+                out[key] = ref
+    return out
+
+
+def paired_columns(cells: dict, refs: dict) -> dict:
+    """(row, nfe, suite) → Paired against the row's reference in the same suite (same seeds, same episodes)."""
     from dfx.eval.paired import paired_delta
 
-    ref = reference_key(delta_vs, frame)
-    if ref is None:
-        return {}
     out = {}
     for (row, nfe, suite), cell in cells.items():
-        if (row, nfe) == ref:
-            continue
-        base = cells.get((*ref, suite))
+        ref = refs.get((row, nfe))
+        base = cells.get((*ref, suite)) if ref else None
         if base is not None and cell.episodes and base.episodes:
             out[(row, nfe, suite)] = paired_delta(cell.episodes, base.episodes)
     return out
 
 
-def pivot(frame: pd.DataFrame, suites: list[str], paired: dict, ref: tuple | None = None) -> pd.DataFrame:
+def pivot(frame: pd.DataFrame, suites: list[str], paired: dict, refs: dict | None = None) -> pd.DataFrame:
     """Rows (row, nfe) × suites (+ each suite's paired Δ and P(improvement)), and the average over suites."""
     rows = []
     for (row, nfe), group in frame.groupby(["row", "nfe"], sort=False):
@@ -278,7 +291,7 @@ def pivot(frame: pd.DataFrame, suites: list[str], paired: dict, ref: tuple | Non
             line[s] = tuple(hit[["success", "ci_low", "ci_high", "seeds"]].iloc[0]) if len(hit) else None
             if paired:
                 p = paired.get((row, nfe, s))
-                is_ref = ref is not None and (row, nfe) == tuple(ref)
+                is_ref = (row, nfe) in set((refs or {}).values())
                 line[f"delta:{s}"] = "ref" if is_ref else p
                 line[f"p_imp:{s}"] = "ref" if is_ref else p.p_improvement if p is not None else math.nan
         present = [line[s][0] for s in suites if line[s] is not None]
@@ -339,11 +352,11 @@ def render(value, key) -> str:
     return str(value)
 
 
-def power_lines(paired: dict, ref) -> list[str]:
+def power_lines(paired: dict) -> list[str]:
     """The smallest Δ this table detects with 80% power, per suite (from the measured variance)."""
     lines = []
     for suite in sorted({k[2] for k in paired}):
-        mdes = [p.mde80 for (row, nfe, s), p in paired.items() if s == suite and (row, nfe) != tuple(ref)]
+        mdes = [p.mde80 for (row, nfe, s), p in paired.items() if s == suite]
         mdes = [m for m in mdes if not math.isnan(m)]
         if mdes:
             seeds = max(p.seeds for k, p in paired.items() if k[2] == suite)
@@ -354,7 +367,17 @@ def power_lines(paired: dict, ref) -> list[str]:
     return lines
 
 
-def to_markdown(table, suites, title, problems, paired=None, ref=None) -> str:
+def reference_text(refs: dict) -> str:
+    """"the reference row (X at NFE n)", or each row's own reference when they differ."""
+    named = lambda key: f"{key[0]} at NFE {key[1]}"  # noqa: E731
+    targets = sorted(set(refs.values()))
+    if len(targets) == 1:
+        return f"the reference row ({named(targets[0])})"
+    by_row = sorted({(row, ref) for (row, _), ref in refs.items()})
+    return "each row's reference (" + "; ".join(f"{row} → {named(ref)}" for row, ref in by_row) + ")"
+
+
+def to_markdown(table, suites, title, problems, paired=None, refs=None, verdicts=None) -> str:
     cols = columns(suites, table)
     lines = [
         f"### {title}",
@@ -376,16 +399,20 @@ def to_markdown(table, suites, title, problems, paired=None, ref=None) -> str:
         "call during evaluation (median over the row's runs of each run's mean).",
     ]
     if paired:
-        ref_text = f"{ref[0]} at NFE {ref[1]}"
         lines += [
             "",
-            f"Δ: paired difference to the reference row ({ref_text}) of the same suite, in points, with the 95% "
+            f"Δ: paired difference to {reference_text(refs)} of the same suite, in points, with the 95% "
             "interval of a paired bootstrap over training seeds and, within each seed, evaluation episodes "
             "(same seed index, same evaluation seeds). P(>ref): rliable's probability of improvement over "
             "per-seed task success rates. Smallest Δ detectable with 80% power (2.80 × the bootstrap "
             "standard error of Δ):",
-            *power_lines(paired, ref),
+            *power_lines(paired),
         ]
+    if verdicts:
+        lines += ["", "#### Paper vs dfx", "", *verdicts, "",
+                  "Verdict: agrees / disagrees where dfx's 95% interval excludes 0 on the paper's side / the other "
+                  "side; not separated where it contains 0 (the smallest detectable Δ above says how large an "
+                  "effect this table could see). A paper Δ under 0.5 points is read as a claim of no effect."]
     if problems:
         lines += ["", "**Not in the table** (missing or unfinished runs):", *[f"- {p}" for p in problems]]
     return "\n".join(lines) + "\n"
@@ -531,11 +558,17 @@ def aggregate(
     if frame.empty:
         paths["md"].write_text(f"### {spec['title']}\n\nno finished runs yet\n" + "".join(f"- {p}\n" for p in problems))
         return {"md": paths["md"]}
-    paired = paired_columns(frame, cells, suites, spec.get("delta_vs"))
-    ref = reference_key(spec.get("delta_vs"), frame)
-    table = pivot(frame, suites, paired, ref)
+    refs = reference_keys(spec.get("delta_vs"), frame)
+    paired = paired_columns(cells, refs)
+    table = pivot(frame, suites, paired, refs)
+    verdicts = None
+    if spec.get("paper") and paired:
+        from dfx.eval.verdict import verdict_lines
+
+        verdicts = verdict_lines(spec["paper"], paired, suites, lambda name: row_key(name, frame),
+                                 spec.get("paper_source", ""))
     paired_csv(frame, paired).to_csv(paths["csv"], index=False)
-    paths["md"].write_text(to_markdown(table, suites, spec["title"], problems, paired, ref))
+    paths["md"].write_text(to_markdown(table, suites, spec["title"], problems, paired, refs, verdicts))
     paths["tex"].write_text(to_latex(table, suites, spec["title"]))
     if spec.get("plot") == "scaling":
         paths["png"] = out_dir / f"{name}.png"

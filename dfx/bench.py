@@ -13,6 +13,7 @@ from __future__ import annotations
 import contextlib
 import copy
 import csv
+import json
 import resource
 import sys
 import time
@@ -23,7 +24,7 @@ import numpy as np
 import torch
 
 from dfx.config import CONF_DIR, PROJECT_DIR, quote_paths
-from dfx.errors import report_errors
+from dfx.errors import ConfigError, report_errors
 from dfx.models.context import LayerwiseContext
 
 COLUMNS = [
@@ -250,6 +251,10 @@ def main(argv: list[str] | None = None) -> None:
             if cfg.device == "auto"
             else cfg.device
         )
+        if cfg.mode == "train":
+            return train_bench(cfg)
+        if cfg.mode != "latency":
+            raise ConfigError(f"mode={cfg.mode!r} is not one of latency, train")
         torch.manual_seed(0)
         df, fm = build_pair(cfg, device)
     state = torch.randn(1, cfg.task.state_dim, device=device)
@@ -284,6 +289,21 @@ def main(argv: list[str] | None = None) -> None:
     if cfg.profile:
         print(profile_passes(df, fm, state, tasks, context, device))
     print(f"wrote {out / 'bench.csv'} and {out / 'bench.md'}")
+
+
+def train_bench(cfg) -> None:
+    """Training step time: dfx's Lightning loop vs a bare loop (dfx.training.throughput)."""
+    from dfx.training.run import dataset_root
+    from dfx.training.throughput import measure, report
+
+    result = measure(cfg, dataset_root(cfg), cfg.train_steps, cfg.train_rounds, cfg.train_skip)
+    text = report(cfg, result, torch.get_num_threads()) + "\n"
+    out = Path(cfg.out) if cfg.out else Path(PROJECT_DIR) / "outputs" / "bench" / f"train-{cfg.model.name}"
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "train_bench.md").write_text(text)
+    (out / "train_bench.json").write_text(json.dumps(result, indent=2))
+    print(text)
+    print(f"wrote {out / 'train_bench.md'} and {out / 'train_bench.json'}")
 
 
 def profile_passes(df, fm, state, tasks, context, device, calls: int = 20) -> str:

@@ -1,12 +1,21 @@
-# Paper Table 4 shape: ablations of DF, with the difference to DF.
+# Paper Table 4 shape: ablations of DF, with the difference to DF, on the reporting suite.
 #   make table-ablation
 defaults:
   - train
+  - override task: hard_mixed   # the reporting suite (RESULTS.md): mt10 is saturated
   - _self_
 table:
   rows: [variant]
   delta_vs: variant=df
   title: "Ablations (success rate, mean over seeds, 95% CI; delta vs DF)"
+  paper_source: "Table 4, LIBERO-Long"
+  paper:                        # the paper's Δ vs DF, in points
+    variant=d2d: -1.6
+    variant=c2c: -3.4
+    variant=no_guided_source: -2.6
+    variant=no_one_step: -1.8
+    variant=branch_comm: -4.8
+    variant=predicted_source: +0.1
 hydra:
   mode: MULTIRUN
   sweeper:

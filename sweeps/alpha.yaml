@@ -6,6 +6,10 @@ defaults:
 table:
   rows: [alpha]
   delta_vs: alpha=0.3       # the paper's default
+  paper_source: "Table 7, LIBERO-Long"
+  paper:
+    alpha=0.5: -2.0
+    alpha=0.7: -4.2
   title: "Source mix alpha (success rate, mean over seeds, 95% CI)"
 hydra:
   mode: MULTIRUN

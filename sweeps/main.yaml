@@ -8,6 +8,11 @@ table:
   rows: [model]             # what distinguishes rows (besides NFE); columns are the suites (task)
   plot: nfe                 # outputs/tables/main.png: success vs NFE per suite
   delta_vs: model=fm_small@10   # paired Δ per suite against the baseline at 10 steps
+  paper_source: "Table 5, LIBERO average, vs StarVLA NFE 10"
+  paper:
+    model=df_small@2: +0.9      # 97.6 vs 96.7
+    model=fm_small@4: -0.6      # 96.1
+    model=fm_small@2: -1.6      # 95.1
   title: "DF vs flow-matching baseline (success rate, mean over seeds, 95% CI)"
 hydra:
   mode: MULTIRUN

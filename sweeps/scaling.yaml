@@ -1,13 +1,24 @@
 # Paper scaling figure: DF vs baseline at three scales (success vs total parameters, latency
-# annotated). CPU scales by default; on GPUs: model=df_1b,fm_1b,df_2b6,fm_2b6,df_5b,fm_5b trainer=gpu.
+# annotated), on the reporting suite. CPU scales by default; on GPUs:
+#   model=df_1b,fm_1b,df_2b6,fm_2b6,df_5b,fm_5b trainer=gpu  (and delta_vs/paper below for those names)
 #   make table-scaling
 defaults:
   - train
+  - override task: hard_mixed   # the reporting suite (RESULTS.md): mt10 is saturated
   - _self_
 table:
   rows: [model]
   plot: scaling
   title: "Scaling (success rate, mean over seeds, 95% CI)"
+  delta_vs:                     # DF at each scale against the baseline of the same scale at 10 steps
+    model=df_tiny: model=fm_tiny@10
+    model=df_small: model=fm_small@10
+    model=df_base: model=fm_base@10
+  paper_source: "scaling figure, RoboTwin 2.0: DF above the baseline at every scale"
+  paper:
+    model=df_tiny@2: "+"
+    model=df_small@2: "+"
+    model=df_base@2: "+"
 hydra:
   mode: MULTIRUN
   sweeper:

@@ -90,3 +90,33 @@ def test_a_folder_named_like_a_project_sweep_takes_neither_its_title_nor_its_tab
     md = aggregate(sweep)["md"]
     assert md == sweep / "tables" / "main.md" and "### toy table" in md.read_text()
     assert (before.stat().st_mtime if before.exists() else None) == stamp
+
+
+def test_per_row_references_and_the_paper_verdict_table(tmp_path):
+    """Scaling-style table: each DF row against the baseline of its own scale; claims get verdicts."""
+    sweep = tmp_path / "scale"
+    sweep.mkdir()
+    (sweep / "multirun.yaml").write_text(yaml.safe_dump({
+        "table": {"rows": ["model"], "title": "toy scaling",
+                  "delta_vs": {"model=df_a": "model=fm_a@10", "model=df_b": "model=fm_b@10"},
+                  "paper": {"model=df_a@2": "+", "model=df_b@2": -1.0, "model=df_c@2": "+"}},
+        "hydra": {"job": {"config_name": "scale"}, "sweeper": {"params": {}}, "overrides": {"task": []}},
+    }))
+    rng = np.random.default_rng(1)
+    for seed in range(3):
+        base = (rng.random(100) < 0.7).astype(int)
+        better = base.copy()
+        better[np.flatnonzero(base == 0)[:6]] = 1  # df_a: +6 points on every seed
+        write_run(sweep, "model=fm_a", seed, {"a": base.tolist()})
+        write_run(sweep, "model=df_a", seed, {"a": better.tolist()}, method="df", nfe=2)
+        write_run(sweep, "model=fm_b", seed, {"a": base.tolist()})
+        write_run(sweep, "model=df_b", seed, {"a": base.tolist()}, method="df", nfe=2)  # identical to its baseline
+    md = aggregate(sweep)["md"].read_text()
+    rows = {line.split(" | ")[0].strip("| "): line.split(" | ") for line in md.splitlines() if line.startswith("| model=")}
+    assert rows["model=fm_a"][6] == "ref" and rows["model=fm_b"][6] == "ref"
+    assert rows["model=df_a"][6].startswith("+6.0") and rows["model=df_b"][6].startswith("+0.0")
+    assert "model=df_a → model=fm_a at NFE 10" in md and "model=df_b → model=fm_b at NFE 10" in md
+    verdicts = md.split("#### Paper vs dfx")[1]
+    assert "| model=df_a@2 | better | +6.0 [" in verdicts and "| agrees |" in verdicts
+    assert "| model=df_b@2 | -1.0 | +0.0 [+0.0, +0.0] | not separated at this power |" in verdicts
+    assert "| model=df_c@2 | better | — | not measured |" in verdicts

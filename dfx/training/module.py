@@ -51,12 +51,21 @@ class PolicyModule(L.LightningModule):
         self.log_dict({"val/loss": loss, "val/action_mse": mse}, batch_size=n)
 
     def configure_optimizers(self):
-        o = self.cfg.optim
-        optimizer = torch.optim.AdamW(
-            self.parameters(), lr=o.lr, betas=tuple(o.betas), eps=o.eps, weight_decay=o.weight_decay
-        )
-        total = self.trainer.max_steps
-        schedule = torch.optim.lr_scheduler.LambdaLR(
-            optimizer, lambda step: warmup_cosine(step, o.warmup_steps, total, o.min_lr / o.lr)
-        )
+        optimizer, schedule = make_optimizer(self.parameters(), self.cfg.optim, self.trainer.max_steps)
         return {"optimizer": optimizer, "lr_scheduler": {"scheduler": schedule, "interval": "step"}}
+
+
+def make_optimizer(parameters, o, total_steps: int):
+    """AdamW and its per-step warm-up + cosine schedule (SPEC §4.6) from the run's ``optim`` config.
+
+    ``fused`` runs AdamW as one kernel (the same update, rounded differently in the last bit: runs with
+    ``optim.fused=false`` reproduce earlier runs exactly).
+    """
+    optimizer = torch.optim.AdamW(
+        parameters, lr=o.lr, betas=tuple(o.betas), eps=o.eps, weight_decay=o.weight_decay,
+        fused=bool(o.get("fused", False)) or None,
+    )
+    schedule = torch.optim.lr_scheduler.LambdaLR(
+        optimizer, lambda step: warmup_cosine(step, o.warmup_steps, total_steps, o.min_lr / o.lr)
+    )
+    return optimizer, schedule

@@ -189,6 +189,32 @@ def make_trainer(cfg: DictConfig, run_dir: Path, callbacks: list) -> L.Trainer:
     )
 
 
+def make_datamodule(cfg: DictConfig, root: Path) -> ChunkDataModule:
+    """The run's chunk data, set up for fitting (one batch stream of ``max_steps`` batches)."""
+    data = ChunkDataModule(
+        root,
+        horizon=cfg.data.horizon,
+        batch_size=cfg.data.batch_size,
+        val_fraction=cfg.data.val_fraction,
+        state_dim=cfg.task.state_dim,
+        action_dim=cfg.task.action_dim,
+        num_workers=cfg.data.num_workers,
+        seed=cfg.seed,
+        steps=cfg.trainer.max_steps,
+    )
+    data.setup("fit")
+    return data
+
+
+def make_module(cfg: DictConfig, data: ChunkDataModule) -> PolicyModule:
+    """The policy inside its LightningModule, normalizers fitted on the training episodes."""
+    module = PolicyModule(OmegaConf.to_container(cfg, resolve=True))
+    states, actions = data.train_states_and_actions()
+    module.policy.state_normalizer.fit(states)
+    module.policy.action_normalizer.fit(actions)
+    return module
+
+
 def train(cfg: DictConfig, run_dir: Path) -> dict:
     """Train (or resume) the run in ``run_dir`` and return its metrics (also written to metrics.json)."""
     from lightning.pytorch.utilities import rank_zero_only
@@ -206,22 +232,8 @@ def train(cfg: DictConfig, run_dir: Path) -> dict:
     run_dir.mkdir(parents=True, exist_ok=True)
     if rank_zero_only.rank == 0:
         (run_dir / "config.yaml").write_text(OmegaConf.to_yaml(cfg, resolve=True))
-    data = ChunkDataModule(
-        root,
-        horizon=cfg.data.horizon,
-        batch_size=cfg.data.batch_size,
-        val_fraction=cfg.data.val_fraction,
-        state_dim=cfg.task.state_dim,
-        action_dim=cfg.task.action_dim,
-        num_workers=cfg.data.num_workers,
-        seed=cfg.seed,
-        steps=cfg.trainer.max_steps,
-    )
-    data.setup("fit")
-    module = PolicyModule(OmegaConf.to_container(cfg, resolve=True))
-    states, actions = data.train_states_and_actions()
-    module.policy.state_normalizer.fit(states)
-    module.policy.action_normalizer.fit(actions)
+    data = make_datamodule(cfg, root)
+    module = make_module(cfg, data)
     if resumed_from is not None:
         log.info("resuming %s from step %d", ckpt, resumed_from)
     timer, ranks = StepTimer(), RankConsistency()

@@ -16,18 +16,18 @@ defaults:
   - _self_
 
 seed: 0
-shared_layers: ${model.default_shared_layers}   # L_s of model.depth layers per path (paper: 2 of 24)
+shared_layers: ${oc.select:model.default_shared_layers,null}  # L_s of model.depth layers per path (paper: 2 of 24)
 alpha: 0.3                                      # source mix S = (1 - alpha)·eps + alpha·Q^-1(Z)
 train_source: gt                                # gt | predicted (build S from the discrete branch's argmax)
 
 optim:                      # SPEC §4.6: AdamW + warm-up + cosine; lr set by the model preset
   lr: ${model.lr}
   min_lr: ${model.min_lr}
-  betas: [0.9, 0.95]
+  betas: ${model.betas}             # set by the model preset (LeRobot peers carry their own)
   eps: 1.0e-8
-  weight_decay: 1.0e-8
+  weight_decay: ${model.weight_decay}
   warmup_steps: ${model.warmup_steps}
-  fused: false              # true: AdamW as one fused kernel (measured: docs in RESULTS.md, training throughput)
+  fused: false                # TEMP until mt10 jobs started; then auto
 
 eval:                       # closed-loop evaluation after training (skipped for tasks without an env)
   episodes_per_task: 50     # the paper's protocol: 50 rollouts per task, replanning every H = 8 actions

@@ -547,8 +547,13 @@ def aggregate(
         raise SystemExit(f"no sweep directory {sweep_dir} (run the sweep first, e.g. `make table-{sweep_dir.name}`)")
     out_dir = Path(out_dir) if out_dir else default_tables_dir(sweep_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    runs = [r for r in find_runs(sweep_dir) if all(o in r.overrides for o in only or [])]
     spec = sweep_table_spec(sweep_dir)
+    runs = find_runs(sweep_dir)
+    for other in spec.get("include") or []:  # rows another sweep already trained (e.g. peers next to main's DF)
+        if not (sweep_dir.parent / other).is_dir():
+            raise SystemExit(f"table.include names {other}, but {sweep_dir.parent / other} does not exist: run it first")
+        runs += [r for r in find_runs(sweep_dir.parent / other) if r.done and r.row in spec.get("include_rows", [r.row])]
+    runs = [r for r in runs if all(o in r.overrides for o in only or [])]
     frame, suites, cells = collect(runs, eval_file)
     problems = [p for p in problems_of(sweep_dir, runs) if all(o in p for o in only or [])]
     if eval_file:

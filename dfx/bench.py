@@ -26,6 +26,7 @@ import torch
 from dfx.config import CONF_DIR, PROJECT_DIR, quote_paths
 from dfx.errors import ConfigError, report_errors
 from dfx.models.context import LayerwiseContext
+from dfx.policies.lerobot_peer import PEERS
 
 COLUMNS = [
     "method",
@@ -255,6 +256,8 @@ def main(argv: list[str] | None = None) -> None:
             return train_bench(cfg)
         if cfg.mode != "latency":
             raise ConfigError(f"mode={cfg.mode!r} is not one of latency, train")
+        if cfg.model.method in PEERS:
+            return peer_bench(cfg, device)
         torch.manual_seed(0)
         df, fm = build_pair(cfg, device)
     state = torch.randn(1, cfg.task.state_dim, device=device)
@@ -289,6 +292,48 @@ def main(argv: list[str] | None = None) -> None:
     if cfg.profile:
         print(profile_passes(df, fm, state, tasks, context, device))
     print(f"wrote {out / 'bench.csv'} and {out / 'bench.md'}")
+
+
+def peer_bench(cfg, device) -> None:
+    """A LeRobot peer (model=lerobot_*) next to DF@2 of df_small: whole-chunk calls at batch 1 (end to end),
+    interleaved, each NFE setting the peer evaluates."""
+    from hydra import compose
+
+    from dfx.policies.factory import build_policy, task_instructions
+
+    torch.manual_seed(0)
+    df_cfg = compose(config_name="bench", overrides=[*cfg.bench_overrides, "model=df_small"])
+    state = torch.randn(1, cfg.task.state_dim, device=device)
+    tasks = task_instructions(cfg.task)[:1]
+    calls = []
+    for c, nfes in ((cfg, list(cfg.model.eval_nfe)), (df_cfg, [2])):
+        policy = build_policy(c)
+        policy.fit_normalizers(-torch.ones(2, c.task.state_dim), torch.ones(2, c.task.action_dim))
+        policy = policy.to(device).eval()
+        for n in nfes:
+            g = torch.Generator().manual_seed(0)
+            calls.append((c.model.name, n, policy, lambda p=policy, n=n, g=g: p.predict_chunk(state, tasks, n, g)))
+    timer, times = Timer(device), {i: [] for i in range(len(calls))}
+    for i in range(cfg.warmup + cfg.calls):
+        for j, (*_, fn) in enumerate(calls):
+            t = timer(fn)
+            if i >= cfg.warmup:
+                times[j].append(t)
+    from dfx.params import parameter_report
+
+    where = torch.cuda.get_device_name(device) if device.type == "cuda" else f"CPU, {torch.get_num_threads()} threads"
+    lines = [f"### End-to-end latency, model={cfg.model.name} vs DF@2 (df_small), batch 1, {cfg.calls} calls "
+             f"after {cfg.warmup} warm-up, interleaved ({where}; ms)", "",
+             "| model | NFE | P50 | P95 | params |", "|---|---|---|---|---|"]
+    for j, (name, n, policy, _) in enumerate(calls):
+        p50, p95 = percentiles(times[j])
+        lines.append(f"| {name} | {n} | {p50:.2f} | {p95:.2f} | {parameter_report(policy)['total'] / 1e6:.2f}M |")
+    text = "\n".join(lines) + "\n"
+    out = Path(cfg.out) if cfg.out else Path(PROJECT_DIR) / "outputs" / "bench" / cfg.model.name
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "bench.md").write_text(text)
+    print(text)
+    print(f"wrote {out / 'bench.md'}")
 
 
 def train_bench(cfg) -> None:

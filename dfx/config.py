@@ -9,6 +9,7 @@ from omegaconf import DictConfig, OmegaConf
 
 from dfx.errors import ConfigError
 from dfx.policies.discrete_forcing import ORDERS, SOURCES, TRAIN_SOURCES
+from dfx.policies.lerobot_peer import PEERS
 
 PROJECT_DIR = str(Path(__file__).resolve().parent.parent)
 CONF_DIR = str(Path(PROJECT_DIR) / "conf")
@@ -108,15 +109,18 @@ def checked_nfes(nfe, method: str, key: str = "eval.nfe") -> list[int] | None:
     if nfe is None:
         return None
     values = [nfe] if _is_int(nfe) else list(nfe) if not isinstance(nfe, (str, float, bool)) else None
-    allowed = "1 or 2 (DF: 2 = discrete pass + refinement, 1 = the coarse pass alone)" if method == "df" else (
-        "integers >= 1 (Euler steps of the flow-matching baseline)"
-    )
+    allowed = {
+        "df": "1 or 2 (DF: 2 = discrete pass + refinement, 1 = the coarse pass alone)",
+        "act": "1 (ACT predicts a chunk in one pass)",
+        "diffusion": "integers >= 1 (DDIM denoising steps of Diffusion Policy)",
+    }.get(method, "integers >= 1 (Euler steps of the flow-matching baseline)")
+    one_of = {"df": (1, 2), "act": (1,)}.get(method)
     _require(
         values is not None and all(_is_int(v) for v in values),
         f"{key}={nfe!r} must be a number or a list of numbers: {allowed}",
     )
     _require(len(values) > 0, f"{key}=[] is empty: give at least one NFE setting, {allowed}")
-    bad = [v for v in values if (v not in (1, 2) if method == "df" else v < 1)]
+    bad = [v for v in values if (v not in one_of if one_of else v < 1)]
     _require(not bad, f"{key}={list(values)} has {bad}: method {method} allows {allowed}")
     return [int(v) for v in values]
 
@@ -125,11 +129,24 @@ def validate_train_config(cfg: DictConfig) -> None:
     """Fail before any data or model work, naming the key, the value and the allowed range."""
     m = cfg.model
     _require(
-        all(k in m for k in ("name", "method", "depth", "dim")) and not str(m.name).startswith("_"),
+        all(k in m for k in ("name", "method")) and not str(m.name).startswith("_")
+        and (m.method in PEERS or all(k in m for k in ("depth", "dim"))),
         f"model={_choice(cfg, 'model')} is not a model preset (files starting with '_' are shared parts of "
         "presets): choose one of the model options `python -m dfx.train --help` lists, e.g. model=df_small",
     )
-    _require(m.method in ("df", "fm"), f"model.method={m.method!r} must be 'df' or 'fm'")
+    _require(
+        m.method in ("df", "fm", *PEERS),
+        f"model.method={m.method!r} must be 'df', 'fm' or a LeRobot peer ({', '.join(PEERS)})",
+    )
+    if m.method in PEERS:
+        _require(m.task_signal in ("onehot", "none"), f"model.task_signal={m.task_signal!r} must be onehot or none")
+        _require(
+            cfg.task.get("agent_state_dim") is not None and 0 < cfg.task.agent_state_dim < cfg.task.state_dim,
+            f"task={cfg.task.name} needs task.agent_state_dim in 1..{cfg.task.state_dim - 1}: LeRobot peers split "
+            "the state into observation.state (the robot) and observation.environment_state (the rest)",
+        )
+        validate_run_settings(cfg)
+        return
     _require(isinstance(m.depth, int) and m.depth >= 1, f"model.depth={m.depth!r} must be an integer >= 1")
     _require(
         isinstance(m.dim, int) and isinstance(m.heads, int) and m.heads >= 1 and m.dim % m.heads == 0,
@@ -175,6 +192,16 @@ def validate_train_config(cfg: DictConfig) -> None:
     else:
         _require(isinstance(r, int) and r >= 1, f"model.repeats={r!r} (R) must be an integer >= 1")
     _require(0.0 < m.time_s <= 1.0, f"model.time_s={m.time_s!r} must be in (0, 1]")
+    validate_run_settings(cfg)
+    if m.encoder.get("type") == "vlm":
+        from dfx.models.vlm import check_vlm_config
+
+        check_vlm_config(m.encoder)
+
+
+def validate_run_settings(cfg: DictConfig) -> None:
+    """Data, trainer, optimizer and evaluation keys every model shares."""
+    m = cfg.model
     _require(isinstance(cfg.data.horizon, int) and cfg.data.horizon >= 1, "data.horizon must be an integer >= 1")
     _require(cfg.data.batch_size >= 1, f"data.batch_size={cfg.data.batch_size!r} must be >= 1")
     _require(0.0 <= cfg.data.val_fraction < 1.0, f"data.val_fraction={cfg.data.val_fraction!r} must be in [0, 1)")
@@ -189,7 +216,3 @@ def validate_train_config(cfg: DictConfig) -> None:
         _is_int(ev.batch_size) and ev.batch_size >= 1, f"eval.batch_size={ev.batch_size!r} must be an integer >= 1"
     )
     checked_nfes(ev.nfe, m.method)
-    if m.encoder.get("type") == "vlm":
-        from dfx.models.vlm import check_vlm_config
-
-        check_vlm_config(m.encoder)

@@ -142,7 +142,7 @@ def evaluate_checkpoint(
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(results, indent=2))
     log.info("wrote %s", out)
-    if tensorboard:
+    if tensorboard and Path(ckpt).is_file():  # a LeRobot checkpoint folder has no dfx TensorBoard run
         step = int(torch.load(ckpt, map_location="cpu", weights_only=False).get("global_step", 0))
         log_to_tensorboard(run_dir / "tensorboard", results, step, chunk_figure(policy, cfg, nfes))
     return results

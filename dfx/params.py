@@ -21,6 +21,8 @@ def _count(modules: list[nn.Module]) -> int:
 
 def parameter_report(policy) -> dict:
     """Total, per execution path, shared, each branch and encoder (SPEC §3: report total AND per path)."""
+    if hasattr(policy, "parameter_report"):  # a peer (LeRobot policy) counts itself
+        return policy.parameter_report()
     model = policy.model
     groups = {name: _count(mods) for name, mods in model.parameter_groups().items()}
     expert = _count([model])

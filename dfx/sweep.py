@@ -46,17 +46,16 @@ def measure_step_ms(cfg: DictConfig, steps: int = 4) -> float:
     """Median wall time of a few training steps of ``cfg``'s policy on random data of its batch size."""
     import torch
 
-    from dfx.policies.factory import build_policy
+    from dfx.policies.factory import build_policy, task_instructions
 
     policy = build_policy(cfg)
     b = cfg.data.batch_size
-    policy.state_normalizer.fit(torch.randn(16, cfg.task.state_dim))
-    policy.action_normalizer.fit(torch.rand(16, cfg.task.action_dim) * 2 - 1)
+    policy.fit_normalizers(torch.randn(16, cfg.task.state_dim), torch.rand(16, cfg.task.action_dim) * 2 - 1)
     batch = {
         "observation.state": torch.randn(b, cfg.task.state_dim),
         "action": torch.rand(b, cfg.data.horizon, cfg.task.action_dim) * 2 - 1,
         "action_is_pad": torch.zeros(b, cfg.data.horizon, dtype=torch.bool),
-        "task": ["reach the goal"] * b,
+        "task": [task_instructions(cfg.task)[0]] * b,
     }
     opt = torch.optim.AdamW(policy.parameters(), lr=1e-4)
     times = []

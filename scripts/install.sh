@@ -41,4 +41,8 @@ ln -sfn "$VENV" .venv
 if ! .venv/bin/python -c 'import dfx, pathlib, sys; sys.exit(pathlib.Path(dfx.__file__).resolve().parents[1] != pathlib.Path.cwd().resolve())' 2>/dev/null; then
   .venv/bin/python -m pip install --quiet --no-deps --no-build-isolation -e .
 fi
+# LeRobot finds dfx's policy plugin by its distribution name (lerobot_policy_*): install it from this checkout.
+if ! .venv/bin/python -c 'import lerobot_policy_dfx, pathlib, sys; sys.exit(pathlib.Path(lerobot_policy_dfx.__file__).resolve().parents[1] != (pathlib.Path.cwd() / "plugins/lerobot_policy_dfx").resolve())' 2>/dev/null; then
+  .venv/bin/python -m pip install --quiet --no-deps --no-build-isolation -e plugins/lerobot_policy_dfx
+fi
 echo "dfx environment ready: .venv -> $VENV"

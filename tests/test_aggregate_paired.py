@@ -120,3 +120,28 @@ def test_per_row_references_and_the_paper_verdict_table(tmp_path):
     assert "| model=df_a@2 | better | +6.0 [" in verdicts and "| agrees |" in verdicts
     assert "| model=df_b@2 | -1.0 | +0.0 [+0.0, +0.0] | not separated at this power |" in verdicts
     assert "| model=df_c@2 | better | — | not measured |" in verdicts
+
+
+def test_a_table_includes_rows_another_sweep_trained(tmp_path):
+    """peers.yaml-style: the peer sweep's rows next to the main sweep's DF row, Δ against it."""
+    main = write_sweep(tmp_path, "main")  # variant=ref and variant=new, 3 seeds
+    peers = tmp_path / "peers"
+    peers.mkdir()
+    (peers / "multirun.yaml").write_text(yaml.safe_dump({
+        "table": {"rows": ["variant"], "title": "peers", "include": ["main"], "include_rows": ["variant=ref"],
+                  "delta_vs": {"variant=peer": "variant=ref"}},
+        "hydra": {"job": {"config_name": "toy_peers"}, "sweeper": {"params": {}}, "overrides": {"task": []}},
+    }))
+    for seed in range(3):
+        ref = json.loads((main / "variant=ref" / f"seed={seed}" / "results.json").read_text())
+        tasks = {t: [int(e["success"]) for e in d["episodes_detail"]] for t, d in ref["by_nfe"]["10"]["tasks"].items()}
+        write_run(peers, "variant=peer", seed, tasks)  # the same episodes as the reference: Δ = 0
+    md = aggregate(peers)["md"].read_text()
+    rows = {line.split(" | ")[0].strip("| ") for line in md.splitlines() if line.startswith("| variant=")}
+    assert rows == {"variant=ref", "variant=peer"}  # variant=new of the main sweep is not included
+    assert "| variant=peer | fm | 0.00M | 0.00M | 10 |" in md and "+0.0 [+0.0, +0.0]" in md
+    (tmp_path / "main").rename(tmp_path / "gone")
+    import pytest
+
+    with pytest.raises(SystemExit, match="table.include names main"):
+        aggregate(peers)

@@ -6,6 +6,7 @@ tasks: [reach the goal, move away from the goal]
 expert: clean
 episodes_per_task: 20
 state_dim: 6
+agent_state_dim: 2        # the point's position; goal and previous action are the environment state (peers)
 action_dim: 2
 fps: 10
 max_episode_steps: 40

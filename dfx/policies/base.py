@@ -33,6 +33,11 @@ class ActionPolicy(nn.Module):
         self.state_normalizer = MinMaxNormalizer(state_dim)
         self.action_normalizer = MinMaxNormalizer(action_dim)
 
+    def fit_normalizers(self, states: torch.Tensor, actions: torch.Tensor) -> None:
+        """Min-max ranges of the training frames' states and actions (SPEC §1)."""
+        self.state_normalizer.fit(states)
+        self.action_normalizer.fit(actions)
+
     def encode(self, state: torch.Tensor, tasks: list[str], images: dict | None = None) -> LayerwiseContext:
         """Raw states ``(B, S)``, instructions and (for a VLM encoder) camera images → layer-wise context."""
         if state.shape[-1] != self.state_dim:

@@ -16,8 +16,13 @@ class CheckpointError(DfxError, RuntimeError):
 
 
 def load_policy(path: str | Path, map_location: str = "cpu"):
-    """``(policy, cfg)`` of a checkpoint written by ``dfx.train`` (weights, normalizers and config)."""
+    """``(policy, cfg)`` of a checkpoint written by ``dfx.train`` (weights, normalizers and config), or of
+    a ``pretrained_model`` folder that ``lerobot-train`` wrote for a dfx policy type."""
     path = Path(path)
+    from dfx.policies.lerobot_checkpoint import is_lerobot_checkpoint, load_lerobot_checkpoint
+
+    if is_lerobot_checkpoint(path):  # lerobot-train's pretrained_model folder of a dfx policy
+        return load_lerobot_checkpoint(path)
     if not path.is_file():
         raise CheckpointError(f"checkpoint {path} does not exist (train one with `python -m dfx.train`)")
     try:

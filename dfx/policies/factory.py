@@ -44,9 +44,41 @@ def build_encoder(cfg: DictConfig):
     )
 
 
+def build_peer(cfg: DictConfig):
+    """A LeRobot policy (model.method diffusion | act) behind dfx's policy interface."""
+    from omegaconf import OmegaConf
+
+    from dfx.policies.lerobot_peer import LeRobotPeerPolicy
+
+    m, t = cfg.model, cfg.task
+    if t.get("agent_state_dim") is None:
+        raise ValueError(f"task={t.name} has no agent_state_dim: LeRobot peers need the robot/environment state split")
+    return LeRobotPeerPolicy(
+        m.method,
+        state_dim=t.state_dim,
+        action_dim=t.action_dim,
+        horizon=cfg.data.horizon,
+        agent_state_dim=t.agent_state_dim,
+        tasks=task_instructions(t),
+        task_signal=m.task_signal,
+        lerobot=OmegaConf.to_container(m.lerobot, resolve=True) if m.get("lerobot") else None,
+    )
+
+
+def task_instructions(task_cfg: DictConfig) -> list[str]:
+    """The suite's instructions in its own order (Meta-World task names map to their instruction)."""
+    if task_cfg.env == "metaworld":
+        from dfx.envs.metaworld_tasks import INSTRUCTIONS, check_tasks
+
+        return [INSTRUCTIONS[name] for name in check_tasks(task_cfg.tasks)]
+    return list(task_cfg.tasks)
+
+
 def build_policy(cfg: DictConfig) -> ActionPolicy:
     """``cfg`` is the composed train config (``model``, ``task``, ``data`` and the top-level knobs)."""
     m = cfg.model
+    if m.method in ("diffusion", "act"):
+        return build_peer(cfg)
     encoder = build_encoder(cfg)
     dims = dict(state_dim=cfg.task.state_dim, action_dim=cfg.task.action_dim, horizon=cfg.data.horizon)
     arch = dict(
@@ -81,4 +113,4 @@ def build_policy(cfg: DictConfig) -> ActionPolicy:
         )
     if m.method == "fm":
         return FlowMatchingPolicy(encoder, FlowMatchingDiT(**arch), **dims, repeats=m.repeats, time_s=m.time_s)
-    raise ValueError(f"model.method={m.method!r} is not one of ('df', 'fm')")
+    raise ValueError(f"model.method={m.method!r} is not one of ('df', 'fm', 'diffusion', 'act')")

@@ -51,19 +51,32 @@ class PolicyModule(L.LightningModule):
         self.log_dict({"val/loss": loss, "val/action_mse": mse}, batch_size=n)
 
     def configure_optimizers(self):
-        optimizer, schedule = make_optimizer(self.parameters(), self.cfg.optim, self.trainer.max_steps)
+        optimizer, schedule = make_optimizer(
+            self.parameters(), self.cfg.optim, self.trainer.max_steps, str(self.trainer.precision)
+        )
         return {"optimizer": optimizer, "lr_scheduler": {"scheduler": schedule, "interval": "step"}}
 
 
-def make_optimizer(parameters, o, total_steps: int):
+def use_fused(setting, precision: str) -> bool:
+    """``optim.fused``: true | false | auto (fused unless mixed precision, where Lightning refuses gradient
+    clipping with an optimizer that unscales its own gradients)."""
+    if setting == "auto":
+        return "mixed" not in precision
+    if setting in (True, False):
+        return setting
+    raise ValueError(f"optim.fused={setting!r} must be true, false or auto")
+
+
+def make_optimizer(parameters, o, total_steps: int, precision: str = "32-true"):
     """AdamW and its per-step warm-up + cosine schedule (SPEC §4.6) from the run's ``optim`` config.
 
-    ``fused`` runs AdamW as one kernel (the same update, rounded differently in the last bit: runs with
-    ``optim.fused=false`` reproduce earlier runs exactly).
+    ``fused`` runs AdamW's update as one kernel: the same update, rounded differently in the last bit,
+    ~6× faster (df_small: 40 → 6 ms per step on one CPU thread). Runs from before it existed read as
+    ``optim.fused=false``, which reproduces them exactly.
     """
     optimizer = torch.optim.AdamW(
         parameters, lr=o.lr, betas=tuple(o.betas), eps=o.eps, weight_decay=o.weight_decay,
-        fused=bool(o.get("fused", False)) or None,
+        fused=use_fused(o.get("fused", False), precision) or None,
     )
     schedule = torch.optim.lr_scheduler.LambdaLR(
         optimizer, lambda step: warmup_cosine(step, o.warmup_steps, total_steps, o.min_lr / o.lr)

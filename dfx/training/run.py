@@ -209,9 +209,7 @@ def make_datamodule(cfg: DictConfig, root: Path) -> ChunkDataModule:
 def make_module(cfg: DictConfig, data: ChunkDataModule) -> PolicyModule:
     """The policy inside its LightningModule, normalizers fitted on the training episodes."""
     module = PolicyModule(OmegaConf.to_container(cfg, resolve=True))
-    states, actions = data.train_states_and_actions()
-    module.policy.state_normalizer.fit(states)
-    module.policy.action_normalizer.fit(actions)
+    module.policy.fit_normalizers(*data.train_states_and_actions())
     return module
 
 

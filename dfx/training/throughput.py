@@ -70,7 +70,7 @@ def lightning_block(cfg: DictConfig, data, module) -> list[float]:
 def bare_block(cfg: DictConfig, data, policy: torch.nn.Module) -> list[float]:
     """The same steps as a plain loop: batch → loss → backward → clip → AdamW → schedule."""
     t = cfg.trainer
-    optimizer, schedule = make_optimizer(policy.parameters(), cfg.optim, t.max_steps)
+    optimizer, schedule = make_optimizer(policy.parameters(), cfg.optim, t.max_steps, str(t.precision))
     policy.train()
     times = []
     batches = iter(data.train_dataloader())

@@ -1,0 +1,68 @@
+"""A LeRobot checkpoint of a dfx policy (``lerobot-train --policy.type=dfx_df``) behind dfx's interface.
+
+``lerobot-train`` writes ``<output>/checkpoints/<step>/pretrained_model/`` (config, weights and the
+pre/post-processors with the dataset's statistics). :func:`load_lerobot_checkpoint` loads that
+folder through LeRobot and wraps it so that dfx's evaluator runs it like any dfx checkpoint.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import torch
+
+PLUGIN_TYPES = ("dfx_df", "dfx_fm")
+
+
+def is_lerobot_checkpoint(path: Path) -> bool:
+    return Path(path).is_dir() and (Path(path) / "config.json").is_file()
+
+
+class LeRobotCheckpointPolicy:
+    """``predict_chunk(state, tasks, nfe, generator)`` through LeRobot's own processors and policy."""
+
+    image_keys: list[str] = []
+
+    def __init__(self, lerobot_policy, preprocessor, postprocessor):
+        self.lerobot, self.pre, self.post = lerobot_policy, preprocessor, postprocessor
+        self.dfx = lerobot_policy.dfx
+        self.method, self.default_nfe = self.dfx.method, self.dfx.default_nfe
+
+    def eval(self):
+        self.lerobot.eval()
+        return self
+
+    @torch.inference_mode()
+    def predict_chunk(self, state, tasks, nfe=None, generator=None, images=None) -> torch.Tensor:
+        batch = self.pre({"observation.state": state.float(), "task": list(tasks)})
+        chunk = self.dfx.predict_chunk(batch["observation.state"], list(tasks), nfe=nfe, generator=generator)
+        return self.post(chunk)
+
+
+def load_lerobot_checkpoint(folder: Path):
+    """``(policy, cfg)``: the wrapped policy and the dfx config of its preset, sized like the checkpoint."""
+    import lerobot_policy_dfx  # noqa: F401 - registers the dfx policy types with LeRobot
+    from hydra import compose, initialize_config_dir
+    from lerobot.configs.policies import PreTrainedConfig
+    from lerobot.policies.factory import get_policy_class
+    from lerobot.processor import PolicyProcessorPipeline
+
+    from dfx.config import CONF_DIR
+    from dfx.policies.checkpoint import CheckpointError
+
+    config = PreTrainedConfig.from_pretrained(folder)
+    if config.type not in PLUGIN_TYPES:
+        raise CheckpointError(
+            f"{folder} holds a LeRobot '{config.type}' policy: dfx's evaluator runs LeRobot checkpoints of dfx's own "
+            f"policy types ({', '.join(PLUGIN_TYPES)}); train peers with `python -m dfx.train model=lerobot_*` instead"
+        )
+    policy = get_policy_class(config.type).from_pretrained(folder)
+    pre = PolicyProcessorPipeline.from_pretrained(folder, config_filename="policy_preprocessor.json")
+    post = PolicyProcessorPipeline.from_pretrained(folder, config_filename="policy_postprocessor.json")
+    state_dim, action_dim = config.robot_state_feature.shape[0], config.action_feature.shape[0]
+    with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
+        cfg = compose(config_name="train", overrides=[
+            f"model={config.model}", "task=synthetic", f"task.state_dim={state_dim}",
+            f"task.action_dim={action_dim}", f"data.horizon={config.horizon}", *config.overrides,
+        ])
+    return LeRobotCheckpointPolicy(policy, pre, post).eval(), cfg

@@ -1,0 +1,95 @@
+"""LeRobot configs of dfx's policies: a dfx model preset plus LeRobot's chunking and optimizer fields."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from lerobot.configs import NormalizationMode, PreTrainedConfig
+from lerobot.configs.types import FeatureType
+from lerobot.optim import AdamWConfig
+from lerobot.optim.schedulers import CosineDecayWithWarmupSchedulerConfig
+
+
+@PreTrainedConfig.register_subclass("dfx_df")
+@dataclass
+class DiscreteForcingConfig(PreTrainedConfig):
+    """Discrete Forcing (dfx model preset ``model``, e.g. df_small) as a LeRobot policy.
+
+    ``overrides`` are more dfx config overrides (``["shared_layers=2", "alpha=0.5"]``). The optimizer
+    defaults are dfx's CPU preset (SPEC §4.6: AdamW, warm-up + cosine); ``nfe`` is the sampling budget.
+    """
+
+    model: str = "df_small"
+    overrides: list[str] = field(default_factory=list)
+    nfe: int | None = None  # None: the method's default (DF: 2; baseline: 10)
+    horizon: int = 8  # H: actions per chunk (paper: 8)
+    n_action_steps: int = 8  # actions executed from each chunk before replanning
+    # LeRobot's processors normalize (dfx's policy then sees [-1, 1] values, its own normalizers identity)
+    normalization_mapping: dict[str, NormalizationMode] = field(
+        default_factory=lambda: {
+            "VISUAL": NormalizationMode.MEAN_STD,
+            "STATE": NormalizationMode.MIN_MAX,
+            "ENV": NormalizationMode.MIN_MAX,
+            "ACTION": NormalizationMode.MIN_MAX,
+        }
+    )
+    optimizer_lr: float = 5e-4
+    optimizer_betas: tuple[float, float] = (0.9, 0.95)
+    optimizer_eps: float = 1e-8
+    optimizer_weight_decay: float = 1e-8
+    optimizer_grad_clip_norm: float = 1.0
+    scheduler_warmup_steps: int = 100
+    scheduler_decay_steps: int = 3000
+    scheduler_decay_lr: float = 1e-5
+
+    def __post_init__(self):
+        super().__post_init__()
+        if self.n_action_steps > self.horizon:
+            raise ValueError(f"n_action_steps={self.n_action_steps} cannot exceed horizon={self.horizon}")
+        expected = "df_" if self.type == "dfx_df" else "fm_"
+        if not self.model.startswith(expected):
+            raise ValueError(f"policy type {self.type} takes a {expected}* dfx model preset, got model={self.model}")
+
+    def get_optimizer_preset(self) -> AdamWConfig:
+        return AdamWConfig(
+            lr=self.optimizer_lr,
+            betas=self.optimizer_betas,
+            eps=self.optimizer_eps,
+            weight_decay=self.optimizer_weight_decay,
+            grad_clip_norm=self.optimizer_grad_clip_norm,
+        )
+
+    def get_scheduler_preset(self) -> CosineDecayWithWarmupSchedulerConfig:
+        return CosineDecayWithWarmupSchedulerConfig(
+            num_warmup_steps=self.scheduler_warmup_steps,
+            num_decay_steps=self.scheduler_decay_steps,
+            peak_lr=self.optimizer_lr,
+            decay_lr=self.scheduler_decay_lr,
+        )
+
+    def validate_features(self) -> None:
+        if self.robot_state_feature is None or self.action_feature is None:
+            raise ValueError("dfx policies need observation.state and action features")
+        extra = [k for k, f in self.input_features.items() if f.type == FeatureType.VISUAL]
+        if extra:
+            raise ValueError(f"dfx's state encoder takes no images ({extra}); use a dfx VLM preset through dfx.train")
+
+    @property
+    def observation_delta_indices(self) -> None:
+        return None
+
+    @property
+    def action_delta_indices(self) -> list[int]:
+        return list(range(self.horizon))
+
+    @property
+    def reward_delta_indices(self) -> None:
+        return None
+
+
+@PreTrainedConfig.register_subclass("dfx_fm")
+@dataclass
+class FlowMatchingConfig(DiscreteForcingConfig):
+    """dfx's flow-matching baseline (preset ``model``, e.g. fm_small) as a LeRobot policy."""
+
+    model: str = "fm_small"

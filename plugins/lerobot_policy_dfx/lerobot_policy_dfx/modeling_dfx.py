@@ -1,0 +1,89 @@
+"""dfx's policies behind LeRobot's ``PreTrainedPolicy`` interface (no second implementation).
+
+The dfx policy is built by dfx's own factory from the preset in the config; LeRobot's processors
+normalize inputs and unnormalize actions, so the dfx policy's own normalizers are left as identity.
+"""
+
+from __future__ import annotations
+
+from collections import deque
+
+import torch
+from lerobot.policies.pretrained import PreTrainedPolicy
+from torch import Tensor
+
+from lerobot_policy_dfx.configuration_dfx import DiscreteForcingConfig, FlowMatchingConfig
+
+
+def build_dfx_policy(config: DiscreteForcingConfig):
+    """The dfx policy of ``config.model`` (+ ``config.overrides``), sized by the config's features."""
+    from hydra import compose, initialize_config_dir
+
+    from dfx.config import CONF_DIR
+    from dfx.policies.factory import build_policy
+
+    state_dim = config.robot_state_feature.shape[0]
+    action_dim = config.action_feature.shape[0]
+    overrides = [
+        f"model={config.model}",
+        "task=synthetic",  # only its dimensions are used: a LeRobot dataset brings its own tasks
+        f"task.state_dim={state_dim}",
+        f"task.action_dim={action_dim}",
+        f"data.horizon={config.horizon}",
+        *config.overrides,
+    ]
+    with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
+        cfg = compose(config_name="train", overrides=overrides)
+    return build_policy(cfg)
+
+
+class DiscreteForcingPolicy(PreTrainedPolicy):
+    """``forward`` (training loss), ``predict_action_chunk`` (H actions) and ``select_action`` (one action,
+    from a queue refilled every ``n_action_steps``) over dfx's policy. Inputs: ``observation.state``, ``task``."""
+
+    config_class = DiscreteForcingConfig
+    name = "dfx_df"
+
+    def __init__(self, config: DiscreteForcingConfig, **kwargs):
+        super().__init__(config)
+        config.validate_features()
+        self.config = config
+        self.dfx = build_dfx_policy(config)
+        self.reset()
+
+    def get_optim_params(self):
+        return self.dfx.parameters()
+
+    def reset(self) -> None:
+        self._queue: deque[Tensor] = deque(maxlen=self.config.n_action_steps)
+
+    @staticmethod
+    def _tasks(batch: dict, n: int) -> list[str]:
+        task = batch.get("task")
+        if task is None:
+            raise ValueError("dfx policies read the instruction: the batch needs a 'task' entry")
+        return [task] * n if isinstance(task, str) else list(task)
+
+    def forward(self, batch: dict[str, Tensor]) -> tuple[Tensor, dict]:
+        state = batch["observation.state"]
+        loss, logs = self.dfx({**batch, "task": self._tasks(batch, len(state))})
+        return loss, {k: float(v) for k, v in logs.items()}
+
+    @torch.no_grad()
+    def predict_action_chunk(self, batch: dict[str, Tensor], **kwargs) -> Tensor:
+        state = batch["observation.state"]
+        generator = kwargs.get("generator")
+        return self.dfx.predict_chunk(state, self._tasks(batch, len(state)), nfe=self.config.nfe, generator=generator)
+
+    @torch.no_grad()
+    def select_action(self, batch: dict[str, Tensor], **kwargs) -> Tensor:
+        self.eval()
+        if not self._queue:
+            chunk = self.predict_action_chunk(batch, **kwargs)[:, : self.config.n_action_steps]
+            self._queue.extend(chunk.transpose(0, 1))
+        return self._queue.popleft()
+
+
+class FlowMatchingPolicy(DiscreteForcingPolicy):
+    config_class = FlowMatchingConfig
+    name = "dfx_fm"

@@ -1,0 +1,24 @@
+# Peers (issue 13): LeRobot's Diffusion Policy and ACT on the same chunks, trainer, evaluator and
+# evaluation seeds as DF, next to the main sweep's DF and baseline runs (not retrained: table.include).
+#   make table-peers    (after make table-main; the peers' lr comes from sweeps/peer_tuning.yaml on mt10)
+# Their inputs are LeRobot's Meta-World split (observation.state = hand + gripper, environment_state =
+# the other 35) plus the task one-hot (model.task_signal, dfx's adaptation: they read no language).
+defaults:
+  - train
+  - _self_
+table:
+  rows: [model]
+  include: [main]                     # df_small and fm_small rows from outputs/sweeps/main
+  include_rows: [model=df_small, model=fm_small]
+  delta_vs:                           # every peer against DF@2 of the same suite
+    model=lerobot_diffusion: model=df_small@2
+    model=lerobot_act: model=df_small@2
+    model=fm_small: model=df_small@2
+  title: "Peers: LeRobot policies vs DF (success rate, mean over seeds, 95% CI; Δ vs DF@2)"
+hydra:
+  mode: MULTIRUN
+  sweeper:
+    params:
+      seed: 0,1,2
+      task: mt10,hard_mixed
+      model: lerobot_diffusion,lerobot_act

@@ -1,0 +1,46 @@
+"""Discrete Forcing as a LeRobot policy: lerobot-train trains it offline on a dfx dataset, and its
+checkpoint (LeRobot's pretrained_model folder) runs in dfx's evaluator."""
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import torch
+
+from dfx.evaluate import evaluate_checkpoint
+from tests.conftest import make_cfg
+
+
+def test_lerobot_train_with_the_dfx_plugin_and_dfx_evaluation_of_its_checkpoint(tmp_path):
+    from dfx.data.demos import ensure_demos
+
+    root = ensure_demos(make_cfg("task=reach-v3", "task.episodes_per_task=3").task, tmp_path / "data")
+    out = tmp_path / "lerobot"
+    env = {**os.environ, "HF_HUB_OFFLINE": "1", "HF_DATASETS_OFFLINE": "1", "WANDB_MODE": "disabled"}
+    cli = Path(sys.executable).parent / "lerobot-train"
+    proc = subprocess.run(
+        [str(cli), "--policy.type=dfx_df", "--policy.model=df_tiny", "--dataset.repo_id=local/reach",
+         f"--dataset.root={root}", "--steps=4", "--batch_size=8", f"--output_dir={out}", "--save_freq=4",
+         "--policy.push_to_hub=false", "--wandb.enable=false", "--policy.device=cpu", "--num_workers=0"],
+        capture_output=True, text=True, timeout=600, env=env,
+    )
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    folder = out / "checkpoints" / "000004" / "pretrained_model"
+    assert (folder / "config.json").is_file() and (folder / "model.safetensors").is_file()
+
+    from lerobot.policies.factory import get_policy_class
+
+    import lerobot_policy_dfx  # noqa: F401 - LeRobot imports it itself; here for get_policy_class
+
+    policy = get_policy_class("dfx_df").from_pretrained(folder)
+    assert policy.dfx.method == "df"
+    batch = {"observation.state": torch.zeros(2, 39), "task": ["reach the goal"] * 2}
+    assert policy.predict_action_chunk(batch).shape == (2, 8, 4)
+    policy.reset()
+    assert policy.select_action(batch).shape == (2, 4) and len(policy._queue) == 7  # one chunk queued
+
+    reach = make_cfg("task=reach-v3").task
+    result = evaluate_checkpoint(folder, reach, episodes_per_task=1, max_steps=16, out=tmp_path / "r.json")
+    task = result["by_nfe"]["2"]["tasks"]["reach-v3"]
+    assert result["method"] == "df" and task["episodes"] == 1 and 0 < task["episodes_detail"][0]["steps"] <= 16

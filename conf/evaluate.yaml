@@ -9,3 +9,4 @@ batch_size: 50            # episodes stepped together (policy batch)
 max_steps: 500
 out: null                 # null = <run dir>/evals/<suite>-nfe<...>-<N>ep.json (the run's results.json is training's)
 overwrite: false          # replace an existing out file
+latency: none             # none | measured | <ms> | paper | {method: {nfe: ms}}: the world moves on while the policy computes

@@ -447,27 +447,29 @@ def scaling_plot(table: pd.DataFrame, suites: list[str], path: Path) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, ax = plt.subplots(figsize=(5.5, 4))
-    for method, label, colour in (
-        ("df", "Discrete Forcing (2 NFE)", "tab:red"),
-        ("fm", "flow matching (max NFE)", "tab:blue"),
-    ):
-        part = table[table["method"] == method]
-        if method == "fm" and len(part):  # the baseline at its largest NFE, as in the paper's figure
-            part = part[part["nfe"] == part.groupby("row")["nfe"].transform("max")]
-        part = part.sort_values("params_total")
-        if not len(part):
-            continue
-        x, y = part["params_total"].to_numpy(), part["average"].to_numpy() * 100
-        ax.plot(x, y, "-", color=colour, alpha=0.5)
-        ax.scatter(x, y, s=30 + 200 * x / table["params_total"].max(), color=colour, label=label, zorder=3)
-        for xi, yi, ms in zip(x, y, part["policy_call_ms"]):
-            ax.annotate(f"{ms:.1f} ms", (xi, yi), textcoords="offset points", xytext=(5, 5), fontsize=7)
-    ax.set_xscale("log")
-    ax.set_xlabel("total parameters")
-    ax.set_ylabel(f"success rate (%), mean over {', '.join(suites)}")
-    ax.set_title("scaling: marker size = parameters, label = policy call latency", fontsize=9)
-    ax.legend(fontsize=8)
+    # Two panels: total parameters, and parameters on one execution path (what one pass runs, SPEC §3).
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4), sharey=True)
+    for ax, key, xlabel in zip(axes, ("params_total", "params_per_path"), ("total parameters", "parameters per path")):
+        for method, label, colour in (
+            ("df", "Discrete Forcing (2 NFE)", "tab:red"),
+            ("fm", "flow matching (max NFE)", "tab:blue"),
+        ):
+            part = table[table["method"] == method]
+            if method == "fm" and len(part):  # the baseline at its largest NFE, as in the paper's figure
+                part = part[part["nfe"] == part.groupby("row")["nfe"].transform("max")]
+            part = part.sort_values(key)
+            if not len(part):
+                continue
+            x, y = part[key].to_numpy(dtype=float), part["average"].to_numpy() * 100
+            ax.plot(x, y, "-", color=colour, alpha=0.5)
+            ax.scatter(x, y, s=30 + 200 * x / table[key].max(), color=colour, label=label, zorder=3)
+            for xi, yi, ms in zip(x, y, part["policy_call_ms"]):
+                ax.annotate(f"{ms:.1f} ms", (xi, yi), textcoords="offset points", xytext=(5, 5), fontsize=7)
+        ax.set_xscale("log")
+        ax.set_xlabel(xlabel)
+        ax.legend(fontsize=8)
+    axes[0].set_ylabel(f"success rate (%), mean over {', '.join(suites)}")
+    fig.suptitle("scaling: marker size = parameters, label = policy call latency (ms per batched call)", fontsize=9)
     fig.tight_layout()
     fig.savefig(path, dpi=150)
     plt.close(fig)

@@ -79,6 +79,11 @@ register_resolvers()
 register_single_tasks()
 
 
+def to_plain(value):
+    """An OmegaConf node (e.g. an ``eval.latency`` mapping) as plain Python values; others unchanged."""
+    return OmegaConf.to_container(value, resolve=True) if OmegaConf.is_config(value) else value
+
+
 def _require(ok: bool, message: str) -> None:
     if not ok:
         raise ConfigError(message)
@@ -215,4 +220,8 @@ def validate_run_settings(cfg: DictConfig) -> None:
     _require(
         _is_int(ev.batch_size) and ev.batch_size >= 1, f"eval.batch_size={ev.batch_size!r} must be an integer >= 1"
     )
-    checked_nfes(ev.nfe, m.method)
+    nfes = checked_nfes(ev.nfe, m.method) or []
+    from dfx.eval.latency import parse
+
+    for n in nfes:  # eval.latency must be chargeable at every NFE evaluated
+        parse(to_plain(ev.get("latency")), m.method, n)

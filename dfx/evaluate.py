@@ -17,6 +17,7 @@ import numpy as np
 import torch
 
 from dfx.cli import compose_cli
+from dfx.config import to_plain
 from dfx.errors import report_errors
 
 log = logging.getLogger("dfx.evaluate")
@@ -81,9 +82,19 @@ def log_to_tensorboard(log_dir: Path, results: dict, step: int, figure=None) -> 
     writer.close()
 
 
-def reevaluation_path(run_dir: Path, suite: str, nfes: list[int], episodes_per_task: int) -> Path:
+def reevaluation_path(run_dir: Path, suite: str, nfes: list[int], episodes_per_task: int, latency=None) -> Path:
     """Where ``dfx.evaluate`` writes by default: beside the training record, named by its settings."""
-    return Path(run_dir) / "evals" / f"{suite}-nfe{'_'.join(map(str, nfes))}-{episodes_per_task}ep.json"
+    tag = "" if latency in (None, "none") else f"-latency_{latency_tag(latency)}"
+    return Path(run_dir) / "evals" / f"{suite}-nfe{'_'.join(map(str, nfes))}-{episodes_per_task}ep{tag}.json"
+
+
+def latency_tag(latency) -> str:
+    """``measured``, ``25ms``, ``paper``, or a short hash of a latency mapping (file names)."""
+    if isinstance(latency, dict):
+        import hashlib
+
+        return "model" + hashlib.sha1(json.dumps(latency, sort_keys=True).encode()).hexdigest()[:6]
+    return str(latency) if latency in ("measured", "paper") else f"{float(latency):g}ms"
 
 
 def evaluate_checkpoint(
@@ -97,6 +108,7 @@ def evaluate_checkpoint(
     tensorboard: bool = True,
     overwrite: bool = True,
     reevaluation: bool = False,
+    latency=None,
 ) -> dict:
     """Roll out ``ckpt`` and write the results to ``out``; without ``out``, to the run's ``results.json``
     (the training record) or, with ``reevaluation``, to :func:`reevaluation_path` beside it.
@@ -114,10 +126,14 @@ def evaluate_checkpoint(
     task_cfg = task_cfg if task_cfg is not None else cfg.task
     check_compatible(cfg, task_cfg)
     nfes = nfe_list(checked_nfes(nfe, cfg.model.method, key="nfe"), policy.default_nfe)
+    from dfx.eval.latency import parse
+
+    for n in nfes:  # a latency setting that cannot be charged fails before any rollout
+        parse(latency, cfg.model.method, n)
     if out:
         out = Path(out)
     elif reevaluation:
-        out = reevaluation_path(run_dir_of(ckpt), task_cfg.name, nfes, episodes_per_task)
+        out = reevaluation_path(run_dir_of(ckpt), task_cfg.name, nfes, episodes_per_task, latency)
     else:
         out = run_dir_of(ckpt) / "results.json"
     if out.exists() and not overwrite:
@@ -129,6 +145,7 @@ def evaluate_checkpoint(
         "suite": task_cfg.name,
         "episodes_per_task": episodes_per_task,
         "max_steps": max_steps,
+        "latency": latency if latency is not None else "none",
         "by_nfe": {},
     }
     for n in nfes:
@@ -136,7 +153,7 @@ def evaluate_checkpoint(
             "evaluating %s at NFE=%d on %s (%d episodes per task)", cfg.model.name, n, task_cfg.name, episodes_per_task
         )
         results["by_nfe"][str(n)] = evaluate_policy(
-            policy, list(task_cfg.tasks), episodes_per_task, n, batch_size, max_steps
+            policy, list(task_cfg.tasks), episodes_per_task, n, batch_size, max_steps, latency
         )
     run_dir = run_dir_of(ckpt)
     out.parent.mkdir(parents=True, exist_ok=True)
@@ -168,6 +185,7 @@ def main(argv: list[str] | None = None) -> None:
         cfg.ckpt, cfg.get("task"), cfg.nfe, cfg.episodes_per_task, cfg.batch_size, cfg.max_steps, cfg.out,
         overwrite=bool(cfg.overwrite),
         reevaluation=True,  # never onto the training run's own results.json unless out= says so
+        latency=to_plain(cfg.get("latency")),
     )
     print_results(results)
 

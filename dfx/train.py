@@ -19,7 +19,7 @@ import hydra
 from hydra.core.hydra_config import HydraConfig
 from omegaconf import DictConfig
 
-from dfx.config import CONF_DIR, validate_train_config
+from dfx.config import CONF_DIR, to_plain, validate_train_config
 from dfx.errors import BusyError, report_errors
 
 log = logging.getLogger("dfx.train")
@@ -73,6 +73,7 @@ def run(cfg: DictConfig, run_dir: Path) -> None:
             cfg.eval.episodes_per_task,
             cfg.eval.batch_size,
             cfg.task.max_episode_steps,
+            latency=to_plain(cfg.eval.get("latency")),
         )
         metrics["eval"] = {nfe: without_episode_details(r) for nfe, r in results["by_nfe"].items()}
     write_metrics(run_dir, metrics)

@@ -97,7 +97,7 @@ def test_per_row_references_and_the_paper_verdict_table(tmp_path):
     sweep = tmp_path / "scale"
     sweep.mkdir()
     (sweep / "multirun.yaml").write_text(yaml.safe_dump({
-        "table": {"rows": ["model"], "title": "toy scaling",
+        "table": {"rows": ["model"], "title": "toy scaling", "plot": "scaling",
                   "delta_vs": {"model=df_a": "model=fm_a@10", "model=df_b": "model=fm_b@10"},
                   "paper": {"model=df_a@2": "+", "model=df_b@2": -1.0, "model=df_c@2": "+"}},
         "hydra": {"job": {"config_name": "scale"}, "sweeper": {"params": {}}, "overrides": {"task": []}},
@@ -111,7 +111,9 @@ def test_per_row_references_and_the_paper_verdict_table(tmp_path):
         write_run(sweep, "model=df_a", seed, {"a": better.tolist()}, method="df", nfe=2)
         write_run(sweep, "model=fm_b", seed, {"a": base.tolist()})
         write_run(sweep, "model=df_b", seed, {"a": base.tolist()}, method="df", nfe=2)  # identical to its baseline
-    md = aggregate(sweep)["md"].read_text()
+    paths = aggregate(sweep)
+    assert paths["png"].stat().st_size > 0  # success vs total and per-path parameters
+    md = paths["md"].read_text()
     rows = {line.split(" | ")[0].strip("| "): line.split(" | ") for line in md.splitlines() if line.startswith("| model=")}
     assert rows["model=fm_a"][6] == "ref" and rows["model=fm_b"][6] == "ref"
     assert rows["model=df_a"][6].startswith("+6.0") and rows["model=df_b"][6].startswith("+0.0")

@@ -31,26 +31,35 @@ class EpisodeResult:
 
 
 def rollout_batch(
-    policy, envs, seeds, instruction, nfe, max_steps, generator, call_times, progress=None
+    policy, envs, seeds, instruction, nfe, max_steps, generator, call_times, progress=None, latency=None
 ) -> list[EpisodeResult]:
-    """Run ``len(seeds)`` episodes of one task together (one env per episode)."""
+    """Run ``len(seeds)`` episodes of one task together (one env per episode).
+
+    ``latency`` (:class:`dfx.eval.latency.Latency`): the world moves on for ``k`` steps per call, each
+    episode holding its last action (a robot's previous chunk is used up at replanning), and the new
+    chunk starts at index ``k``. None or ``none``: the world waits (k = 0).
+    """
     from dfx.envs.metaworld_env import reset
 
     results = [EpisodeResult(int(s), False, 0) for s in seeds]
     obs = {i: reset(env, s) for i, (env, s) in enumerate(zip(envs, seeds))}
     running = list(obs)
+    last: dict[int, np.ndarray] = {}  # each episode's last executed action (a robot at rest before its first)
     while running:
         state = torch.from_numpy(np.stack([obs[i] for i in running]))
         start = time.perf_counter()
         chunk = policy.predict_chunk(state, [instruction] * len(running), nfe=nfe, generator=generator).numpy()
         call_times.append(time.perf_counter() - start)
+        k = latency.delay_steps(call_times[-1]) if latency is not None else 0
         for row, i in enumerate(list(running)):
             r = results[i]
-            for action in chunk[row]:
+            held = last.get(i, np.zeros_like(chunk[row][0]))
+            for action in [held] * k + list(chunk[row][k:]):  # k = 0: the whole chunk, as without latency
                 try:
                     if not np.isfinite(action).all():
                         raise FloatingPointError("policy produced a non-finite action")
                     obs[i], _, _, truncated, info = envs[i].step(action)
+                    last[i] = action
                     if getattr(envs[i], "_did_see_sim_exception", False):
                         raise RuntimeError("MuJoCo became unstable (simulator exception)")
                 except Exception as err:  # noqa: BLE001 - any fault ends this episode only
@@ -69,9 +78,22 @@ def rollout_batch(
 
 
 def evaluate_policy(
-    policy, tasks: list[str], episodes_per_task: int, nfe: int | None = None, batch_size: int = 20, max_steps: int = 500
+    policy,
+    tasks: list[str],
+    episodes_per_task: int,
+    nfe: int | None = None,
+    batch_size: int = 20,
+    max_steps: int = 500,
+    latency=None,
 ) -> dict:
-    """Success per task (Wilson 95%) and the suite mean (stratified bootstrap 95%)."""
+    """Success per task (Wilson 95%) and the suite mean (stratified bootstrap 95%).
+
+    ``latency``: an ``eval.latency`` setting (``dfx.eval.latency``); None = the world waits."""
+    from dfx.envs.metaworld_env import FPS
+    from dfx.eval.latency import Latency
+
+    nfe_used = nfe if nfe is not None else policy.default_nfe
+    delay = Latency(latency, policy.method, nfe_used, FPS)
     from tqdm import tqdm
 
     from dfx.envs.metaworld_env import make_env
@@ -90,7 +112,8 @@ def evaluate_policy(
         for b in range(0, len(seeds), len(envs)):
             batch = seeds[b : b + len(envs)]
             episodes += rollout_batch(
-                policy, envs[: len(batch)], batch, INSTRUCTIONS[task], nfe, max_steps, generator, call_times, bar
+                policy, envs[: len(batch)], batch, INSTRUCTIONS[task], nfe, max_steps, generator, call_times, bar,
+                delay,
             )
         bar.close()
         for env in envs:
@@ -106,8 +129,8 @@ def evaluate_policy(
         }
         log.info("%-28s success %.2f (%d/%d)", task, k / len(episodes), k, len(episodes))
     groups = [[e["success"] for e in t["episodes_detail"]] for t in per_task.values()]
-    return {
-        "nfe": nfe if nfe is not None else policy.default_nfe,
+    out = {
+        "nfe": nfe_used,
         "success": float(np.mean([t["success"] for t in per_task.values()])),
         "success_ci95": stratified_bootstrap_ci(groups),
         "episodes": sum(t["episodes"] for t in per_task.values()),
@@ -115,6 +138,9 @@ def evaluate_policy(
         "policy_calls": len(call_times),
         "tasks": per_task,
     }
+    if delay.kind != "none":  # recorded only when charged, so records without latency stay as they were
+        out["latency"] = delay.describe()
+    return out
 
 
 def nfe_list(nfe, default: int) -> list[int]:

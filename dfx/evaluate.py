@@ -153,7 +153,8 @@ def evaluate_checkpoint(
             "evaluating %s at NFE=%d on %s (%d episodes per task)", cfg.model.name, n, task_cfg.name, episodes_per_task
         )
         results["by_nfe"][str(n)] = evaluate_policy(
-            policy, list(task_cfg.tasks), episodes_per_task, n, batch_size, max_steps, latency
+            policy, list(task_cfg.tasks), episodes_per_task, n, batch_size, max_steps, latency,
+            to_plain(task_cfg.get("env_options")),
         )
     run_dir = run_dir_of(ckpt)
     out.parent.mkdir(parents=True, exist_ok=True)

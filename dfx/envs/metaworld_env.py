@@ -23,11 +23,17 @@ def quiet_metaworld() -> None:
     warnings.filterwarnings("ignore", module="gymnasium")
 
 
-def make_env(task: str):
+def make_env(task: str, options: dict | None = None):
+    """The task's env; a dynamic task (``reach-moving-v3``) is its Meta-World env with a moving goal,
+    ``options`` its motion (``goal_radius``, ``goal_period_s``; task config ``env_options``)."""
     quiet_metaworld()
     from metaworld.env_dict import ALL_V3_ENVIRONMENTS_GOAL_OBSERVABLE
 
+    from dfx.envs.moving_goal import DEFAULT_OPTIONS, MOVING_TASKS, MovingGoal
+
     check_tasks([task])
+    if task in MOVING_TASKS:
+        return MovingGoal(make_env(MOVING_TASKS[task]), FPS, **{**DEFAULT_OPTIONS, **(options or {})})
     env = ALL_V3_ENVIRONMENTS_GOAL_OBSERVABLE[f"{task}-goal-observable"](seed=0)
     env._freeze_rand_vec = False
     env.seeded_rand_vec = True

@@ -35,6 +35,7 @@ DEFAULTS = {
     "detour_dx": 0.25,
     "truncate_after_success": 10,
     "max_attempts_factor": 3,
+    "lead_s": 0.1,  # moving goal: the tracking expert aims this far ahead along the goal's velocity
     # mixed: operator k leaves towards start + via (metres) for up to via_steps, then follows the
     # scripted policy at gain × its speed. Direct / over the left / over the right and faster.
     # (A slower operator, gain 0.6, failed every stick-push and shelf-place episode: too weak to push.)
@@ -60,7 +61,12 @@ class Expert:
             raise ValueError(f"expert style {style!r} is not one of {STYLES}")
         if style == "bimodal" and task not in BIMODAL_TASKS:
             raise ValueError(f"the bimodal expert needs a wall task ({sorted(BIMODAL_TASKS)}), got {task}")
-        self.policy = ENV_POLICY_MAP[task]()
+        from dfx.envs.moving_goal import MOVING_TASKS
+
+        if task in MOVING_TASKS and style != "clean":
+            raise ValueError(f"{task} has the clean (tracking) expert only, got expert={style}")
+        self.policy = ENV_POLICY_MAP[MOVING_TASKS.get(task, task)]()
+        self.tracking = task in MOVING_TASKS
         self.task, self.style, self.rng, self.o = task, style, rng, options
         self.t = 0
         if style == "multimodal":
@@ -84,7 +90,12 @@ class Expert:
             self.carrying = task == "reach-wall-v3"  # reach has nothing to grasp first
 
     def act(self, obs: np.ndarray) -> np.ndarray:
-        action = np.clip(self.policy.get_action(obs.astype(np.float64)), -1.0, 1.0)
+        seen = obs.astype(np.float64)
+        if self.tracking:  # a moving goal: aim where it will be a moment ahead
+            from dfx.envs.moving_goal import tracking_target
+
+            seen[-3:] = tracking_target(seen, self.o["lead_s"])
+        action = np.clip(self.policy.get_action(seen), -1.0, 1.0)
         if self.style == "noisy":
             action = np.clip(action + self.rng.normal(0, self.o["noise_std"], 4), -1.0, 1.0)
         elif self.style in ("multimodal", "mixed"):
@@ -144,7 +155,7 @@ def expert_episodes(settings: dict, summary: dict) -> Iterator[Episode]:
     style, per_task = settings["expert"], settings["episodes_per_task"]
     summary["expert_success"] = {}
     for task in check_tasks(settings["tasks"]):
-        env = make_env(task)
+        env = make_env(task, settings.get("env_options"))
         kept = attempts = 0
         bar = tqdm(total=per_task, desc=f"{task:<28}", unit="ep", leave=True)
         while kept < per_task and attempts < options["max_attempts_factor"] * per_task:

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import zlib
 
-# dfx's own natural-language instruction for each of the 50 Meta-World v3 tasks.
+# dfx's own natural-language instruction for each of the 50 Meta-World v3 tasks (and dfx's dynamic one).
 INSTRUCTIONS: dict[str, str] = {
     "assembly-v3": "pick up the ring and slide it down over the peg",
     "basketball-v3": "pick up the ball and drop it through the hoop",
@@ -56,6 +56,8 @@ INSTRUCTIONS: dict[str, str] = {
     "sweep-v3": "sweep the puck off the edge of the table",
     "window-close-v3": "slide the window closed",
     "window-open-v3": "slide the window open",
+    # dfx's dynamic task (dfx/envs/moving_goal.py): reach-v3 with a goal that moves during the episode
+    "reach-moving-v3": "move the gripper to the moving goal",
 }
 
 TASKS = tuple(sorted(INSTRUCTIONS))

@@ -85,6 +85,7 @@ def evaluate_policy(
     batch_size: int = 20,
     max_steps: int = 500,
     latency=None,
+    env_options: dict | None = None,
 ) -> dict:
     """Success per task (Wilson 95%) and the suite mean (stratified bootstrap 95%).
 
@@ -104,7 +105,7 @@ def evaluate_policy(
     per_task = {}
     for task in check_tasks(tasks):
         seeds = [episode_seed(task, "eval", i) for i in range(episodes_per_task)]
-        envs = [make_env(task) for _ in range(min(batch_size, episodes_per_task))]
+        envs = [make_env(task, env_options) for _ in range(min(batch_size, episodes_per_task))]
         generator = torch.Generator().manual_seed(seeds[0])  # same noise policy for every checkpoint
         episodes = []
         # episodes done of this task (a terminal only: disable=None turns the bar off in logs and CI)

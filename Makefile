@@ -3,9 +3,9 @@
 PY := .venv/bin/python
 ARGS ?=
 
-SWEEPS := $(basename $(notdir $(wildcard sweeps/*.yaml)))
+SWEEPS := $(filter-out latency,$(basename $(notdir $(wildcard sweeps/*.yaml))))
 
-.PHONY: help install train test test-all lint clean-outputs $(addprefix table-,$(SWEEPS))
+.PHONY: help install train test test-all lint clean-outputs table-latency $(addprefix table-,$(SWEEPS))
 
 help: ## show this help
 	@awk 'BEGIN {FS = ":.*## "} /^[$$(a-zA-Z_%-][^:]*:.*## / {sub(/^\$$\(addprefix table-.*/, "table-<sweep>", $$1); \
@@ -26,6 +26,13 @@ test-all: install ## every test, slow ones included
 $(addprefix table-,$(SWEEPS)): table-%: install ## run a paper table's sweep and aggregate it: table-main table-ablation table-shared_layers table-alpha table-scaling
 	$(PY) -m dfx.train --config-dir sweeps --config-name $* $(ARGS)
 	$(PY) -m dfx.aggregate outputs/sweeps/$*
+
+table-latency: install ## the latency table: train on the dynamic task, re-evaluate with latency none / measured / paper, aggregate each
+	$(PY) -m dfx.train --config-dir sweeps --config-name latency $(ARGS)
+	for L in none measured paper; do \
+		$(PY) -m dfx.reevaluate sweep=outputs/sweeps/latency latency=$$L nfe=[10,4,2] && \
+		$(PY) -m dfx.aggregate outputs/sweeps/latency --eval-file evals/latency_$$L.json || exit 1; \
+	done
 
 bench: install ## CPU latency table: DF@2 vs baseline@10/4/2 at the CPU preset (outputs/bench/df_small)
 	$(PY) -m dfx.bench model=df_small $(ARGS)

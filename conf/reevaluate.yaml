@@ -1,0 +1,8 @@
+# `python -m dfx.reevaluate sweep=outputs/sweeps/<name> latency=...`: every finished run of a sweep
+# (and of the sweeps its table includes) evaluated again, e.g. under a latency setting.
+sweep: ???                # a sweep folder (outputs/sweeps/<name>)
+latency: none             # none | measured | <ms> | paper | {method: {nfe: ms}} (dfx/eval/latency.py)
+nfe: null                 # null = each run's own eval.nfe; or a number / list, e.g. [10,4,2] (DF keeps [2])
+episodes_per_task: 50
+batch_size: 50
+name: null                # results file <run>/evals/<name>.json; null = latency_<setting>

@@ -1,0 +1,87 @@
+"""``python -m dfx.reevaluate sweep=outputs/sweeps/<name> latency=measured``: re-evaluate a whole sweep.
+
+Every finished run of the sweep, and of the sweeps its table includes (``table.include``), is rolled
+out again on its own suite and evaluation seeds, e.g. under an ``eval.latency`` setting, into
+``<run>/evals/<name>.json`` (never the training record). A run that already has that file is skipped,
+so an interrupted re-evaluation resumes. Then: ``python -m dfx.aggregate <sweep> --eval-file evals/<name>.json``.
+"""
+
+from __future__ import annotations
+
+import logging
+from pathlib import Path
+
+from omegaconf import OmegaConf
+
+from dfx.cli import compose_cli
+from dfx.config import checked_nfes, to_plain
+from dfx.errors import ConfigError, report_errors
+
+log = logging.getLogger("dfx.reevaluate")
+
+
+def results_name(latency, name: str | None) -> str:
+    from dfx.evaluate import latency_tag
+
+    return name or ("latency_none" if latency in (None, "none") else f"latency_{latency_tag(latency)}")
+
+
+def sweep_runs(sweep: Path) -> list:
+    """Finished runs of ``sweep`` and of the sweeps its table includes."""
+    from dfx.aggregate import find_runs, sweep_table_spec
+
+    if not sweep.is_dir():
+        raise ConfigError(f"sweep={sweep} is not a folder: run the sweep first (python -m dfx.train --config-dir ...)")
+    spec = sweep_table_spec(sweep)
+    runs = [r for r in find_runs(sweep) if r.done]
+    for other in spec.get("include") or []:
+        runs += [r for r in find_runs(sweep.parent / other) if r.done and r.row in spec.get("include_rows", [r.row])]
+    return runs
+
+
+FIXED_NFES = {"df": (1, 2), "act": (1,)}  # methods whose NFE is not a free number of steps
+
+
+def own_nfes(nfe, method: str) -> list[int] | None:
+    """The NFE settings to evaluate a run at: ``nfe`` where the method has them (a baseline list such as
+    [10, 4, 2] leaves DF and ACT at their own), None = the run's own ``eval.nfe``."""
+    if nfe is None:
+        return None
+    wanted = [nfe] if isinstance(nfe, int) else list(nfe)
+    if method in FIXED_NFES:
+        wanted = [n for n in wanted if n in FIXED_NFES[method]]
+    return checked_nfes(wanted, method, key="nfe") if wanted else None
+
+
+def reevaluate(sweep: Path, latency=None, nfe=None, episodes_per_task: int = 50, batch_size: int = 50,
+               name: str | None = None) -> list[Path]:
+    from dfx.evaluate import evaluate_checkpoint
+
+    written = []
+    for run in sweep_runs(Path(sweep)):
+        cfg = OmegaConf.load(run.path / "config.yaml")
+        nfes = own_nfes(nfe, cfg.model.method)
+        out = run.path / "evals" / f"{results_name(latency, name)}.json"
+        if out.is_file():
+            log.info("%s exists: skipped", out)
+            continue
+        evaluate_checkpoint(
+            run.path / "checkpoints" / "last.ckpt", cfg.task, nfes or cfg.eval.nfe, episodes_per_task,
+            batch_size, cfg.task.max_episode_steps, out, tensorboard=False, overwrite=False, latency=latency,
+        )
+        written.append(out)
+    return written
+
+
+@report_errors
+def main(argv: list[str] | None = None) -> None:
+    logging.basicConfig(level=logging.INFO, format="[%(name)s] %(message)s")
+    cfg = compose_cli("reevaluate", argv)
+    latency = to_plain(cfg.latency)
+    written = reevaluate(Path(cfg.sweep), latency, to_plain(cfg.nfe), cfg.episodes_per_task, cfg.batch_size, cfg.name)
+    print(f"wrote {len(written)} results files; aggregate with: python -m dfx.aggregate {cfg.sweep} "
+          f"--eval-file evals/{results_name(latency, cfg.name)}.json")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,24 @@
+"""A whole sweep re-evaluated under a latency setting, then aggregated from those files."""
+
+import json
+
+from tests.conftest import run_cli
+
+
+def test_reevaluate_a_sweep_with_latency_and_aggregate_it(tmp_path):
+    sweep = tmp_path / "sweep"
+    run_cli(
+        "dfx.train", "-m", "model=df_tiny", "task=reach-v3", "task.episodes_per_task=2", "trainer.max_steps=3",
+        "trainer.enable_progress_bar=false", "data.batch_size=16", "eval.episodes_per_task=1", "seed=0,1",
+        f"paths.data_dir={tmp_path / 'data'}", f"hydra.sweep.dir={sweep}",
+    )
+    out = run_cli("dfx.reevaluate", f"sweep={sweep}", "latency=25", "episodes_per_task=1", "nfe=[10,2]").stdout
+    files = sorted(sweep.rglob("evals/latency_25ms.json"))
+    assert len(files) == 2 and "wrote 2 results files" in out
+    result = json.loads(files[0].read_text())
+    assert result["latency"] == 25 and set(result["by_nfe"]) == {"2"}  # DF keeps its own NFE
+    assert result["by_nfe"]["2"]["latency"] == "25 ms (2 steps)"
+    again = run_cli("dfx.reevaluate", f"sweep={sweep}", "latency=25", "episodes_per_task=1").stdout
+    assert "wrote 0 results files" in again  # resumable: finished files are kept
+    table = run_cli("dfx.aggregate", str(sweep), "--eval-file", "evals/latency_25ms.json").stdout
+    assert "reach-v3" in table and "(n=2)" in table

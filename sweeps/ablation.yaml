@@ -20,5 +20,5 @@ hydra:
   mode: MULTIRUN
   sweeper:
     params:
+      seed: 0,1,2           # first: early runs already cover every row (a one-seed pilot)
       variant: df,d2d,c2c,no_guided_source,no_one_step,branch_comm,predicted_source
-      seed: 0,1,2

@@ -15,5 +15,5 @@ hydra:
   mode: MULTIRUN
   sweeper:
     params:
+      seed: 0,1,2           # first: early runs already cover every row (a one-seed pilot)
       alpha: 0.3,0.5,0.7
-      seed: 0,1,2

@@ -23,5 +23,5 @@ hydra:
   mode: MULTIRUN
   sweeper:
     params:
+      seed: 0,1,2           # first: early runs already cover every row (a one-seed pilot)
       model: df_tiny,fm_tiny,df_small,fm_small,df_base,fm_base
-      seed: 0,1,2

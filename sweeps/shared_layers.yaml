@@ -20,5 +20,5 @@ hydra:
   mode: MULTIRUN
   sweeper:
     params:
+      seed: 0,1,2           # first: early runs already cover every row (a one-seed pilot)
       shared_layers: 0,1,2,3,4
-      seed: 0,1,2

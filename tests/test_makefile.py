@@ -16,4 +16,10 @@ def test_every_sweep_config_has_a_table_target():
         assert proc.returncode == 0, proc.stderr
         lines = proc.stdout.splitlines()
         train = lines.index(f".venv/bin/python -m dfx.train --config-dir sweeps --config-name {sweep} seed=0")
+        after = "\n".join(lines[train + 1 :])
+        if sweep == "latency":  # re-evaluated under each latency setting, one table per setting
+            for setting in ("none", "measured", "paper"):
+                assert "dfx.reevaluate sweep=outputs/sweeps/latency latency=$L" in after and setting in after
+            assert "dfx.aggregate outputs/sweeps/latency --eval-file evals/latency_$L.json" in after
+            continue
         assert lines[train + 1] == f".venv/bin/python -m dfx.aggregate outputs/sweeps/{sweep}"

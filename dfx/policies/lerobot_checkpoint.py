@@ -44,8 +44,7 @@ def load_lerobot_checkpoint(folder: Path):
     import lerobot_policy_dfx  # noqa: F401 - registers the dfx policy types with LeRobot
     from hydra import compose, initialize_config_dir
     from lerobot.configs.policies import PreTrainedConfig
-    from lerobot.policies.factory import get_policy_class
-    from lerobot.processor import PolicyProcessorPipeline
+    from lerobot.policies.factory import get_policy_class, make_pre_post_processors
 
     from dfx.config import CONF_DIR
     from dfx.policies.checkpoint import CheckpointError
@@ -57,8 +56,7 @@ def load_lerobot_checkpoint(folder: Path):
             f"policy types ({', '.join(PLUGIN_TYPES)}); train peers with `python -m dfx.train model=lerobot_*` instead"
         )
     policy = get_policy_class(config.type).from_pretrained(folder)
-    pre = PolicyProcessorPipeline.from_pretrained(folder, config_filename="policy_preprocessor.json")
-    post = PolicyProcessorPipeline.from_pretrained(folder, config_filename="policy_postprocessor.json")
+    pre, post = make_pre_post_processors(config, pretrained_path=str(folder))  # with the dataset's statistics
     state_dim, action_dim = config.robot_state_feature.shape[0], config.action_feature.shape[0]
     with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
         cfg = compose(config_name="train", overrides=[

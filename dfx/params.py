@@ -57,6 +57,8 @@ def human(n: int) -> str:
 
 def format_table(name: str, cfg, report: dict) -> str:
     m = cfg.model
+    if "dim" not in m:  # a LeRobot peer: one network, no per-path structure
+        return f"model={name} (LeRobot {report['method']}): {report['total']:,} parameters ({human(report['total'])})"
     head = f"model={name} (method {report['method']}), d={m.dim}, L={m.depth} per path"
     if report["method"] == "df":
         head += f", L_s={cfg.shared_layers}, unique layers {report['unique_layers']}"
@@ -94,8 +96,8 @@ def main(argv: list[str] | None = None) -> None:
             json.dumps(
                 {
                     "model": cfg.model.name,
-                    "dim": cfg.model.dim,
-                    "depth": cfg.model.depth,
+                    "dim": cfg.model.get("dim"),
+                    "depth": cfg.model.get("depth"),
                     "shared_layers": cfg.shared_layers,
                     **report,
                 }

@@ -87,3 +87,8 @@ def test_bench_times_a_peer_next_to_df(tmp_path):
             or line.startswith("| df_small")]
     assert "End-to-end latency, model=lerobot_act vs DF@2" in out and len(rows) == 2
     assert all(float(r.split(" | ")[2]) > 0 for r in rows)
+
+
+def test_params_reports_a_peers_size():
+    out = run_cli("dfx.params", "model=lerobot_act").stdout
+    assert "model=lerobot_act (LeRobot act): 3,057,604 parameters" in out

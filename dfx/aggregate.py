@@ -119,6 +119,19 @@ def find_runs(sweep_dir: Path) -> list[Run]:
     return runs
 
 
+def sweep_runs(sweep_dir: Path, spec: dict) -> list[Run]:
+    """The sweep's runs, plus the finished runs of the rows ``table.include`` takes from sibling sweeps
+    (``include_rows``; all of them if not given), e.g. the peers' table next to the main sweep's DF."""
+    runs = find_runs(sweep_dir)
+    for other in spec.get("include") or []:
+        folder = sweep_dir.parent / other
+        if not folder.is_dir():
+            raise SystemExit(f"table.include names {other}, but {folder} does not exist: run that sweep first")
+        rows = spec.get("include_rows")
+        runs += [r for r in find_runs(folder) if r.done and (rows is None or r.row in rows)]
+    return runs
+
+
 def expected_runs(sweep_dir: Path) -> list[list[str]]:
     """Override combinations any launch of the sweep asked for, without hydra.* keys: every launch
     recorded in ``launches.yaml``, else (older sweeps, fixtures) the last launch's ``multirun.yaml``."""
@@ -550,12 +563,7 @@ def aggregate(
     out_dir = Path(out_dir) if out_dir else default_tables_dir(sweep_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     spec = sweep_table_spec(sweep_dir)
-    runs = find_runs(sweep_dir)
-    for other in spec.get("include") or []:  # rows another sweep already trained (e.g. peers next to main's DF)
-        if not (sweep_dir.parent / other).is_dir():
-            raise SystemExit(f"table.include names {other}, but {sweep_dir.parent / other} does not exist: run it first")
-        runs += [r for r in find_runs(sweep_dir.parent / other) if r.done and r.row in spec.get("include_rows", [r.row])]
-    runs = [r for r in runs if all(o in r.overrides for o in only or [])]
+    runs = [r for r in sweep_runs(sweep_dir, spec) if all(o in r.overrides for o in only or [])]
     frame, suites, cells = collect(runs, eval_file)
     problems = [p for p in problems_of(sweep_dir, runs) if all(o in p for o in only or [])]
     if eval_file:

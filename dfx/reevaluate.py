@@ -28,15 +28,12 @@ def results_name(latency, name: str | None) -> str:
 
 def sweep_runs(sweep: Path) -> list:
     """Finished runs of ``sweep`` and of the sweeps its table includes."""
-    from dfx.aggregate import find_runs, sweep_table_spec
+    from dfx.aggregate import sweep_runs as all_runs
+    from dfx.aggregate import sweep_table_spec
 
     if not sweep.is_dir():
         raise ConfigError(f"sweep={sweep} is not a folder: run the sweep first (python -m dfx.train --config-dir ...)")
-    spec = sweep_table_spec(sweep)
-    runs = [r for r in find_runs(sweep) if r.done]
-    for other in spec.get("include") or []:
-        runs += [r for r in find_runs(sweep.parent / other) if r.done and r.row in spec.get("include_rows", [r.row])]
-    return runs
+    return [r for r in all_runs(sweep, sweep_table_spec(sweep)) if r.done]
 
 
 FIXED_NFES = {"df": (1, 2), "act": (1,)}  # methods whose NFE is not a free number of steps

@@ -114,7 +114,8 @@ def test_per_row_references_and_the_paper_verdict_table(tmp_path):
     paths = aggregate(sweep)
     assert paths["png"].stat().st_size > 0  # success vs total and per-path parameters
     md = paths["md"].read_text()
-    rows = {line.split(" | ")[0].strip("| "): line.split(" | ") for line in md.splitlines() if line.startswith("| model=")}
+    lines = [line for line in md.splitlines() if line.startswith("| model=")]
+    rows = {line.split(" | ")[0].strip("| "): line.split(" | ") for line in lines}
     assert rows["model=fm_a"][6] == "ref" and rows["model=fm_b"][6] == "ref"
     assert rows["model=df_a"][6].startswith("+6.0") and rows["model=df_b"][6].startswith("+0.0")
     assert "model=df_a → model=fm_a at NFE 10" in md and "model=df_b → model=fm_b at NFE 10" in md

@@ -140,8 +140,8 @@ class LeRobotPeerPolicy(nn.Module):
         return self._normalizer
 
     def _normalized(self, obs: dict, actions: torch.Tensor | None = None) -> dict:
-        from lerobot.processor.converters import create_transition
         from lerobot.processor import TransitionKey
+        from lerobot.processor.converters import create_transition
 
         normalize, _ = self.normalizers()
         out = normalize(create_transition(observation=obs, action=actions))
@@ -172,8 +172,8 @@ class LeRobotPeerPolicy(nn.Module):
     @torch.inference_mode()
     def predict_chunk(self, state, tasks, nfe: int | None = None, generator=None, images=None) -> torch.Tensor:
         """Raw observations → raw action chunks ``(B, H, D)`` (seeded noise for Diffusion Policy's sampler)."""
-        from lerobot.processor.converters import create_transition
         from lerobot.processor import TransitionKey
+        from lerobot.processor.converters import create_transition
 
         self.peer.reset()  # a whole chunk from the current observation, never a queued one
         batch = self._with_obs_steps(self._normalized(self.split(state, tasks)))

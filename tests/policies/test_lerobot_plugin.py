@@ -29,9 +29,8 @@ def test_lerobot_train_with_the_dfx_plugin_and_dfx_evaluation_of_its_checkpoint(
     folder = out / "checkpoints" / "000004" / "pretrained_model"
     assert (folder / "config.json").is_file() and (folder / "model.safetensors").is_file()
 
-    from lerobot.policies.factory import get_policy_class
-
     import lerobot_policy_dfx  # noqa: F401 - LeRobot imports it itself; here for get_policy_class
+    from lerobot.policies.factory import get_policy_class
 
     policy = get_policy_class("dfx_df").from_pretrained(folder)
     assert policy.dfx.method == "df"

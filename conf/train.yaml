@@ -27,7 +27,7 @@ optim:                      # SPEC §4.6: AdamW + warm-up + cosine; lr set by th
   eps: 1.0e-8
   weight_decay: ${model.weight_decay}
   warmup_steps: ${model.warmup_steps}
-  fused: false                # TEMP until mt10 jobs started; then auto
+  fused: auto                 # AdamW as one kernel (auto: unless mixed precision); false = the update of runs before it
 
 eval:                       # closed-loop evaluation after training (skipped for tasks without an env)
   episodes_per_task: 50     # the paper's protocol: 50 rollouts per task, replanning every H = 8 actions

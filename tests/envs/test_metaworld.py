@@ -12,7 +12,11 @@ from dfx.envs.metaworld_tasks import INSTRUCTIONS, SPLIT, TASKS, check_tasks, ep
 def test_fifty_tasks_each_with_an_instruction():
     from metaworld.env_dict import ALL_V3_ENVIRONMENTS
 
-    assert set(TASKS) == set(ALL_V3_ENVIRONMENTS) and len(set(INSTRUCTIONS.values())) == 50
+    from dfx.envs.moving_goal import MOVING_TASKS
+
+    # Meta-World's 50, plus dfx's dynamic task(s) built on one of them; every instruction distinct
+    assert set(TASKS) == set(ALL_V3_ENVIRONMENTS) | set(MOVING_TASKS) and set(MOVING_TASKS.values()) <= set(TASKS)
+    assert len(set(INSTRUCTIONS.values())) == len(TASKS) == 51
 
 
 def test_demo_and_eval_seeds_never_overlap():

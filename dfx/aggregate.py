@@ -542,11 +542,16 @@ def default_tables_dir(sweep_dir: Path) -> Path:
 
 def problems_of(sweep_dir: Path, runs: list[Run]) -> list[str]:
     found = {(r.row, r.suite, r.seed) for r in runs}
+    found_any_suite = {(r.row, r.seed) for r in runs}
     problems = [f"broken: {r.broken}" if r.broken else f"unfinished: {r.path}" for r in runs if not r.done]
     ignore = identity_free_keys(sweep_dir)
     for combo in expected_runs(sweep_dir):
         expected = Run(sweep_dir, combo, False, None, ignore)
-        if (expected.row, expected.suite, expected.seed) not in found:
+        # a sweep that fixes its suite in its config (e.g. `override task: hard_mixed`) names no task=
+        named_suite = any(o.split("=", 1)[0] == "task" for o in combo)
+        if (named_suite and (expected.row, expected.suite, expected.seed) not in found) or (
+            not named_suite and (expected.row, expected.seed) not in found_any_suite
+        ):
             shown = [o for o in combo if o.split("=", 1)[0] not in ignore]
             problems.append(f"missing: {' '.join(shown)}")
     return problems

@@ -148,3 +148,15 @@ def test_a_table_includes_rows_another_sweep_trained(tmp_path):
 
     with pytest.raises(SystemExit, match="table.include names main"):
         aggregate(peers)
+
+
+def test_a_sweep_that_fixes_its_suite_in_its_config_lists_no_finished_run_as_missing(tmp_path):
+    """ablation.yaml sets `override task: hard_mixed`: its launches name no task=, its runs' suite is not mt10."""
+    sweep = write_sweep(tmp_path, "fixed_suite")
+    for run in sweep.glob("variant=*/seed=*"):
+        (run / ".hydra" / "overrides.yaml").write_text(yaml.safe_dump([run.parent.name, run.name]))
+    combos = [[f"seed={s}", f"variant={v}"] for s in range(4) for v in ("ref", "new")]
+    (sweep / "launches.yaml").write_text(yaml.safe_dump([{"time": "t", "runs": combos}]))
+    md = aggregate(sweep)["md"].read_text()
+    missing = [line for line in md.splitlines() if line.startswith("- missing")]
+    assert missing == ["- missing: seed=3 variant=ref", "- missing: seed=3 variant=new"]

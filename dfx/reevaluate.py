@@ -21,7 +21,7 @@ log = logging.getLogger("dfx.reevaluate")
 
 
 def results_name(latency, name: str | None) -> str:
-    from dfx.evaluate import latency_tag
+    from dfx.eval.checkpoint_eval import latency_tag
 
     return name or ("latency_none" if latency in (None, "none") else f"latency_{latency_tag(latency)}")
 
@@ -52,7 +52,7 @@ def own_nfes(nfe, method: str) -> list[int] | None:
 
 def reevaluate(sweep: Path, latency=None, nfe=None, episodes_per_task: int = 50, batch_size: int = 50,
                name: str | None = None) -> list[Path]:
-    from dfx.evaluate import evaluate_checkpoint
+    from dfx.eval.checkpoint_eval import evaluate_checkpoint
 
     written = []
     for run in sweep_runs(Path(sweep)):

@@ -143,7 +143,7 @@ def markdown(rows: list[dict]) -> str:
 def main(argv: list[str] | None = None) -> None:
     from torch.utils.tensorboard import SummaryWriter
 
-    from dfx.evaluate import run_dir_of
+    from dfx.eval.checkpoint_eval import run_dir_of
     from dfx.policies.checkpoint import CheckpointError, load_policy
 
     args = compose_cli("structure", argv)

@@ -97,7 +97,7 @@ def test_resuming_from_a_checkpoint_of_another_model_names_both(reach, tmp_path)
 
 
 def test_evaluate_refuses_bad_settings_and_keeps_the_results_file(reach):
-    from dfx.evaluate import evaluate_checkpoint, run_dir_of
+    from dfx.eval.checkpoint_eval import evaluate_checkpoint, run_dir_of
 
     _, ckpts = reach
     results = run_dir_of(ckpts["df_tiny"]) / "results.json"
@@ -112,7 +112,7 @@ def test_evaluate_refuses_bad_settings_and_keeps_the_results_file(reach):
 
 
 def test_a_reevaluation_writes_beside_the_training_record_never_over_it(reach):
-    from dfx.evaluate import run_dir_of
+    from dfx.eval.checkpoint_eval import run_dir_of
 
     _, ckpts = reach
     run_dir = run_dir_of(ckpts["fm_tiny"])

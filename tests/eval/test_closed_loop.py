@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 import torch
 
+from dfx.eval.checkpoint_eval import evaluate_checkpoint
 from dfx.eval.closed_loop import rollout_batch
-from dfx.evaluate import evaluate_checkpoint
 from dfx.policies.checkpoint import CheckpointError
 from dfx.training.run import train
 from tests.conftest import make_cfg, run_cli

@@ -5,7 +5,7 @@ import json
 import pytest
 import torch
 
-from dfx.evaluate import evaluate_checkpoint
+from dfx.eval.checkpoint_eval import evaluate_checkpoint
 from dfx.policies.checkpoint import load_policy
 from dfx.policies.factory import build_policy
 from tests.conftest import make_cfg, run_cli

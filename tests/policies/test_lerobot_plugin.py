@@ -8,7 +8,7 @@ from pathlib import Path
 
 import torch
 
-from dfx.evaluate import evaluate_checkpoint
+from dfx.eval.checkpoint_eval import evaluate_checkpoint
 from tests.conftest import make_cfg
 
 

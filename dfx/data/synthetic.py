@@ -11,7 +11,7 @@ from collections.abc import Iterator
 
 import numpy as np
 
-from dfx.data.writer import Episode
+from dfx.episode import Episode
 
 STEP = 0.1  # position change per unit action
 

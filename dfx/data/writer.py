@@ -11,10 +11,11 @@ import json
 import logging
 import shutil
 from collections.abc import Iterable
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+
+from dfx.episode import Episode
 
 # dfx writes no videos and decodes any it reads with PyAV. Naming the backend keeps LeRobot from
 # probing torchcodec, which prints a long warning traceback where FFmpeg's shared libraries are missing.
@@ -22,16 +23,6 @@ VIDEO_BACKEND = "pyav"
 
 log = logging.getLogger(__name__)
 MANIFEST = "dfx_manifest.json"
-
-
-@dataclass
-class Episode:
-    """One demonstration: ``states (T, S)``, executed ``actions (T, D)``, its instruction, optional images."""
-
-    states: np.ndarray
-    actions: np.ndarray
-    instruction: str
-    images: dict[str, np.ndarray] | None = None  # key → (T, H, W, 3) uint8
 
 
 def partial_path(root: Path) -> Path:

@@ -20,9 +20,9 @@ from collections.abc import Iterator
 import numpy as np
 from tqdm import tqdm
 
-from dfx.data.writer import Episode
 from dfx.envs.metaworld_env import make_env, reset
 from dfx.envs.metaworld_tasks import INSTRUCTIONS, check_tasks, episode_seed
+from dfx.episode import Episode
 
 STYLES = ("clean", "noisy", "multimodal", "mixed", "bimodal")
 WALL_X = 0.1  # wall centre of the Meta-World wall scenes (x ∈ [-0.02, 0.22])

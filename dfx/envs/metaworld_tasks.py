@@ -56,8 +56,9 @@ INSTRUCTIONS: dict[str, str] = {
     "sweep-v3": "sweep the puck off the edge of the table",
     "window-close-v3": "slide the window closed",
     "window-open-v3": "slide the window open",
-    # dfx's dynamic task (dfx/envs/moving_goal.py): reach-v3 with a goal that moves during the episode
-    "reach-moving-v3": "move the gripper to the moving goal",
+    # dfx's dynamic task (dfx/envs/moving_goal.py): reach-v3 with a goal that moves during the episode.
+    # Only words of the 50 above, so the VLM presets' word vocabulary (models/vlm.py) stays as it was.
+    "reach-moving-v3": "move the gripper around to reach the goal",
 }
 
 TASKS = tuple(sorted(INSTRUCTIONS))

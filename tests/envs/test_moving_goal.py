@@ -42,3 +42,14 @@ def test_success_is_judged_against_where_the_goal_is_now():
         if info["success"]:
             break
     assert info["success"] and np.linalg.norm(env.data.site("goal").xpos - obs[-3:]) < 1e-6
+
+
+def test_the_dynamic_task_adds_no_word_to_the_vlm_vocabulary():
+    import re
+
+    from dfx.envs.metaworld_tasks import INSTRUCTIONS
+    from dfx.envs.moving_goal import MOVING_TASKS
+
+    words = lambda text: set(re.findall(r"\w+", text.lower()))  # noqa: E731
+    metaworld = set().union(*(words(t) for k, t in INSTRUCTIONS.items() if k not in MOVING_TASKS))
+    assert all(words(INSTRUCTIONS[k]) <= metaworld for k in MOVING_TASKS)

@@ -44,14 +44,14 @@ def offline_processor(vocab_words: list[str], min_pixels: int, max_pixels: int):
     return Qwen2_5_VLProcessor(image_processor=images, tokenizer=tokenizer, video_processor=Qwen2VLVideoProcessor())
 
 
-def instruction_words() -> list[str]:
-    from dfx.envs.metaworld_tasks import INSTRUCTIONS
+def instruction_words(instructions) -> list[str]:
+    """The word-level vocabulary of an offline processor: every word of ``instructions``, sorted."""
+    return sorted({w for text in instructions for w in re.findall(r"\w+", text.lower())})
 
-    return sorted({w for text in INSTRUCTIONS.values() for w in re.findall(r"\w+", text.lower())})
 
-
-def build_vlm(path: str | None, config: dict | None, min_pixels: int, max_pixels: int):
-    """(model, processor): a local checkpoint, or a randomly initialised Qwen2.5-VL from ``config``."""
+def build_vlm(path: str | None, config: dict | None, min_pixels: int, max_pixels: int, instructions=()):
+    """(model, processor): a local checkpoint, or a randomly initialised Qwen2.5-VL from ``config`` whose
+    word vocabulary holds ``instructions``' words (the factory passes every instruction dfx knows)."""
     from transformers import AutoModelForImageTextToText, AutoProcessor, Qwen2_5_VLConfig
 
     if path:
@@ -64,7 +64,7 @@ def build_vlm(path: str | None, config: dict | None, min_pixels: int, max_pixels
             )
         model = AutoModelForImageTextToText.from_pretrained(root, local_files_only=True)
         return model, AutoProcessor.from_pretrained(root, local_files_only=True)
-    processor = offline_processor(instruction_words(), min_pixels, max_pixels)
+    processor = offline_processor(instruction_words(instructions), min_pixels, max_pixels)
     tok = processor.tokenizer
     ids = {name: tok.convert_tokens_to_ids(name) for name in SPECIAL}
     cfg = Qwen2_5_VLConfig(

@@ -22,7 +22,10 @@ def build_encoder(cfg: DictConfig):
 
         e = m.encoder
         config = OmegaConf.to_container(e.vlm.config, resolve=True) if e.vlm.get("config") else None
-        vlm, processor = build_vlm(e.vlm.path, config, e.min_pixels, e.max_pixels)
+        from dfx.envs.metaworld_tasks import INSTRUCTIONS
+
+        # the vocabulary of every Meta-World instruction, whatever the suite: checkpoints stay portable
+        vlm, processor = build_vlm(e.vlm.path, config, e.min_pixels, e.max_pixels, INSTRUCTIONS.values())
         return VLMEncoder(
             vlm=vlm,
             processor=processor,

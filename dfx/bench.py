@@ -166,7 +166,7 @@ def run_bench(cases: list[Case], device, calls: int, warmup: int, e2e: bool = Tr
                 full[id(c)].append(f)
     rows = []
     for c in cases:
-        from dfx.params import parameter_report
+        from dfx.policies.parameters import parameter_report
 
         report = parameter_report(c.policy)
         a50, a95 = percentiles(action[id(c)])
@@ -319,7 +319,7 @@ def peer_bench(cfg, device) -> None:
             t = timer(fn)
             if i >= cfg.warmup:
                 times[j].append(t)
-    from dfx.params import parameter_report
+    from dfx.policies.parameters import parameter_report
 
     where = torch.cuda.get_device_name(device) if device.type == "cuda" else f"CPU, {torch.get_num_threads()} threads"
     lines = [f"### End-to-end latency, model={cfg.model.name} vs DF@2 (df_small), batch 1, {cfg.calls} calls "

@@ -1,6 +1,6 @@
 import json
 
-from dfx.params import meta_policy, parameter_report
+from dfx.policies.parameters import meta_policy, parameter_report
 from tests.conftest import make_cfg, run_cli
 
 

@@ -5,8 +5,8 @@ from __future__ import annotations
 import torch
 from torch import nn
 
-from dfx.data.normalizer import MinMaxNormalizer
 from dfx.models.context import LayerwiseContext
+from dfx.policies.normalizer import MinMaxNormalizer
 
 
 def masked_mean(values: torch.Tensor, weights: torch.Tensor) -> torch.Tensor:

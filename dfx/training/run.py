@@ -20,7 +20,7 @@ from omegaconf import DictConfig, OmegaConf
 from dfx.data.datamodule import ChunkDataModule, open_dataset, require_dataset, task_names
 from dfx.data.demos import ensure_demos
 from dfx.errors import ConfigError
-from dfx.params import parameter_report
+from dfx.policies.parameters import parameter_report
 from dfx.training.callbacks import RankConsistency, RankSeed, RngState, StepProgressBar, StepTimer
 from dfx.training.module import PolicyModule
 

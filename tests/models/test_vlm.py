@@ -6,7 +6,7 @@ import torch
 from dfx.config import validate_train_config
 from dfx.data.demos import ensure_demos
 from dfx.models.vlm import VLMConfigError
-from dfx.params import meta_policy, parameter_report
+from dfx.policies.parameters import meta_policy, parameter_report
 from dfx.training.run import train
 from tests.conftest import make_cfg
 

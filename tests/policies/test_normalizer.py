@@ -3,7 +3,7 @@
 import pytest
 import torch
 
-from dfx.data.normalizer import MinMaxNormalizer
+from dfx.policies.normalizer import MinMaxNormalizer
 
 
 def test_maps_the_training_range_to_minus_one_one_and_back():

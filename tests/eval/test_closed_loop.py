@@ -112,3 +112,15 @@ def test_chunk_paths_figure():
     assert np.allclose(end_effector_path(a[0])[:, 0], [0, 1, 2, 3])
     fig = chunk_paths_figure(a, {"df@2": a * 0.5})
     assert len(fig.axes) >= 2
+
+
+def test_evaluate_takes_every_kind_of_latency_setting(tiny_mw_checkpoint, tmp_path):
+    cases = {"measured": "measured", "30": "30 ms (2 steps)", "{df:{2:30}}": "30 ms (2 steps)",
+             "paper": "24.91 ms (2 steps)"}
+    for i, (setting, charged) in enumerate(cases.items()):
+        out = tmp_path / f"{i}.json"
+        run_cli("dfx.evaluate", f"ckpt={tiny_mw_checkpoint}", "episodes_per_task=1", "max_steps=16",
+                f"latency={setting}", f"out={out}")
+        assert json.loads(out.read_text())["by_nfe"]["2"]["latency"] == charged
+    bad = run_cli("dfx.evaluate", f"ckpt={tiny_mw_checkpoint}", "latency={fm:{10:145}}", check=False)
+    assert bad.returncode == 1 and "no entry for df at NFE 2" in bad.stdout + bad.stderr

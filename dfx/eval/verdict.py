@@ -61,6 +61,8 @@ def verdict_lines(claims: dict, paired: dict, suites: list[str], key_of, source:
                 cells += ["—", "not measured"]
                 continue
             lo, hi = p.ci
-            cells += [f"{100 * p.delta:+.1f} [{100 * lo:+.1f}, {100 * hi:+.1f}]", verdict(claim, p)]
+            # one seed: the interval holds episode noise only, not seed-to-seed variance
+            provisional = " (1 seed, provisional)" if p.seeds < 2 else ""
+            cells += [f"{100 * p.delta:+.1f} [{100 * lo:+.1f}, {100 * hi:+.1f}]", verdict(claim, p) + provisional]
         lines.append("| " + " | ".join(cells) + " |")
     return lines

@@ -23,3 +23,12 @@ def test_verdicts_follow_the_interval_not_the_point_estimate():
     assert verdict(0.1, measured(0.01, -0.02, 0.03)) == "agrees (no effect)"
     assert verdict(0.1, measured(-0.04, -0.06, -0.02)) == "disagrees (dfx separates it)"
     assert verdict(-1.6, None) == "not measured"
+
+
+def test_a_one_seed_verdict_says_it_is_provisional():
+    from dfx.eval.verdict import verdict_lines
+
+    one = Paired(delta=-0.05, ci=(-0.08, -0.02), se=0.01, p_improvement=0.3, mde80=0.03, seeds=1, episodes=250)
+    key = ("variant=d2d", 2)
+    lines = verdict_lines({"variant=d2d": -1.6}, {(*key, "toy"): one}, ["toy"], lambda name: key)
+    assert lines[-1].endswith("| agrees (1 seed, provisional) |")

@@ -41,12 +41,10 @@ class LeRobotCheckpointPolicy:
 
 def load_lerobot_checkpoint(folder: Path):
     """``(policy, cfg)``: the wrapped policy and the dfx config of its preset, sized like the checkpoint."""
-    import lerobot_policy_dfx  # noqa: F401 - registers the dfx policy types with LeRobot
-    from hydra import compose, initialize_config_dir
     from lerobot.configs.policies import PreTrainedConfig
     from lerobot.policies.factory import get_policy_class, make_pre_post_processors
+    from lerobot_policy_dfx.modeling_dfx import dfx_config  # importing the plugin registers its types
 
-    from dfx.config import CONF_DIR
     from dfx.policies.checkpoint import CheckpointError
 
     config = PreTrainedConfig.from_pretrained(folder)
@@ -57,10 +55,4 @@ def load_lerobot_checkpoint(folder: Path):
         )
     policy = get_policy_class(config.type).from_pretrained(folder)
     pre, post = make_pre_post_processors(config, pretrained_path=str(folder))  # with the dataset's statistics
-    state_dim, action_dim = config.robot_state_feature.shape[0], config.action_feature.shape[0]
-    with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
-        cfg = compose(config_name="train", overrides=[
-            f"model={config.model}", "task=synthetic", f"task.state_dim={state_dim}",
-            f"task.action_dim={action_dim}", f"data.horizon={config.horizon}", *config.overrides,
-        ])
-    return LeRobotCheckpointPolicy(policy, pre, post).eval(), cfg
+    return LeRobotCheckpointPolicy(policy, pre, post).eval(), dfx_config(config)

@@ -15,12 +15,11 @@ from torch import Tensor
 from lerobot_policy_dfx.configuration_dfx import DiscreteForcingConfig, FlowMatchingConfig
 
 
-def build_dfx_policy(config: DiscreteForcingConfig):
-    """The dfx policy of ``config.model`` (+ ``config.overrides``), sized by the config's features."""
+def dfx_config(config: DiscreteForcingConfig):
+    """dfx's composed train config for ``config.model`` (+ ``config.overrides``), sized by its features."""
     from hydra import compose, initialize_config_dir
 
     from dfx.config import CONF_DIR
-    from dfx.policies.factory import build_policy
 
     state_dim = config.robot_state_feature.shape[0]
     action_dim = config.action_feature.shape[0]
@@ -33,8 +32,14 @@ def build_dfx_policy(config: DiscreteForcingConfig):
         *config.overrides,
     ]
     with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
-        cfg = compose(config_name="train", overrides=overrides)
-    return build_policy(cfg)
+        return compose(config_name="train", overrides=overrides)
+
+
+def build_dfx_policy(config: DiscreteForcingConfig):
+    """The dfx policy of ``config`` (dfx's own factory)."""
+    from dfx.policies.factory import build_policy
+
+    return build_policy(dfx_config(config))
 
 
 class DiscreteForcingPolicy(PreTrainedPolicy):

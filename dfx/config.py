@@ -106,6 +106,9 @@ def _is_int(value) -> bool:
     return isinstance(value, int) and not isinstance(value, bool)
 
 
+FIXED_NFES = {"df": (1, 2), "act": (1,)}  # methods whose NFE is not a free number of steps
+
+
 def checked_nfes(nfe, method: str, key: str = "eval.nfe") -> list[int] | None:
     """The NFE settings ``nfe`` asks for (None = the method's default), or a ConfigError naming ``key``.
 
@@ -119,7 +122,7 @@ def checked_nfes(nfe, method: str, key: str = "eval.nfe") -> list[int] | None:
         "act": "1 (ACT predicts a chunk in one pass)",
         "diffusion": "integers >= 1 (DDIM denoising steps of Diffusion Policy)",
     }.get(method, "integers >= 1 (Euler steps of the flow-matching baseline)")
-    one_of = {"df": (1, 2), "act": (1,)}.get(method)
+    one_of = FIXED_NFES.get(method)
     _require(
         values is not None and all(_is_int(v) for v in values),
         f"{key}={nfe!r} must be a number or a list of numbers: {allowed}",

@@ -14,7 +14,7 @@ from pathlib import Path
 from omegaconf import OmegaConf
 
 from dfx.cli import compose_cli
-from dfx.config import checked_nfes, to_plain
+from dfx.config import FIXED_NFES, checked_nfes, to_plain
 from dfx.errors import ConfigError, report_errors
 
 log = logging.getLogger("dfx.reevaluate")
@@ -34,9 +34,6 @@ def sweep_runs(sweep: Path) -> list:
     if not sweep.is_dir():
         raise ConfigError(f"sweep={sweep} is not a folder: run the sweep first (python -m dfx.train --config-dir ...)")
     return [r for r in all_runs(sweep, sweep_table_spec(sweep)) if r.done]
-
-
-FIXED_NFES = {"df": (1, 2), "act": (1,)}  # methods whose NFE is not a free number of steps
 
 
 def own_nfes(nfe, method: str) -> list[int] | None:

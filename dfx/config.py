@@ -215,6 +215,8 @@ def validate_run_settings(cfg: DictConfig) -> None:
     _require(0.0 <= cfg.data.val_fraction < 1.0, f"data.val_fraction={cfg.data.val_fraction!r} must be in [0, 1)")
     _require(cfg.trainer.max_steps >= 1, f"trainer.max_steps={cfg.trainer.max_steps!r} must be >= 1")
     _require(cfg.optim.lr > 0, f"optim.lr={cfg.optim.lr!r} must be > 0")
+    fused = cfg.optim.get("fused", "auto")
+    _require(fused is True or fused is False or fused == "auto", f"optim.fused={fused!r} must be true, false or auto")
     ev = cfg.eval
     _require(
         _is_int(ev.episodes_per_task) and ev.episodes_per_task >= 0,

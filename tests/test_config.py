@@ -52,6 +52,10 @@ def test_top_level_knobs_exist():
         (["train_source=oracle"], ["train_source", "gt", "predicted"]),
         (["comm=on", "order=c2c"], ["comm=on", "d2c"]),
         (["model.heads=3"], ["model.dim", "model.heads"]),
+        (["optim.fused=sometimes"], ["optim.fused", "true, false or auto"]),
+        (["eval.latency=fast"], ["eval.latency", "none, measured"]),
+        (["model=lerobot_act", "model.task_signal=words"], ["model.task_signal", "onehot"]),
+        (["model=lerobot_act", "task=synthetic", "~task.agent_state_dim"], ["agent_state_dim"]),
     ],
 )
 def test_invalid_values_name_the_key_and_the_range(overrides, words):

@@ -5,7 +5,7 @@ ARGS ?=
 
 SWEEPS := $(filter-out latency,$(basename $(notdir $(wildcard sweeps/*.yaml))))
 
-.PHONY: help install train test test-all lint clean-outputs table-latency $(addprefix table-,$(SWEEPS))
+.PHONY: help install train test test-fast test-gpu lint clean-outputs table-latency $(addprefix table-,$(SWEEPS))
 
 help: ## show this help
 	@awk 'BEGIN {FS = ":.*## "} /^[$$(a-zA-Z_%-][^:]*:.*## / {sub(/^\$$\(addprefix table-.*/, "table-<sweep>", $$1); \
@@ -17,11 +17,14 @@ install: ## create the Python 3.12 environment (.venv) and install dfx into it
 train: install ## the main job: generate MT10 demos if missing, train DF, evaluate (ARGS="key=value ...")
 	$(PY) -m dfx.train $(ARGS)
 
-test: install ## the default test suite (fast, CPU)
+test: install ## the test suite CI runs: every CPU test, the slow (subprocess) ones included
 	$(PY) -m pytest
 
-test-all: install ## every test, slow ones included
-	$(PY) -m pytest -m "not gpu"
+test-fast: install ## the CPU tests without the slow ones (subprocess training: kill/resume, DDP, submitit, lerobot-train)
+	$(PY) -m pytest -m "not slow and not gpu"
+
+test-gpu: install ## the CUDA tests (on a machine with a GPU)
+	$(PY) -m pytest -m gpu
 
 $(addprefix table-,$(SWEEPS)): table-%: install ## run a paper table's sweep and aggregate it: table-main table-ablation table-shared_layers table-alpha table-scaling
 	$(PY) -m dfx.train --config-dir sweeps --config-name $* $(ARGS)
@@ -44,5 +47,5 @@ bench-gpu: install ## CUDA latency table at the paper's LIBERO scale (L=24, d=10
 lint: install ## ruff
 	$(PY) -m ruff check dfx tests
 
-clean-outputs: ## delete outputs/ (runs, sweeps, tables); generated data/ is kept
-	rm -rf outputs
+clean-outputs: ## delete what runs wrote under outputs/ (runs, sweeps, tables, bench); data/ and outputs/README.md are kept
+	find outputs -mindepth 1 -maxdepth 1 ! -name README.md -exec rm -rf {} +

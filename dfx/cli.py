@@ -1,4 +1,5 @@
-"""The shared start of the compose-API command-line tools (generate, evaluate, params, structure)."""
+"""The shared start of the compose-API command-line tools (generate, evaluate, params, structure, bench,
+reevaluate): one place composes ``conf/<name>.yaml`` with overrides (``dfx.train`` is ``@hydra.main``)."""
 
 from __future__ import annotations
 
@@ -14,16 +15,21 @@ def compose_cli(config_name: str, argv: list[str] | None = None) -> DictConfig:
 
     ``--cfg job`` prints the composed config and exits, as it does for ``dfx.train``.
     """
-    from hydra import compose, initialize_config_dir
-
     args = list(sys.argv[1:] if argv is None else argv)
     show = "--cfg" in args
     if show:
         i = args.index("--cfg")
         del args[i : i + 2]
-    with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
-        cfg = compose(config_name=config_name, overrides=quote_paths(args))
+    cfg = compose_config(config_name, args)
     if show:
         print(OmegaConf.to_yaml(cfg), end="")
         raise SystemExit(0)
     return cfg
+
+
+def compose_config(config_name: str, overrides: list[str]) -> DictConfig:
+    """``conf/<config_name>.yaml`` composed with ``overrides`` (path values quoted for Hydra)."""
+    from hydra import compose, initialize_config_dir
+
+    with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
+        return compose(config_name=config_name, overrides=quote_paths(list(overrides)))

@@ -16,6 +16,7 @@ from omegaconf import OmegaConf
 from dfx.cli import compose_cli
 from dfx.config import FIXED_NFES, checked_nfes, to_plain
 from dfx.errors import ConfigError, report_errors
+from dfx.rundir import RunDir
 
 log = logging.getLogger("dfx.reevaluate")
 
@@ -28,8 +29,8 @@ def results_name(latency, name: str | None) -> str:
 
 def sweep_runs(sweep: Path) -> list:
     """Finished runs of ``sweep`` and of the sweeps its table includes."""
-    from dfx.aggregate import sweep_runs as all_runs
-    from dfx.aggregate import sweep_table_spec
+    from dfx.report.runs import sweep_runs as all_runs
+    from dfx.report.runs import sweep_table_spec
 
     if not sweep.is_dir():
         raise ConfigError(f"sweep={sweep} is not a folder: run the sweep first (python -m dfx.train --config-dir ...)")
@@ -53,14 +54,15 @@ def reevaluate(sweep: Path, latency=None, nfe=None, episodes_per_task: int = 50,
 
     written = []
     for run in sweep_runs(Path(sweep)):
-        cfg = OmegaConf.load(run.path / "config.yaml")
+        cfg = OmegaConf.load(RunDir(run.path).config_path)
         nfes = own_nfes(nfe, cfg.model.method)
-        out = run.path / "evals" / f"{results_name(latency, name)}.json"
+        record = RunDir(run.path)
+        out = record.eval_path(results_name(latency, name))
         if out.is_file():
             log.info("%s exists: skipped", out)
             continue
         evaluate_checkpoint(
-            run.path / "checkpoints" / "last.ckpt", cfg.task, nfes or cfg.eval.nfe, episodes_per_task,
+            record.last_checkpoint, cfg.task, nfes or cfg.eval.nfe, episodes_per_task,
             batch_size, cfg.task.max_episode_steps, out, tensorboard=False, overwrite=False, latency=latency,
         )
         written.append(out)

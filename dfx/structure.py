@@ -130,21 +130,22 @@ def trajectories_figure(gt: np.ndarray, preds: dict[str, np.ndarray], n: int = 4
 
 
 def markdown(rows: list[dict]) -> str:
-    lines = ["| output | NFE | direction similarity ↑ [95% CI] | shape error ↓ [95% CI] |", "|---|---|---|---|"]
-    for r in rows:
-        lines.append(
-            f"| {r['name']} | {r['nfe']} | {r['dir_sim']:.3f} [{r['dir_sim_lo']:.3f}, {r['dir_sim_hi']:.3f}] "
-            f"| {r['shape_err']:.4f} [{r['shape_err_lo']:.4f}, {r['shape_err_hi']:.4f}] |"
-        )
-    return "\n".join(lines)
+    from dfx.report.render import markdown_table
+
+    cells = [
+        [r["name"], str(r["nfe"]), f"{r['dir_sim']:.3f} [{r['dir_sim_lo']:.3f}, {r['dir_sim_hi']:.3f}]",
+         f"{r['shape_err']:.4f} [{r['shape_err_lo']:.4f}, {r['shape_err_hi']:.4f}]"]
+        for r in rows
+    ]
+    return markdown_table(["output", "NFE", "direction similarity ↑ [95% CI]", "shape error ↓ [95% CI]"], cells)
 
 
 @report_errors
 def main(argv: list[str] | None = None) -> None:
     from torch.utils.tensorboard import SummaryWriter
 
-    from dfx.eval.checkpoint_eval import run_dir_of
     from dfx.policies.checkpoint import CheckpointError, load_policy
+    from dfx.rundir import RunDir
 
     args = compose_cli("structure", argv)
     df, cfg = load_policy(args.ckpt)
@@ -159,7 +160,7 @@ def main(argv: list[str] | None = None) -> None:
     preds = predictions(df, fm, state, tasks, seed=args.seed)
     gt = actions.numpy()
     rows = metric_table(gt, preds)
-    out = Path(args.out) if args.out else run_dir_of(Path(args.ckpt)) / "structure"
+    out = Path(args.out) if args.out else RunDir.of_checkpoint(args.ckpt).path / "structure"
     out.mkdir(parents=True, exist_ok=True)
     with open(out / "structure.csv", "w", newline="") as f:
         writer = csv.DictWriter(f, fieldnames=list(rows[0]))
@@ -173,7 +174,7 @@ def main(argv: list[str] | None = None) -> None:
     curves, trajectories = curves_figure(rows), trajectories_figure(gt, preds)
     curves.savefig(out / "structure_metrics.png", dpi=150)
     trajectories.savefig(out / "structure_trajectories.png", dpi=150)
-    writer = SummaryWriter(log_dir=str(run_dir_of(Path(args.ckpt)) / "tensorboard"))
+    writer = SummaryWriter(log_dir=str(RunDir.of_checkpoint(args.ckpt).path / "tensorboard"))
     writer.add_figure("structure/metrics_vs_nfe", curves)
     writer.add_figure("structure/trajectories", trajectories)
     writer.close()

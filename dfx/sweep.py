@@ -19,7 +19,6 @@ from hydra.experimental.callback import Callback
 from omegaconf import DictConfig, OmegaConf
 
 log = logging.getLogger("dfx.sweep")
-LAUNCHES = "launches.yaml"
 
 
 def expand_overrides(overrides: list[str]) -> list[list[str]]:
@@ -78,22 +77,6 @@ def eval_seconds(cfg: DictConfig) -> float:
     return 0.25 * len(cfg.task.tasks) * cfg.eval.episodes_per_task * n_nfe
 
 
-def record_launch(sweep_dir: Path, combos: list[list[str]]) -> None:
-    """Append this launch's runs to ``<sweep>/launches.yaml``.
-
-    Hydra rewrites ``multirun.yaml`` at every launch, so a sweep launched in parts (one seed now,
-    the others later) would forget what its earlier launches asked for; the aggregator reads this
-    file to list every run any launch expected but that is missing.
-    """
-    import yaml
-
-    path = Path(sweep_dir) / LAUNCHES
-    path.parent.mkdir(parents=True, exist_ok=True)
-    launches = (yaml.safe_load(path.read_text()) or []) if path.is_file() else []
-    launches.append({"time": time.strftime("%Y-%m-%dT%H:%M:%S"), "runs": combos})
-    path.write_text(yaml.safe_dump(launches, sort_keys=False))
-
-
 class SweepPlan(Callback):
     def on_run_start(self, config: DictConfig, **kwargs) -> None:
         """A single run is validated before Hydra creates its directory: a bad value leaves nothing behind."""
@@ -111,7 +94,7 @@ class SweepPlan(Callback):
         from hydra import compose
 
         from dfx.config import validate_train_config
-        from dfx.training.run import is_done
+        from dfx.rundir import RunDir, record_launch
 
         name = config.hydra.job.config_name
         sweep_dir = Path(config.hydra.sweep.dir)
@@ -128,7 +111,7 @@ class SweepPlan(Callback):
         record_launch(sweep_dir, combos)
         todo, done, step_ms, seconds = [], 0, {}, 0.0
         for combo, cfg in cfgs:
-            if is_done(sweep_dir / cfg.hydra.sweep.subdir):
+            if RunDir(sweep_dir / cfg.hydra.sweep.subdir).done:
                 done += 1
                 continue
             todo.append(combo)

@@ -10,7 +10,6 @@ Examples::
 
 from __future__ import annotations
 
-import json
 import logging
 import shutil
 from pathlib import Path
@@ -21,6 +20,7 @@ from omegaconf import DictConfig
 
 from dfx.config import CONF_DIR, to_plain, validate_train_config
 from dfx.errors import BusyError, report_errors
+from dfx.rundir import RunDir
 
 log = logging.getLogger("dfx.train")
 
@@ -53,10 +53,11 @@ def remove_if_nothing_written(run_dir: Path) -> None:
 
 
 def run(cfg: DictConfig, run_dir: Path) -> None:
-    from dfx.training.run import is_done, mark_done, train, write_metrics
+    from dfx.training.run import train
 
-    if is_done(run_dir):
-        metrics = json.loads((run_dir / "metrics.json").read_text())
+    record = RunDir(run_dir)
+    if record.done:
+        metrics = record.read_metrics()
         print(f"already finished (delete {run_dir} to run it again):\n{summary_table(metrics)}")
         return
     metrics = train(cfg, run_dir)
@@ -76,8 +77,8 @@ def run(cfg: DictConfig, run_dir: Path) -> None:
             latency=to_plain(cfg.eval.get("latency")),
         )
         metrics["eval"] = {nfe: without_episode_details(r) for nfe, r in results["by_nfe"].items()}
-    write_metrics(run_dir, metrics)
-    mark_done(run_dir)
+    record.write_metrics(metrics)
+    record.mark_done()
     print(summary_table(metrics))
 
 

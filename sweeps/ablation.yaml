@@ -5,7 +5,6 @@ defaults:
   - override task: hard_mixed   # the reporting suite (RESULTS.md): mt10 is saturated
   - _self_
 table:
-  rows: [variant]
   delta_vs: variant=df
   title: "Ablations (success rate, mean over seeds, 95% CI; delta vs DF)"
   paper_source: "Table 4, LIBERO-Long"

@@ -4,7 +4,6 @@ defaults:
   - train
   - _self_
 table:
-  rows: [alpha]
   delta_vs: alpha=0.3       # the paper's default
   paper_source: "Table 7, LIBERO-Long"
   paper:

@@ -5,7 +5,6 @@ defaults:
   - train
   - _self_
 table:
-  rows: [model]
   title: "Reporting-suite candidates (fm_small, seed 0; success rate)"
 hydra:
   mode: MULTIRUN

@@ -10,7 +10,6 @@ defaults:
   - override task: moving
   - _self_
 table:
-  rows: [model]
   include: [main]
   include_rows: [model=df_small, model=fm_small]
   delta_vs: model=df_small@2

@@ -4,8 +4,7 @@
 defaults:
   - train
   - _self_
-table:
-  rows: [model]             # what distinguishes rows (besides NFE); columns are the suites (task)
+table:                      # rows: the runs' overrides minus seed and task (and NFE); columns: the suites
   plot: nfe                 # outputs/tables/main.png: success vs NFE per suite
   delta_vs: model=fm_small@10   # paired Δ per suite against the baseline at 10 steps
   paper_source: "Table 5, LIBERO average, vs StarVLA NFE 10"

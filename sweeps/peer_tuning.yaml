@@ -10,7 +10,6 @@ defaults:
 eval:
   nfe: ${model.eval_nfe[0]}   # tuning reads one setting: Diffusion Policy at DDIM 10, ACT at its one pass
 table:
-  rows: [model, model.lr, model.task_signal]
   title: "Peer tuning on mt10 (success rate, one seed)"
 hydra:
   mode: MULTIRUN

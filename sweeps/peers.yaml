@@ -7,7 +7,6 @@ defaults:
   - train
   - _self_
 table:
-  rows: [model]
   include: [main]                     # df_small and fm_small rows from outputs/sweeps/main
   include_rows: [model=df_small, model=fm_small]
   delta_vs:                           # every peer against DF@2 of the same suite

@@ -7,7 +7,6 @@ defaults:
   - override task: hard_mixed   # the reporting suite (RESULTS.md): mt10 is saturated
   - _self_
 table:
-  rows: [model]
   plot: scaling
   title: "Scaling (success rate, mean over seeds, 95% CI)"
   delta_vs:                     # DF at each scale against the baseline of the same scale at 10 steps

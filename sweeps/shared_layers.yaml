@@ -7,7 +7,6 @@ defaults:
   - override task: hard_mixed   # the reporting suite (RESULTS.md): mt10 is saturated
   - _self_
 table:
-  rows: [shared_layers]
   delta_vs: shared_layers=1 # df_small's default L_s
   title: "Shared layers L_s of L=4 (success rate, mean over seeds, 95% CI)"
   paper_source: "Table 6, LIBERO-Long, vs 2 of 24"

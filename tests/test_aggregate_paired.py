@@ -33,7 +33,7 @@ def write_sweep(tmp_path, name="toy"):
     sweep = tmp_path / name
     sweep.mkdir()
     (sweep / "multirun.yaml").write_text(yaml.safe_dump({
-        "table": {"rows": ["variant"], "delta_vs": "variant=ref", "title": "toy table"},
+        "table": {"delta_vs": "variant=ref", "title": "toy table"},
         "hydra": {"job": {"config_name": name}, "sweeper": {"params": {}}, "overrides": {"task": []}},
     }))
     rng = np.random.default_rng(0)
@@ -97,7 +97,7 @@ def test_per_row_references_and_the_paper_verdict_table(tmp_path):
     sweep = tmp_path / "scale"
     sweep.mkdir()
     (sweep / "multirun.yaml").write_text(yaml.safe_dump({
-        "table": {"rows": ["model"], "title": "toy scaling", "plot": "scaling",
+        "table": {"title": "toy scaling", "plot": "scaling",
                   "delta_vs": {"model=df_a": "model=fm_a@10", "model=df_b": "model=fm_b@10"},
                   "paper": {"model=df_a@2": "+", "model=df_b@2": -1.0, "model=df_c@2": "+"}},
         "hydra": {"job": {"config_name": "scale"}, "sweeper": {"params": {}}, "overrides": {"task": []}},
@@ -131,7 +131,7 @@ def test_a_table_includes_rows_another_sweep_trained(tmp_path):
     peers = tmp_path / "peers"
     peers.mkdir()
     (peers / "multirun.yaml").write_text(yaml.safe_dump({
-        "table": {"rows": ["variant"], "title": "peers", "include": ["main"], "include_rows": ["variant=ref"],
+        "table": {"title": "peers", "include": ["main"], "include_rows": ["variant=ref"],
                   "delta_vs": {"variant=peer": "variant=ref"}},
         "hydra": {"job": {"config_name": "toy_peers"}, "sweeper": {"params": {}}, "overrides": {"task": []}},
     }))

@@ -97,10 +97,11 @@ def test_resuming_from_a_checkpoint_of_another_model_names_both(reach, tmp_path)
 
 
 def test_evaluate_refuses_bad_settings_and_keeps_the_results_file(reach):
-    from dfx.eval.checkpoint_eval import evaluate_checkpoint, run_dir_of
+    from dfx.eval.checkpoint_eval import evaluate_checkpoint
+    from dfx.rundir import RunDir
 
     _, ckpts = reach
-    results = run_dir_of(ckpts["df_tiny"]) / "results.json"
+    results = RunDir.of_checkpoint(ckpts["df_tiny"]).results_path
     results.write_text('{"kept": true}')
     for kwargs, match in (({"nfe": []}, r"nfe=\[\] is empty"), ({"nfe": [3]}, "1 or 2"),
                           ({"episodes_per_task": 0}, "episodes_per_task=0")):
@@ -112,10 +113,10 @@ def test_evaluate_refuses_bad_settings_and_keeps_the_results_file(reach):
 
 
 def test_a_reevaluation_writes_beside_the_training_record_never_over_it(reach):
-    from dfx.eval.checkpoint_eval import run_dir_of
+    from dfx.rundir import RunDir
 
     _, ckpts = reach
-    run_dir = run_dir_of(ckpts["fm_tiny"])
+    run_dir = RunDir.of_checkpoint(ckpts["fm_tiny"]).path
     (run_dir / "results.json").write_text('{"training": true}')
     run_cli("dfx.evaluate", f"ckpt={ckpts['fm_tiny']}", "nfe=[1]", "episodes_per_task=2")
     out = run_dir / "evals" / "reach-v3-nfe1-2ep.json"

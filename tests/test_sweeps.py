@@ -12,7 +12,8 @@ import yaml
 
 from dfx.aggregate import aggregate
 from dfx.config import PROJECT_DIR
-from dfx.sweep import LAUNCHES, expand_overrides, record_launch
+from dfx.rundir import LAUNCHES, record_launch
+from dfx.sweep import expand_overrides
 from tests.conftest import run_cli
 
 FIXTURES = Path(__file__).parent / "fixtures"

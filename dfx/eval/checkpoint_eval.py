@@ -15,13 +15,9 @@ import numpy as np
 import torch
 
 from dfx.config import to_plain
+from dfx.rundir import RunDir
 
 log = logging.getLogger("dfx.evaluate")
-
-
-def run_dir_of(ckpt: Path) -> Path:
-    ckpt = Path(ckpt)
-    return ckpt.parent.parent if ckpt.parent.name == "checkpoints" else ckpt.parent
 
 
 def demo_chunks(cfg, n: int = 6, seed: int = 0):
@@ -81,7 +77,7 @@ def log_to_tensorboard(log_dir: Path, results: dict, step: int, figure=None) -> 
 def reevaluation_path(run_dir: Path, suite: str, nfes: list[int], episodes_per_task: int, latency=None) -> Path:
     """Where ``dfx.evaluate`` writes by default: beside the training record, named by its settings."""
     tag = "" if latency in (None, "none") else f"-latency_{latency_tag(latency)}"
-    return Path(run_dir) / "evals" / f"{suite}-nfe{'_'.join(map(str, nfes))}-{episodes_per_task}ep{tag}.json"
+    return RunDir(run_dir).eval_path(f"{suite}-nfe{'_'.join(map(str, nfes))}-{episodes_per_task}ep{tag}")
 
 
 def latency_tag(latency) -> str:
@@ -129,9 +125,9 @@ def evaluate_checkpoint(
     if out:
         out = Path(out)
     elif reevaluation:
-        out = reevaluation_path(run_dir_of(ckpt), task_cfg.name, nfes, episodes_per_task, latency)
+        out = reevaluation_path(RunDir.of_checkpoint(ckpt).path, task_cfg.name, nfes, episodes_per_task, latency)
     else:
-        out = run_dir_of(ckpt) / "results.json"
+        out = RunDir.of_checkpoint(ckpt).results_path
     if out.exists() and not overwrite:
         raise ConfigError(f"{out} exists: pass overwrite=true to replace it, or out=<another file>")
     results = {
@@ -152,7 +148,7 @@ def evaluate_checkpoint(
             policy, list(task_cfg.tasks), episodes_per_task, n, batch_size, max_steps, latency,
             to_plain(task_cfg.get("env_options")),
         )
-    run_dir = run_dir_of(ckpt)
+    run_dir = RunDir.of_checkpoint(ckpt).path
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(results, indent=2))
     log.info("wrote %s", out)

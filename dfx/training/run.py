@@ -1,13 +1,11 @@
 """One training run in one run directory: data → policy → Lightning fit → checkpoint → metrics.
 
-The run directory is named by the run's overrides (not a timestamp), so relaunching the same
-command finds the same directory and resumes from ``checkpoints/last.ckpt``; a ``done`` marker,
-written last, says the run finished.
+Relaunching the same command finds the same run directory (``dfx.rundir``: its files) and resumes
+from its last checkpoint.
 """
 
 from __future__ import annotations
 
-import json
 import logging
 import os
 import time
@@ -21,11 +19,11 @@ from dfx.data.datamodule import ChunkDataModule, open_dataset, require_dataset, 
 from dfx.data.demos import ensure_demos
 from dfx.errors import ConfigError
 from dfx.policies.parameters import parameter_report
+from dfx.rundir import RunDir
 from dfx.training.callbacks import RankConsistency, RankSeed, RngState, StepProgressBar, StepTimer
 from dfx.training.module import PolicyModule
 
 log = logging.getLogger(__name__)
-DONE = "done"
 
 
 def launcher_rank() -> int:
@@ -66,7 +64,7 @@ def resume_path(cfg: DictConfig, run_dir: Path) -> str | None:
     if cfg.ckpt_path in (None, "null"):
         return None
     if cfg.ckpt_path == "last":
-        last = run_dir / "checkpoints" / "last.ckpt"
+        last = RunDir(run_dir).last_checkpoint
         return str(last) if last.is_file() else None
     if not Path(cfg.ckpt_path).is_file():
         raise ConfigError(f"ckpt_path={cfg.ckpt_path} does not exist (use ckpt_path=last or null, or an existing file)")
@@ -229,7 +227,7 @@ def train(cfg: DictConfig, run_dir: Path) -> dict:
     resumed_from = checked_checkpoint_step(ckpt, cfg) if ckpt else None
     run_dir.mkdir(parents=True, exist_ok=True)
     if rank_zero_only.rank == 0:
-        (run_dir / "config.yaml").write_text(OmegaConf.to_yaml(cfg, resolve=True))
+        RunDir(run_dir).config_path.write_text(OmegaConf.to_yaml(cfg, resolve=True))
     data = make_datamodule(cfg, root)
     module = make_module(cfg, data)
     if resumed_from is not None:
@@ -238,7 +236,7 @@ def train(cfg: DictConfig, run_dir: Path) -> dict:
     quiet_lightning()
     trainer = make_trainer(cfg, run_dir, [timer, ranks, RankSeed(cfg.seed), RngState()])
     trainer.fit(module, datamodule=data, ckpt_path=ckpt)
-    last = run_dir / "checkpoints" / "last.ckpt"
+    last = RunDir(run_dir).last_checkpoint
     trainer.save_checkpoint(str(last), weights_only=False)
     final = {k: float(v) for k, v in trainer.callback_metrics.items()}
     metrics = {
@@ -262,14 +260,3 @@ def train(cfg: DictConfig, run_dir: Path) -> dict:
         metrics["ranks"] = ranks.report
     return metrics
 
-
-def write_metrics(run_dir: Path, metrics: dict) -> None:
-    (Path(run_dir) / "metrics.json").write_text(json.dumps(metrics, indent=2, default=str))
-
-
-def mark_done(run_dir: Path) -> None:
-    (Path(run_dir) / DONE).write_text(time.strftime("%Y-%m-%dT%H:%M:%S\n"))
-
-
-def is_done(run_dir: Path) -> bool:
-    return (Path(run_dir) / DONE).is_file()

@@ -116,16 +116,14 @@ def measure(cfg: DictConfig, root: Path, steps: int, rounds: int, skip: int) -> 
 
 
 def report(cfg: DictConfig, result: dict, threads: int) -> str:
-    lines = [
+    from dfx.report.render import markdown_table
+
+    stats = ("median_ms", "p10_ms", "p90_ms")
+    cells = [[name, *(f"{result[name][k]:.1f}" for k in stats)] for name in ("lightning", "bare")]
+    return (
         f"### Training step, model={cfg.model.name}, task={cfg.task.name}, batch {cfg.data.batch_size}, "
         f"precision {cfg.trainer.precision} ({threads} threads; ms per step, {result['bare']['steps']} timed "
-        "steps each, alternating blocks)",
-        "",
-        "| loop | median | P10 | P90 |",
-        "|---|---|---|---|",
-    ]
-    for name in ("lightning", "bare"):
-        r = result[name]
-        lines.append(f"| {name} | {r['median_ms']:.1f} | {r['p10_ms']:.1f} | {r['p90_ms']:.1f} |")
-    lines += ["", f"- Lightning overhead over the bare loop: {100 * result['overhead']:+.1f}% (medians)"]
-    return "\n".join(lines)
+        "steps each, alternating blocks)\n\n"
+        + markdown_table(["loop", "median", "P10", "P90"], cells)
+        + f"\n\n- Lightning overhead over the bare loop: {100 * result['overhead']:+.1f}% (medians)"
+    )

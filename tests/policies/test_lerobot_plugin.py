@@ -6,12 +6,14 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
 import torch
 
 from dfx.eval.checkpoint_eval import evaluate_checkpoint
 from tests.conftest import make_cfg
 
 
+@pytest.mark.slow  # starts training subprocesses
 def test_lerobot_train_with_the_dfx_plugin_and_dfx_evaluation_of_its_checkpoint(tmp_path):
     from dfx.data.demos import ensure_demos
 

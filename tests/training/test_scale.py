@@ -7,6 +7,7 @@ import pytest
 from tests.conftest import run_cli
 
 
+@pytest.mark.slow  # starts training subprocesses
 @pytest.mark.parametrize("order", ["d2c", "d2d"])
 def test_ddp_on_cpu_ends_with_identical_weights_on_both_ranks(synthetic_root, tmp_path, order):
     # d2d trains one branch only: DDP then needs find_unused_parameters (make_strategy), or step 2 fails.
@@ -51,6 +52,7 @@ def test_trainer_gets_num_nodes_strategy_and_slurm_plugin(monkeypatch, tmp_path)
     assert isinstance(plugin, SLURMEnvironment) and plugin.auto_requeue is False
 
 
+@pytest.mark.slow  # starts training subprocesses
 def test_two_job_sweep_through_the_submitit_local_executor(synthetic_root, tmp_path):
     run_cli(
         "dfx.train",

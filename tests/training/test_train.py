@@ -105,6 +105,7 @@ def _launch(args, log):
     )
 
 
+@pytest.mark.slow  # starts training subprocesses
 def test_killed_run_resumes_exactly_from_last_checkpoint(synthetic_root, tmp_path):
     # Validation at every checkpoint (it runs after the save) must not shift the training noise.
     extra = ("model=df_tiny", "trainer.max_steps=400", "trainer.checkpoint_every_n_steps=20",

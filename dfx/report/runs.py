@@ -1,0 +1,175 @@
+"""Which runs a sweep holds and expected: run discovery, the table spec, and missing runs.
+
+One record per run (``metrics.json``, trusted only with its ``done`` marker); a run's row key is its
+overrides minus the seed (and minus the suite, which becomes a column). Runs that the sweep's
+launches asked for but that are missing, unfinished or broken are listed, never averaged.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from pathlib import Path
+
+import yaml
+
+from dfx.config import PROJECT_DIR
+from dfx.rundir import MULTIRUN, RunDir, multirun_config, read_launches
+
+NOT_IDENTITY = ("seed", "task")  # the seed is averaged over; the task (suite) is a column
+
+
+@dataclass
+class Run:
+    path: Path
+    overrides: list[str]
+    done: bool
+    metrics: dict | None = None
+    ignore: tuple[str, ...] = ()  # keys that do not change a run's identity (Hydra's exclude_keys)
+    broken: str | None = None  # why a finished run's records cannot be used
+
+    @property
+    def seed(self) -> str:
+        return dict(o.split("=", 1) for o in self.overrides).get("seed", "0")
+
+    @property
+    def suite(self) -> str:
+        if self.metrics and self.metrics.get("suite"):
+            return self.metrics["suite"]
+        return dict(o.split("=", 1) for o in self.overrides).get("task", "mt10")
+
+    @property
+    def row(self) -> str:
+        keep = [o for o in self.overrides if o.split("=", 1)[0] not in (*NOT_IDENTITY, *self.ignore)]
+        return ",".join(sorted(keep)) or "default"
+
+
+def identity_free_keys(sweep_dir: Path) -> tuple[str, ...]:
+    """The sweep's ``override_dirname.exclude_keys`` (progress bars, paths...), minus the seed."""
+    hydra = multirun_config(sweep_dir).get("hydra", {})
+    keys = ((hydra.get("job") or {}).get("config") or {}).get("override_dirname", {}).get("exclude_keys", [])
+    return tuple(k for k in keys if k != "seed")
+
+
+REQUIRED_METRICS = ("model", "method", "params", "eval")
+
+
+def read_metrics(path: Path) -> tuple[dict | None, str | None]:
+    """(metrics, None), or (None, why it cannot be used): unreadable, truncated, or missing keys."""
+    try:
+        metrics = json.loads(path.read_text())
+    except (OSError, ValueError) as err:
+        return None, f"{path} cannot be read ({type(err).__name__}: {err})"
+    missing = [k for k in REQUIRED_METRICS if not isinstance(metrics, dict) or k not in metrics]
+    if missing:
+        return None, f"{path} lacks {', '.join(missing)}"
+    return metrics, None
+
+
+def find_runs(sweep_dir: Path) -> list[Run]:
+    ignore = identity_free_keys(sweep_dir)
+    runs = []
+    for hydra_dir in sorted(sweep_dir.rglob(".hydra")):
+        run_dir = RunDir(hydra_dir.parent)
+        overrides = run_dir.overrides()
+        if overrides is None:
+            continue
+        finished = run_dir.done
+        metrics, broken = read_metrics(run_dir.metrics_path) if finished else (None, None)
+        runs.append(Run(run_dir.path, overrides, finished and broken is None, metrics, ignore, broken))
+    return runs
+
+
+def sweep_runs(sweep_dir: Path, spec: dict) -> list[Run]:
+    """The sweep's runs, plus the finished runs of the rows ``table.include`` takes from sibling sweeps
+    (``include_rows``; all of them if not given), e.g. the peers' table next to the main sweep's DF."""
+    runs = find_runs(sweep_dir)
+    for other in spec.get("include") or []:
+        folder = sweep_dir.parent / other
+        if not folder.is_dir():
+            raise SystemExit(f"table.include names {other}, but {folder} does not exist: run that sweep first")
+        rows = spec.get("include_rows")
+        runs += [r for r in find_runs(folder) if r.done and (rows is None or r.row in rows)]
+    return runs
+
+
+def expected_runs(sweep_dir: Path) -> list[list[str]]:
+    """Override combinations any launch of the sweep asked for, without hydra.* keys: every launch
+    recorded in ``launches.yaml``, else (older sweeps, fixtures) the last launch's ``multirun.yaml``."""
+    from omegaconf import OmegaConf
+
+    from dfx.sweep import expand_overrides, sweep_overrides
+
+    launches, path = read_launches(sweep_dir), sweep_dir / MULTIRUN
+    if launches is not None:
+        combos = [combo for launch in launches for combo in launch["runs"]]
+    elif path.is_file():
+        combos = expand_overrides(sweep_overrides(OmegaConf.load(path)))
+    else:
+        return []
+    unique = {tuple(o for o in combo if not o.startswith("hydra.")): None for combo in combos if combo}
+    return [list(combo) for combo in unique]
+
+
+def launched_config_name(sweep_dir: Path) -> str | None:
+    hydra = multirun_config(sweep_dir).get("hydra") or {}
+    return (hydra.get("job") or {}).get("config_name")
+
+
+def sweep_table_spec(sweep_dir: Path) -> dict:
+    """How to present the sweep: the ``table`` block of the sweep config it was launched from
+    (``sweeps/<config name>.yaml``, the current source), else of the ``multirun.yaml`` it wrote. A
+    folder is never taken for a sweep because of its name alone."""
+    name = launched_config_name(sweep_dir)
+    candidates = [sweep_dir / MULTIRUN]
+    if name:
+        candidates.insert(0, Path(PROJECT_DIR) / "sweeps" / f"{name}.yaml")
+    for path in candidates:
+        if path.is_file():
+            spec = (yaml.safe_load(path.read_text()) or {}).get("table")
+            if spec:
+                return spec
+    return {"title": f"sweep {sweep_dir.name}"}
+
+
+def evaluations(run: Run, eval_file: str | None) -> dict:
+    """NFE → evaluation: metrics.json's (the end-of-training evaluation) or ``<run>/<eval_file>``'s."""
+    if eval_file is None:
+        return run.metrics.get("eval") or {}
+    path = run.path / eval_file
+    return json.loads(path.read_text())["by_nfe"] if path.is_file() else {}
+
+
+def episode_records(run: Run, eval_file: str | None) -> dict[str, dict[str, dict[int, float]]]:
+    """NFE → task → evaluation seed → success, from the run's results file (empty if it has none)."""
+    path = run.path / eval_file if eval_file else RunDir(run.path).results_path
+    if not path.is_file():
+        return {}
+    try:
+        by_nfe = json.loads(path.read_text())["by_nfe"]
+    except (OSError, ValueError, KeyError):
+        return {}
+    return {
+        str(nfe): {
+            task: {int(e["seed"]): float(e["success"]) for e in t.get("episodes_detail") or []}
+            for task, t in ev["tasks"].items()
+        }
+        for nfe, ev in by_nfe.items()
+    }
+
+
+def problems_of(sweep_dir: Path, runs: list[Run]) -> list[str]:
+    found = {(r.row, r.suite, r.seed) for r in runs}
+    found_any_suite = {(r.row, r.seed) for r in runs}
+    problems = [f"broken: {r.broken}" if r.broken else f"unfinished: {r.path}" for r in runs if not r.done]
+    ignore = identity_free_keys(sweep_dir)
+    for combo in expected_runs(sweep_dir):
+        expected = Run(sweep_dir, combo, False, None, ignore)
+        # a sweep that fixes its suite in its config (e.g. `override task: hard_mixed`) names no task=
+        named_suite = any(o.split("=", 1)[0] == "task" for o in combo)
+        if (named_suite and (expected.row, expected.suite, expected.seed) not in found) or (
+            not named_suite and (expected.row, expected.seed) not in found_any_suite
+        ):
+            shown = [o for o in combo if o.split("=", 1)[0] not in ignore]
+            problems.append(f"missing: {' '.join(shown)}")
+    return problems

@@ -1,0 +1,131 @@
+"""The sweep table's text: which columns, how a cell reads, and the footnotes (Markdown and LaTeX)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pandas as pd
+
+from dfx.report.render import latex_table, markdown_table
+
+
+def fmt_cell(cell) -> str:
+    if cell is None:
+        return "—"
+    mean, lo, hi, n = cell
+    half = (hi - lo) / 2 * 100 if not math.isnan(lo) else math.nan
+    text = f"{100 * mean:.1f}" + (f" ± {half:.1f}" if not math.isnan(half) else "")
+    return text + ("" if n >= 3 else f" (n={int(n)})")
+
+
+def best_index(table: pd.DataFrame, column: str) -> int | None:
+    values = [c[0] if isinstance(c, tuple) else c for c in table[column]]
+    values = [v if v is not None and not (isinstance(v, float) and math.isnan(v)) else -1 for v in values]
+    return int(np.argmax(values)) if values and max(values) >= 0 else None
+
+
+def columns(suites, table) -> list[tuple[str, str]]:
+    cols = [
+        ("row", "run"),
+        ("method", "method"),
+        ("params_total", "params"),
+        ("params_per_path", "per path"),
+        ("nfe", "NFE"),
+    ]
+    for s in suites:
+        cols.append((s, s))
+        if f"delta:{s}" in table:
+            cols += [(f"delta:{s}", f"Δ {s} [95% CI]"), (f"p_imp:{s}", f"P(>ref) {s}")]
+    cols.append(("average", "avg"))
+    return cols + [("policy_call_ms", "policy call ms")]
+
+
+def render(value, key) -> str:
+    if isinstance(value, str):
+        return value
+    if key.startswith("delta:"):
+        if value is None or math.isnan(value.delta):
+            return "—"
+        lo, hi = value.ci
+        return f"{100 * value.delta:+.1f} [{100 * lo:+.1f}, {100 * hi:+.1f}]"
+    if key.startswith("p_imp:"):
+        return "—" if value is None or math.isnan(value) else f"{value:.2f}"
+    if key == "average":
+        return "—" if value is None or math.isnan(value) else f"{100 * value:.1f}"
+    if key in ("params_total", "params_per_path"):
+        return f"{value / 1e6:.2f}M"
+    if key == "policy_call_ms":
+        return f"{value:.1f}"
+    if isinstance(value, tuple) or value is None:
+        return fmt_cell(value)
+    return str(value)
+
+
+def power_lines(paired: dict) -> list[str]:
+    """The smallest Δ this table detects with 80% power, per suite (from the measured variance)."""
+    lines = []
+    for suite in sorted({k[2] for k in paired}):
+        mdes = [p.mde80 for (row, nfe, s), p in paired.items() if s == suite]
+        mdes = [m for m in mdes if not math.isnan(m)]
+        if mdes:
+            seeds = max(p.seeds for k, p in paired.items() if k[2] == suite)
+            pairs = max(p.episodes for k, p in paired.items() if k[2] == suite)
+            span = f"{100 * min(mdes):.1f}" + (f"-{100 * max(mdes):.1f}" if max(mdes) - min(mdes) >= 5e-4 else "")
+            plural = "s" if seeds != 1 else ""
+            lines.append(f"- {suite}: {span} points ({seeds} seed{plural} × {pairs} paired episodes)")
+    return lines
+
+
+def reference_text(refs: dict) -> str:
+    """"the reference row (X at NFE n)", or each row's own reference when they differ."""
+    named = lambda key: f"{key[0]} at NFE {key[1]}"  # noqa: E731
+    targets = sorted(set(refs.values()))
+    if len(targets) == 1:
+        return f"the reference row ({named(targets[0])})"
+    by_row = sorted({(row, ref) for (row, _), ref in refs.items()})
+    return "each row's reference (" + "; ".join(f"{row} → {named(ref)}" for row, ref in by_row) + ")"
+
+
+def text_rows(table, suites) -> tuple[list[str], list[list[str]], set[tuple[int, int]]]:
+    """Header, cell texts and the bold cells (each success column's best) of the pivoted table."""
+    cols = columns(suites, table)
+    best = {k: best_index(table, k) for k, _ in cols if k in [*suites, "average"]}
+    rows, bold = [], set()
+    for i, (_, line) in enumerate(table.iterrows()):
+        rows.append([render(line[k], k) for k, _ in cols])
+        bold |= {(i, j) for j, (k, _) in enumerate(cols) if best.get(k) == i}
+    return [h for _, h in cols], rows, bold
+
+
+def to_markdown(table, suites, title, problems, paired=None, refs=None, verdicts=None) -> str:
+    lines = [f"### {title}", "", markdown_table(*text_rows(table, suites))]
+    lines += [
+        "",
+        "Success rate in %, mean over seeds ± half-width of the 95% Student-t interval across seeds; "
+        "(n=k) marks cells with fewer than 3 seeds (one seed: no interval). Policy call: ms per batched "
+        "call during evaluation (median over the row's runs of each run's mean).",
+    ]
+    if paired:
+        lines += [
+            "",
+            f"Δ: paired difference to {reference_text(refs)} of the same suite, in points, with the 95% "
+            "interval of a paired bootstrap over training seeds and, within each seed, evaluation episodes "
+            "(same seed index, same evaluation seeds). P(>ref): rliable's probability of improvement over "
+            "per-seed task success rates. Smallest Δ detectable with 80% power (2.80 × the bootstrap "
+            "standard error of Δ):",
+            *power_lines(paired),
+        ]
+    if verdicts:
+        lines += ["", "#### Paper vs dfx", "", *verdicts, "",
+                  "Verdict: agrees / disagrees where dfx's 95% interval excludes 0 on the paper's side / the other "
+                  "side; not separated where it contains 0 (the smallest detectable Δ above says how large an "
+                  "effect this table could see). A paper Δ under 0.5 points is read as a claim of no effect."]
+    if problems:
+        lines += ["", "**Not in the table** (missing or unfinished runs):", *[f"- {p}" for p in problems]]
+    return "\n".join(lines) + "\n"
+
+
+def to_latex(table, suites, title) -> str:
+    header, rows, bold = text_rows(table, suites)
+    return latex_table(header, rows, title, bold)

@@ -1,0 +1,111 @@
+"""The run directory and the sweep directory: every file name dfx writes there, and what each means.
+
+A run directory (``outputs/runs/<overrides>/seed=<s>``, or a sweep's ``<overrides>/seed=<s>``) is
+named by the run's overrides, not a timestamp, so relaunching the same command finds it again::
+
+    .hydra/overrides.yaml     the run's identity (Hydra writes it)
+    config.yaml               the resolved config the run trained with
+    checkpoints/last.ckpt     where a relaunch resumes (ckpt_path=last)
+    metrics.json              training record + the end-of-training evaluation (no per-episode detail)
+    results.json              that evaluation with every episode (paired Δ reads it)
+    evals/<name>.json         later re-evaluations (dfx.evaluate, dfx.reevaluate); never results.json
+    done                      written last: the run finished and its records can be trusted
+
+A sweep directory holds run directories plus ``multirun.yaml`` (Hydra: the last launch) and
+``launches.yaml`` (dfx: every launch's runs, so a sweep launched in parts knows what it expected).
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import yaml
+
+DONE = "done"
+METRICS = "metrics.json"
+RESULTS = "results.json"
+CONFIG = "config.yaml"
+EVALS = "evals"
+OVERRIDES = ".hydra/overrides.yaml"
+LAST_CHECKPOINT = "checkpoints/last.ckpt"
+LAUNCHES = "launches.yaml"
+MULTIRUN = "multirun.yaml"
+
+
+@dataclass(frozen=True)
+class RunDir:
+    path: Path
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "path", Path(self.path))
+
+    @classmethod
+    def of_checkpoint(cls, ckpt) -> RunDir:
+        """The run a checkpoint belongs to (``<run>/checkpoints/x.ckpt``, or a file directly in a folder)."""
+        ckpt = Path(ckpt)
+        return cls(ckpt.parent.parent if ckpt.parent.name == "checkpoints" else ckpt.parent)
+
+    @property
+    def done(self) -> bool:
+        return (self.path / DONE).is_file()
+
+    def mark_done(self) -> None:
+        (self.path / DONE).write_text(time.strftime("%Y-%m-%dT%H:%M:%S\n"))
+
+    @property
+    def metrics_path(self) -> Path:
+        return self.path / METRICS
+
+    def read_metrics(self) -> dict:
+        return json.loads(self.metrics_path.read_text())
+
+    def write_metrics(self, metrics: dict) -> None:
+        self.metrics_path.write_text(json.dumps(metrics, indent=2, default=str))
+
+    @property
+    def results_path(self) -> Path:
+        return self.path / RESULTS
+
+    @property
+    def config_path(self) -> Path:
+        return self.path / CONFIG
+
+    @property
+    def last_checkpoint(self) -> Path:
+        return self.path / LAST_CHECKPOINT
+
+    def eval_path(self, name: str) -> Path:
+        """A re-evaluation's file (``evals/<name>.json``)."""
+        return self.path / EVALS / f"{name}.json"
+
+    def overrides(self) -> list[str] | None:
+        """The run's overrides without hydra.* keys, None when Hydra wrote none (not a run directory)."""
+        path = self.path / OVERRIDES
+        if not path.is_file():
+            return None
+        return [o for o in yaml.safe_load(path.read_text()) or [] if not o.startswith("hydra")]
+
+
+def multirun_config(sweep_dir: Path) -> dict:
+    """The sweep's ``multirun.yaml`` (the last launch's composed config), {} if it has none."""
+    path = Path(sweep_dir) / MULTIRUN
+    return (yaml.safe_load(path.read_text()) or {}) if path.is_file() else {}
+
+
+def read_launches(sweep_dir: Path) -> list[dict] | None:
+    """Every launch recorded in ``launches.yaml`` (time, runs), None for sweeps without the file."""
+    path = Path(sweep_dir) / LAUNCHES
+    return (yaml.safe_load(path.read_text()) or []) if path.is_file() else None
+
+
+def record_launch(sweep_dir: Path, combos: list[list[str]]) -> None:
+    """Append this launch's runs to ``launches.yaml``: Hydra rewrites ``multirun.yaml`` at every launch,
+    so a sweep launched in parts (one seed now, the others later) would forget its earlier launches."""
+    path = Path(sweep_dir) / LAUNCHES
+    path.parent.mkdir(parents=True, exist_ok=True)
+    launches = read_launches(sweep_dir) or []
+    launches.append({"time": time.strftime("%Y-%m-%dT%H:%M:%S"), "runs": combos})
+    path.write_text(yaml.safe_dump(launches, sort_keys=False))

@@ -8,26 +8,32 @@ defaults:
   - source: discrete_guided  # continuous source: discrete_guided | gaussian ("w/o discrete-guided source")
   - task: mt10               # benchmark suite (conf/task) or a single task name
   - data: lerobot
+  - callbacks: default       # Lightning callbacks (conf/callbacks); before trainer, whose gpu presets set its interval
   - trainer: cpu
   - logger: tensorboard
   - paths: default
-  - variant: null            # a named ablation row (conf/variant), used by sweeps/ablation.yaml
   - launcher: null           # slurm | local: hydra-submitit-launcher (runs each job in its own process)
   - _self_
+  # after _self_: these set top-level keys of this file (train_source, eval.*), which _self_ would reset
+  - variant: null            # a named ablation row (conf/variant), used by sweeps/ablation.yaml
+  - debug: null              # smoke: a tiny run (conf/debug/smoke.yaml), as the tests use it
 
 seed: 0
 shared_layers: ${oc.select:model.default_shared_layers,null}  # L_s of model.depth layers per path (paper: 2 of 24)
 alpha: 0.3                                      # source mix S = (1 - alpha)·eps + alpha·Q^-1(Z)
 train_source: gt                                # gt | predicted (build S from the discrete branch's argmax)
 
-optim:                      # SPEC §4.6: AdamW + warm-up + cosine; lr set by the model preset
-  lr: ${model.lr}
-  min_lr: ${model.min_lr}
-  betas: ${model.betas}             # set by the model preset (LeRobot peers carry their own)
-  eps: 1.0e-8
-  weight_decay: ${model.weight_decay}
-  warmup_steps: ${model.warmup_steps}
+optim:                      # SPEC §4.6: AdamW + warm-up + cosine; lr, betas, decay set by the model preset
+  optimizer:                # instantiated by the run with the parameters (and fused, from optim.fused below)
+    _target_: torch.optim.AdamW
+    _partial_: true
+    lr: ${model.lr}
+    betas: ${model.betas}           # LeRobot peers carry their own
+    eps: 1.0e-8
+    weight_decay: ${model.weight_decay}
   fused: auto                 # AdamW as one kernel (auto: unless mixed precision); false = the update of runs before it
+  min_lr: ${model.min_lr}     # the cosine's floor
+  warmup_steps: ${model.warmup_steps}
 
 eval:                       # closed-loop evaluation after training (skipped for tasks without an env)
   episodes_per_task: 50     # the paper's protocol: 50 rollouts per task, replanning every H = 8 actions
@@ -63,8 +69,8 @@ hydra:
         # Run identity = overrides minus these; the seed becomes its own path level. Evaluation
         # settings (every eval.* key) are not identity: re-evaluating a run never means retraining it.
         exclude_keys: [seed, ckpt_path, launcher, paths.output_dir, paths.data_dir, data.num_workers,
-                       trainer.enable_progress_bar, trainer.log_every_n_steps, trainer.checkpoint_every_n_steps,
-                       trainer.val_every_n_steps, eval.episodes_per_task, eval.nfe, eval.batch_size, eval.latency]
+                       trainer.enable_progress_bar, trainer.log_every_n_steps, callbacks.checkpoint.every_n_train_steps,
+                       trainer.val_check_interval, eval.episodes_per_task, eval.nfe, eval.batch_size, eval.latency]
   run:
     dir: ${paths.output_dir}/runs/${dfx_run_name:${hydra.job.override_dirname}}/seed=${seed}
   sweep:

@@ -8,7 +8,6 @@ from pathlib import Path
 from omegaconf import DictConfig, OmegaConf
 
 from dfx.errors import ConfigError
-from dfx.policies.discrete_forcing import ORDERS, SOURCES, TRAIN_SOURCES
 from dfx.policies.lerobot_peer import PEERS
 
 PROJECT_DIR = str(Path(__file__).resolve().parent.parent)
@@ -155,51 +154,9 @@ def validate_train_config(cfg: DictConfig) -> None:
         )
         validate_run_settings(cfg)
         return
-    _require(isinstance(m.depth, int) and m.depth >= 1, f"model.depth={m.depth!r} must be an integer >= 1")
-    _require(
-        isinstance(m.dim, int) and isinstance(m.heads, int) and m.heads >= 1 and m.dim % m.heads == 0,
-        f"model.dim={m.dim!r} must be divisible by model.heads={m.heads!r}",
-    )
-    sl = cfg.shared_layers
-    _require(
-        isinstance(sl, int) and not isinstance(sl, bool) and 0 <= sl <= m.depth,
-        f"shared_layers={sl!r} is out of range: it must be an integer in 0..{m.depth} "
-        f"(model={m.name} has depth L={m.depth} per execution path)",
-    )
-    alpha = cfg.alpha
-    _require(
-        isinstance(alpha, (int, float)) and not isinstance(alpha, bool) and 0.0 <= alpha <= 1.0,
-        f"alpha={alpha!r} is out of range: it must be a number in [0, 1]",
-    )
-    _require(cfg.order.name in ORDERS, f"order={cfg.order.name!r} is unknown: choose one of {', '.join(ORDERS)}")
-    _require(cfg.source.name in SOURCES, f"source={cfg.source.name!r} is unknown: choose one of {', '.join(SOURCES)}")
-    _require(
-        cfg.train_source in TRAIN_SOURCES,
-        f"train_source={cfg.train_source!r} is unknown: choose one of {', '.join(TRAIN_SOURCES)}",
-    )
-    _require(isinstance(cfg.comm.branch_comm, bool), f"comm.branch_comm={cfg.comm.branch_comm!r} must be true/false")
-    r = m.repeats
-    if m.method == "df":
-        _require(
-            isinstance(r, int) and r >= 2 and r % 2 == 0,
-            f"model.repeats={r!r} (R) must be an even integer >= 2: half the copies train each branch",
-        )
-        _require(
-            not cfg.comm.branch_comm or cfg.order.name == "d2c",
-            f"comm=on (branch communication) is defined for order=d2c only, got order={cfg.order.name}",
-        )
-        _require(
-            not cfg.comm.branch_comm or cfg.train_source == "gt",
-            "comm=on with train_source=predicted is refused: branch communication feeds the continuous pass the "
-            "tokens its source is built from, so training would mix ground-truth tokens with a predicted source "
-            "(at inference both come from the prediction). Use comm=on with train_source=gt, or comm=off.",
-        )
-        for key in ("lambda_1step", "lambda_disc", "w_vis"):
-            _require(m[key] >= 0, f"model.{key}={m[key]!r} must be >= 0")
-        _require(0.0 <= m.p_1step <= 1.0, f"model.p_1step={m.p_1step!r} must be in [0, 1]")
-    else:
-        _require(isinstance(r, int) and r >= 1, f"model.repeats={r!r} (R) must be an integer >= 1")
-    _require(0.0 < m.time_s <= 1.0, f"model.time_s={m.time_s!r} must be in (0, 1]")
+    from dfx.policies.configuration import policy_config
+
+    policy_config(cfg)  # every DF / baseline setting, checked where it is defined
     validate_run_settings(cfg)
     if m.encoder.get("type") == "vlm":
         from dfx.models.vlm import check_vlm_config
@@ -214,7 +171,8 @@ def validate_run_settings(cfg: DictConfig) -> None:
     _require(cfg.data.batch_size >= 1, f"data.batch_size={cfg.data.batch_size!r} must be >= 1")
     _require(0.0 <= cfg.data.val_fraction < 1.0, f"data.val_fraction={cfg.data.val_fraction!r} must be in [0, 1)")
     _require(cfg.trainer.max_steps >= 1, f"trainer.max_steps={cfg.trainer.max_steps!r} must be >= 1")
-    _require(cfg.optim.lr > 0, f"optim.lr={cfg.optim.lr!r} must be > 0")
+    lr = cfg.optim.optimizer.lr
+    _require(lr > 0, f"optim.optimizer.lr={lr!r} must be > 0 (the model preset sets it: model.lr)")
     fused = cfg.optim.get("fused", "auto")
     _require(fused is True or fused is False or fused == "auto", f"optim.fused={fused!r} must be true, false or auto")
     ev = cfg.eval

@@ -74,6 +74,10 @@ class RunDir:
         return self.path / CONFIG
 
     @property
+    def checkpoints_dir(self) -> Path:
+        return self.last_checkpoint.parent
+
+    @property
     def last_checkpoint(self) -> Path:
         return self.path / LAST_CHECKPOINT
 

@@ -75,8 +75,8 @@ def reach(tmp_path_factory):
     root = ensure_demos(make_cfg("task=reach-v3").task, base, root=base / "reach", episodes_per_task=2)
     ckpts = {}
     for model in ("df_tiny", "fm_tiny"):
-        cfg = make_cfg("task=reach-v3", f"model={model}", f"data.root={root}", "trainer.max_steps=2",
-                       "trainer.val_every_n_steps=2", "trainer.enable_progress_bar=false", "data.batch_size=8")
+        cfg = make_cfg("task=reach-v3", f"model={model}", f"data.root={root}", "debug=smoke",
+                       "trainer.max_steps=2", "data.batch_size=8")
         ckpts[model] = train(cfg, base / model)["checkpoint"]
     return root, ckpts
 

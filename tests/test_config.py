@@ -13,7 +13,9 @@ def group_options(group: str) -> list[str]:
     return sorted(p.stem for p in (Path(CONF_DIR) / group).glob("*.yaml") if not p.stem.startswith("_"))
 
 
-@pytest.mark.parametrize("group", ["model", "order", "comm", "source", "task", "data", "trainer", "logger"])
+@pytest.mark.parametrize(
+    "group", ["model", "order", "comm", "source", "task", "data", "trainer", "logger", "callbacks", "variant", "debug"]
+)
 def test_every_option_composes_and_validates(group):
     options = group_options(group)
     assert options
@@ -23,6 +25,56 @@ def test_every_option_composes_and_validates(group):
             overrides.append("order=d2c")
         cfg = make_cfg(*overrides)
         validate_train_config(cfg)
+
+
+ABLATION_KEYS = ("order.name", "comm.branch_comm", "source.name", "model.lambda_1step", "train_source")
+
+
+@pytest.mark.parametrize(
+    "variant, change",
+    [("df", {}), ("d2d", {"order.name": "d2d"}), ("c2c", {"order.name": "c2c"}),
+     ("no_guided_source", {"source.name": "gaussian"}), ("no_one_step", {"model.lambda_1step": 0.0}),
+     ("branch_comm", {"comm.branch_comm": True}), ("predicted_source", {"train_source": "predicted"})],
+)
+def test_each_ablation_row_differs_from_df_in_exactly_its_own_setting(variant, change):
+    # predicted_source once composed to train_source=gt: train.yaml's own keys were applied after it
+    from omegaconf import OmegaConf
+
+    df, row = make_cfg("variant=df"), make_cfg(f"variant={variant}")
+    differ = {k: OmegaConf.select(row, k) for k in ABLATION_KEYS if OmegaConf.select(row, k) != OmegaConf.select(df, k)}
+    assert differ == change
+
+
+@pytest.mark.parametrize("method", ["df", "fm"])
+def test_the_yaml_defaults_of_each_method_are_its_policy_configs_defaults(method):
+    """conf/model/_df.yaml / _fm.yaml and the run's top-level knobs show the dataclass defaults (one truth)."""
+    from dataclasses import fields
+
+    from omegaconf import OmegaConf
+
+    from dfx.policies.configuration import DiscreteForcingConfig, FlowMatchingConfig, policy_config
+
+    kind = {"df": DiscreteForcingConfig, "fm": FlowMatchingConfig}[method]
+    shown = OmegaConf.load(Path(CONF_DIR) / "model" / f"_{method}.yaml")
+    defaults = {f.name: f.default for f in fields(kind)}
+    assert {k: shown[k] for k in defaults if k in shown} == {k: v for k, v in defaults.items() if k in shown}
+    cfg = policy_config(make_cfg(f"model={method}_small"))
+    for key in ("alpha", "order", "source", "train_source", "branch_comm"):
+        if key in defaults:
+            assert getattr(cfg, key) == defaults[key], key
+
+
+def test_the_debug_preset_is_a_tiny_run_that_keeps_overrides():
+    cfg = make_cfg("debug=smoke", "trainer.max_steps=7")
+    assert cfg.trainer.max_steps == 7 and cfg.trainer.val_check_interval == 7 and cfg.eval.episodes_per_task == 1
+
+
+def test_trainer_logger_and_callbacks_are_lightnings_classes():
+    cfg = make_cfg("trainer=ddp")
+    assert cfg.trainer._target_ == "lightning.pytorch.Trainer" and cfg.trainer.strategy == "ddp"
+    assert cfg.trainer.precision == "bf16-mixed" and cfg.callbacks.checkpoint.every_n_train_steps == 1000
+    assert make_cfg().callbacks.checkpoint.every_n_train_steps == 250
+    assert make_cfg("logger=csv").logger._target_.endswith("CSVLogger")
 
 
 def test_model_names_pair_methods_and_scales():

@@ -1,3 +1,4 @@
+# @package _global_
 # Data parallel over `devices` GPUs per node (paper: 4 × H100, batch 16 per GPU). Every rank trains
 # both DF branches (each rank's copies are split between the phases), so DDP needs no
 # find_unused_parameters; orders d2d/c2c train one branch only and switch it on (logged).
@@ -5,5 +6,6 @@
 defaults:
   - gpu
   - _self_
-devices: 4
-strategy: ddp
+trainer:
+  devices: 4
+  strategy: ddp

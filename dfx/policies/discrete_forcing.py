@@ -9,21 +9,15 @@ from dfx.models.context import LayerwiseContext
 from dfx.models.dit import DualBranchDiT
 from dfx.models.quantizer import Quantizer
 from dfx.policies.base import ActionPolicy, masked_mean
+from dfx.policies.configuration import DiscreteForcingConfig
 from dfx.policies.schedules import sample_flow_time, sample_mask
-
-ORDERS = ("d2c", "d2d", "c2c")
-SOURCES = ("discrete_guided", "gaussian")
-TRAIN_SOURCES = ("gt", "predicted")
 
 
 class DiscreteForcingPolicy(ActionPolicy):
     """Trains both branches of a :class:`DualBranchDiT` and samples with 2 function evaluations.
 
-    Args (SPEC §4-6): ``alpha`` source mix; ``order`` d2c (DF) | d2d | c2c; ``source``
-    discrete_guided | gaussian ("w/o discrete-guided source"); ``train_source`` gt | predicted;
-    ``repeats`` R copies per sample (half per phase for d2c); ``w_vis`` weight of the CE on
-    visible tokens; ``lambda_1step``, ``lambda_disc`` loss weights; ``p_1step`` fraction of
-    continuous copies that also get the one-step loss; ``time_s`` the ``s`` of γ's schedule.
+    Every setting (source mix α, order, source, train_source, R, loss weights, ...) is a field of
+    :class:`DiscreteForcingConfig`, with its default and its check.
     """
 
     method = "df"
@@ -37,39 +31,18 @@ class DiscreteForcingPolicy(ActionPolicy):
         state_dim: int,
         action_dim: int,
         horizon: int,
-        alpha: float = 0.3,
-        order: str = "d2c",
-        source: str = "discrete_guided",
-        train_source: str = "gt",
-        repeats: int = 8,
-        w_vis: float = 0.0,
-        lambda_1step: float = 0.5,
-        lambda_disc: float = 0.1,
-        p_1step: float = 1.0,
-        time_s: float = 0.999,
-        num_bins: int = 255,
+        config: DiscreteForcingConfig,
     ):
         super().__init__(encoder, state_dim=state_dim, action_dim=action_dim, horizon=horizon)
-        for name, value, allowed in (
-            ("order", order, ORDERS),
-            ("source", source, SOURCES),
-            ("train_source", train_source, TRAIN_SOURCES),
-        ):
-            if value not in allowed:
-                raise ValueError(f"{name}={value!r} is not one of {allowed}")
-        if not 0.0 <= alpha <= 1.0:
-            raise ValueError(f"alpha must be in [0, 1], got {alpha}")
-        if repeats < 2 or repeats % 2:
-            raise ValueError(f"repeats (R) must be even and >= 2 (half the copies per phase), got {repeats}")
-        if not 0.0 <= p_1step <= 1.0:
-            raise ValueError(f"p_1step must be in [0, 1], got {p_1step}")
-        if model.branch_comm and order != "d2c":
-            raise ValueError(f"comm=on (branch communication) is defined for order=d2c only, got order={order}")
+        if model.branch_comm != config.branch_comm:
+            raise ValueError(f"the network has branch_comm={model.branch_comm}, the config {config.branch_comm}")
+        self.config = config
         self.model = model
-        self.quantizer = Quantizer(num_bins)
-        self.alpha, self.order, self.source, self.train_source = alpha, order, source, train_source
-        self.repeats, self.w_vis, self.p_1step, self.time_s = repeats, w_vis, p_1step, time_s
-        self.lambda_1step, self.lambda_disc = lambda_1step, lambda_disc
+        self.quantizer = Quantizer(config.num_bins)
+        c = config
+        self.alpha, self.order, self.source, self.train_source = c.alpha, c.order, c.source, c.train_source
+        self.repeats, self.w_vis, self.p_1step, self.time_s = c.repeats, c.w_vis, c.p_1step, c.time_s
+        self.lambda_1step, self.lambda_disc = c.lambda_1step, c.lambda_disc
         self.num_tokens = horizon * action_dim
 
     # ---------------------------------------------------------------- training (SPEC §4)
@@ -130,20 +103,22 @@ class DiscreteForcingPolicy(ActionPolicy):
         return masked_mean(per_sample, count > 0)
 
     def build_source(self, actions: torch.Tensor, eps: torch.Tensor, context: LayerwiseContext) -> torch.Tensor:
-        """Training source S (SPEC §4.3, §6)."""
+        """Training source S of the continuous branch (SPEC §4.3, §6)."""
         if self.order == "c2c":
-            # Half pure noise (pass 1), half guided by the ground-truth chunk itself (pass 2).
+            # Half pure noise (its pass 1), half guided by the ground-truth chunk itself (its pass 2).
             guided = (1 - self.alpha) * eps + self.alpha * actions
             half = torch.arange(actions.shape[0], device=actions.device) % 2 == 1
             return torch.where(half[:, None, None], guided, eps)
         if self.source == "gaussian":
             return eps
+        return (1 - self.alpha) * eps + self.alpha * self._training_coarse(actions, eps, context)
+
+    def _training_coarse(self, actions: torch.Tensor, eps: torch.Tensor, context: LayerwiseContext) -> torch.Tensor:
+        """Q⁻¹(Z) of S: the ground truth's tokens (gt), or pass 1's argmax (predicted, one extra forward)."""
         if self.train_source == "predicted":
             with torch.no_grad():
-                coarse = self.quantizer.decode(self._predict_tokens(context, eps), check=False).view_as(actions)
-        else:
-            coarse = self.quantizer.decode(self.quantizer.encode(actions), check=False)
-        return (1 - self.alpha) * eps + self.alpha * coarse
+                return self.quantizer.decode(self._predict_tokens(context, eps), check=False).view_as(actions)
+        return self.quantizer.decode(self.quantizer.encode(actions), check=False)
 
     def continuous_loss(self, context: LayerwiseContext, actions: torch.Tensor, valid: torch.Tensor):
         """SPEC §4.3-4.4: L_FM on ``A^γ`` plus λ_1step · L_1step, in one forward.
@@ -187,12 +162,16 @@ class DiscreteForcingPolicy(ActionPolicy):
         logits, _ = self.model(context, z=z, rho=torch.ones(b, device=eps.device), kv_cache=kv_cache, **companion)
         return (logits.argmax(-1), logits) if return_logits else logits.argmax(-1)
 
-    def _refine(self, context, src, tokens, kv_cache=None) -> torch.Tensor:
-        """One continuous step at γ = 1: ``Â = S − f_c(S, 1)``."""
+    def _continuous_step(self, context, src, tokens, kv_cache=None) -> torch.Tensor:
+        """One continuous pass at γ = 1 from the source ``S``: ``Â = S − f_c(S, 1)``."""
         b = src.shape[0]
         companion = {"z": tokens, "rho": torch.zeros(b, device=src.device)} if self.model.branch_comm else {}
         _, v = self.model(context, x=src, gamma=torch.ones(b, device=src.device), kv_cache=kv_cache, **companion)
         return src - v
+
+    def _decode(self, tokens: torch.Tensor) -> torch.Tensor:
+        """``(B, H·D)`` bin ids → ``(B, H, D)`` normalized actions ``Q⁻¹(Z)``."""
+        return self.quantizer.decode(tokens, check=False).view(tokens.shape[0], self.horizon, self.action_dim)
 
     def sample(self, context: LayerwiseContext, nfe: int | None = None, generator=None, use_cache: bool = True):
         """2 function evaluations in the configured ``order``; ``nfe=1`` stops after the first pass.
@@ -202,30 +181,40 @@ class DiscreteForcingPolicy(ActionPolicy):
         nfe = self.default_nfe if nfe is None else nfe
         if nfe not in (1, 2):
             raise ValueError(f"Discrete Forcing runs 2 function evaluations (or 1 for its coarse pass), got nfe={nfe}")
-        b = context.batch_size
-        device = context.layers[0].device
-        eps = self.noise(b, device, generator)
+        eps = self.noise(context.batch_size, context.layers[0].device, generator)
         # Only the paths this order runs (d2d never runs the continuous branch, c2c never the discrete).
         paths = {"discrete": self.order != "c2c", "continuous": self.order != "d2d"}
         kv = self.model.precompute_context(context, **paths) if use_cache else None
-        shape = (b, self.horizon, self.action_dim)
-        if self.order == "c2c":
-            first = self._refine(context, eps, None, kv)
-            if nfe == 1:
-                return {"actions": first, "coarse": first, "nfe": 1}
-            src = (1 - self.alpha) * self.noise(b, device, generator) + self.alpha * first
-            return {"actions": self._refine(context, src, None, kv), "coarse": first, "nfe": 2}
-        tokens, logits = self._predict_tokens(context, eps, kv, return_logits=True)
-        coarse = self.quantizer.decode(tokens, check=False).view(shape)
+        by_order = {"d2c": self._sample_d2c, "d2d": self._sample_d2d, "c2c": self._sample_c2c}
+        return by_order[self.order](context, eps, kv, nfe, generator)
+
+    def _sample_d2c(self, context, eps, kv, nfe: int, generator) -> dict:
+        """DF (SPEC §5): tokens Ẑ from all-[MASK], then one continuous step from S = (1 − α)·ε + α·Q⁻¹(Ẑ)."""
+        tokens = self._predict_tokens(context, eps, kv)
+        coarse = self._decode(tokens)
         if nfe == 1:
             return {"actions": coarse, "coarse": coarse, "nfe": 1}
-        if self.order == "d2d":
-            tokens = self._remask_and_predict(context, eps, tokens, logits, kv)
-            return {"actions": self.quantizer.decode(tokens, check=False).view(shape), "coarse": coarse, "nfe": 2}
         src = eps if self.source == "gaussian" else (1 - self.alpha) * eps + self.alpha * coarse
-        return {"actions": self._refine(context, src, tokens, kv), "coarse": coarse, "nfe": 2}
+        return {"actions": self._continuous_step(context, src, tokens, kv), "coarse": coarse, "nfe": 2}
 
-    def _remask_and_predict(self, context, eps, tokens, logits, kv) -> torch.Tensor:
+    def _sample_d2d(self, context, eps, kv, nfe: int, generator) -> dict:
+        """Discrete → discrete (SPEC §6): pass 2 keeps pass 1's most confident half and re-predicts the rest."""
+        tokens, logits = self._predict_tokens(context, eps, kv, return_logits=True)
+        coarse = self._decode(tokens)
+        if nfe == 1:
+            return {"actions": coarse, "coarse": coarse, "nfe": 1}
+        return {"actions": self._decode(self._remask_and_predict(context, tokens, logits, kv)), "coarse": coarse,
+                "nfe": 2}
+
+    def _sample_c2c(self, context, eps, kv, nfe: int, generator) -> dict:
+        """Continuous → continuous (SPEC §6): a step from noise, then one from S = (1 − α)·ε' + α·(first step)."""
+        first = self._continuous_step(context, eps, None, kv)
+        if nfe == 1:
+            return {"actions": first, "coarse": first, "nfe": 1}
+        src = (1 - self.alpha) * self.noise(eps.shape[0], eps.device, generator) + self.alpha * first
+        return {"actions": self._continuous_step(context, src, None, kv), "coarse": first, "nfe": 2}
+
+    def _remask_and_predict(self, context, tokens, logits, kv) -> torch.Tensor:
         """d2d pass 2: keep the 50% most confident tokens of pass 1, re-mask and predict the rest."""
         confidence = logits.softmax(-1).amax(-1)
         keep = confidence.argsort(1, descending=True).argsort(1) < self.num_tokens // 2

@@ -7,6 +7,7 @@ from omegaconf import DictConfig
 from dfx.models.dit import DualBranchDiT, FlowMatchingDiT
 from dfx.models.observation import StateInstructionEncoder
 from dfx.policies.base import ActionPolicy
+from dfx.policies.configuration import policy_config
 from dfx.policies.discrete_forcing import DiscreteForcingPolicy
 from dfx.policies.flow_matching import FlowMatchingPolicy
 
@@ -82,38 +83,16 @@ def build_policy(cfg: DictConfig) -> ActionPolicy:
     m = cfg.model
     if m.method in ("diffusion", "act"):
         return build_peer(cfg)
+    config = policy_config(cfg)
     encoder = build_encoder(cfg)
     dims = dict(state_dim=cfg.task.state_dim, action_dim=cfg.task.action_dim, horizon=cfg.data.horizon)
-    arch = dict(
-        dim=m.dim,
-        depth=m.depth,
-        heads=m.heads,
-        mlp_ratio=m.mlp_ratio,
-        interleave=m.interleave,
-        context_dim=encoder.context_dim,
-        horizon=cfg.data.horizon,
-        action_dim=cfg.task.action_dim,
-    )
+    arch = dict(**config.network(), context_dim=encoder.context_dim, horizon=cfg.data.horizon,
+                action_dim=cfg.task.action_dim)
     if m.method == "df":
         model = DualBranchDiT(
-            **arch, shared_layers=cfg.shared_layers, num_bins=m.num_bins, branch_comm=cfg.comm.branch_comm
+            **arch, shared_layers=config.shared_layers, num_bins=config.num_bins, branch_comm=config.branch_comm
         )
-        return DiscreteForcingPolicy(
-            encoder,
-            model,
-            **dims,
-            alpha=cfg.alpha,
-            order=cfg.order.name,
-            source=cfg.source.name,
-            train_source=cfg.train_source,
-            repeats=m.repeats,
-            w_vis=m.w_vis,
-            lambda_1step=m.lambda_1step,
-            lambda_disc=m.lambda_disc,
-            p_1step=m.p_1step,
-            time_s=m.time_s,
-            num_bins=m.num_bins,
-        )
+        return DiscreteForcingPolicy(encoder, model, **dims, config=config)
     if m.method == "fm":
-        return FlowMatchingPolicy(encoder, FlowMatchingDiT(**arch), **dims, repeats=m.repeats, time_s=m.time_s)
+        return FlowMatchingPolicy(encoder, FlowMatchingDiT(**arch), **dims, config=config)
     raise ValueError(f"model.method={m.method!r} is not one of ('df', 'fm', 'diffusion', 'act')")

@@ -7,6 +7,7 @@ import torch
 from dfx.models.context import LayerwiseContext
 from dfx.models.dit import FlowMatchingDiT
 from dfx.policies.base import ActionPolicy, masked_mean
+from dfx.policies.configuration import FlowMatchingConfig
 from dfx.policies.schedules import sample_flow_time
 
 
@@ -24,13 +25,11 @@ class FlowMatchingPolicy(ActionPolicy):
         state_dim: int,
         action_dim: int,
         horizon: int,
-        repeats: int = 8,
-        time_s: float = 0.999,
+        config: FlowMatchingConfig,
     ):
         super().__init__(encoder, state_dim=state_dim, action_dim=action_dim, horizon=horizon)
-        if repeats < 1:
-            raise ValueError(f"repeats (R) must be >= 1, got {repeats}")
-        self.model, self.repeats, self.time_s = model, repeats, time_s
+        self.config = config
+        self.model, self.repeats, self.time_s = model, config.repeats, config.time_s
 
     def compute_loss(self, context: LayerwiseContext, actions: torch.Tensor, valid: torch.Tensor):
         idx = torch.arange(actions.shape[0], device=actions.device).repeat_interleave(self.repeats)

@@ -68,17 +68,19 @@ def use_fused(setting, precision: str) -> bool:
 
 
 def make_optimizer(parameters, o, total_steps: int, precision: str = "32-true"):
-    """AdamW and its per-step warm-up + cosine schedule (SPEC §4.6) from the run's ``optim`` config.
+    """``optim.optimizer`` (AdamW, a partial instantiated over ``parameters``) and its per-step warm-up +
+    cosine schedule (SPEC §4.6) from the run's ``optim`` config.
 
     ``fused`` runs AdamW's update as one kernel: the same update, rounded differently in the last bit,
     ~6× faster (df_small: 40 → 6 ms per step on one CPU thread). Runs from before it existed read as
     ``optim.fused=false``, which reproduces them exactly.
     """
-    optimizer = torch.optim.AdamW(
-        parameters, lr=o.lr, betas=tuple(o.betas), eps=o.eps, weight_decay=o.weight_decay,
-        fused=use_fused(o.get("fused", False), precision) or None,
-    )
+    from hydra.utils import instantiate
+
+    fused = use_fused(o.get("fused", False), precision) or None
+    optimizer = instantiate(o.optimizer, _convert_="all")(parameters, fused=fused)
+    min_ratio = o.min_lr / o.optimizer.lr
     schedule = torch.optim.lr_scheduler.LambdaLR(
-        optimizer, lambda step: warmup_cosine(step, o.warmup_steps, total_steps, o.min_lr / o.lr)
+        optimizer, lambda step: warmup_cosine(step, o.warmup_steps, total_steps, min_ratio)
     )
     return optimizer, schedule

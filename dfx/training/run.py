@@ -20,7 +20,6 @@ from dfx.data.demos import ensure_demos
 from dfx.errors import ConfigError
 from dfx.policies.parameters import parameter_report
 from dfx.rundir import RunDir
-from dfx.training.callbacks import RankConsistency, RankSeed, RngState, StepProgressBar, StepTimer
 from dfx.training.module import PolicyModule
 
 log = logging.getLogger(__name__)
@@ -126,16 +125,6 @@ def quiet_lightning() -> None:
     warnings.filterwarnings("ignore", message=".*smaller than the logging interval.*")
 
 
-def make_logger(cfg: DictConfig, run_dir: Path):
-    from lightning.pytorch.loggers import CSVLogger, TensorBoardLogger
-
-    if cfg.logger.name == "tensorboard":
-        return TensorBoardLogger(save_dir=str(run_dir), name="tensorboard", version="", default_hp_metric=False)
-    if cfg.logger.name == "csv":
-        return CSVLogger(save_dir=str(run_dir), name="csv", version="")
-    raise ValueError(f"logger={cfg.logger.name!r} is not one of ('tensorboard', 'csv')")
-
-
 def make_strategy(cfg: DictConfig):
     """DDP needs find_unused_parameters only when a branch is idle (orders d2d and c2c train one branch)."""
     strategy = cfg.trainer.strategy
@@ -154,35 +143,26 @@ def make_plugins() -> list:
     return [SLURMEnvironment(auto_requeue=False)] if SLURMEnvironment.detect() else []
 
 
-def make_trainer(cfg: DictConfig, run_dir: Path, callbacks: list) -> L.Trainer:
-    from lightning.pytorch.callbacks import ModelCheckpoint
+def make_callbacks(cfg: DictConfig, run_dir: Path) -> dict[str, L.Callback]:
+    """``conf/callbacks``, instantiated in order; the checkpoint callback writes into the run directory."""
+    from hydra.utils import instantiate
 
-    t = cfg.trainer
-    checkpoint = ModelCheckpoint(
-        dirpath=str(run_dir / "checkpoints"),
-        save_last=True,
-        save_top_k=0,
-        every_n_train_steps=t.checkpoint_every_n_steps,
-    )
-    progress = [StepProgressBar(every_n_steps=t.log_every_n_steps, enabled=t.enable_progress_bar)]
-    return L.Trainer(
-        accelerator=t.accelerator,
-        devices=t.devices,
-        num_nodes=t.num_nodes,
+    here = {"checkpoint": {"dirpath": str(RunDir(run_dir).checkpoints_dir)}}
+    return {name: instantiate(spec, **here.get(name, {})) for name, spec in cfg.callbacks.items()}
+
+
+def make_trainer(cfg: DictConfig, run_dir: Path, callbacks: list) -> L.Trainer:
+    """``conf/trainer`` (Lightning's arguments) instantiated with what only the run knows: its logger and
+    callbacks, its directory, the DDP strategy of one-branch orders and the SLURM plugin."""
+    from hydra.utils import instantiate
+
+    return instantiate(
+        cfg.trainer,
         strategy=make_strategy(cfg),
         plugins=make_plugins(),
-        precision=t.precision,
-        max_steps=t.max_steps,
-        gradient_clip_val=t.gradient_clip_val,
-        log_every_n_steps=t.log_every_n_steps,
-        val_check_interval=t.val_every_n_steps,
-        check_val_every_n_epoch=None,
-        num_sanity_val_steps=0,
-        limit_val_batches=t.limit_val_batches,
-        logger=make_logger(cfg, run_dir),
-        callbacks=[checkpoint, *progress, *callbacks],
-        enable_progress_bar=True,  # StepProgressBar: a bar, or with enable_progress_bar=false a log line
-        enable_model_summary=False,
+        logger=instantiate(cfg.logger, save_dir=str(run_dir)),
+        callbacks=callbacks,
+        enable_progress_bar=True,  # the progress callback draws a bar or, with enable_progress_bar=false, a log line
         default_root_dir=str(run_dir),
     )
 
@@ -232,9 +212,9 @@ def train(cfg: DictConfig, run_dir: Path) -> dict:
     module = make_module(cfg, data)
     if resumed_from is not None:
         log.info("resuming %s from step %d", ckpt, resumed_from)
-    timer, ranks = StepTimer(), RankConsistency()
+    callbacks = make_callbacks(cfg, run_dir)
     quiet_lightning()
-    trainer = make_trainer(cfg, run_dir, [timer, ranks, RankSeed(cfg.seed), RngState()])
+    trainer = make_trainer(cfg, run_dir, list(callbacks.values()))
     trainer.fit(module, datamodule=data, ckpt_path=ckpt)
     last = RunDir(run_dir).last_checkpoint
     trainer.save_checkpoint(str(last), weights_only=False)
@@ -248,7 +228,7 @@ def train(cfg: DictConfig, run_dir: Path) -> dict:
         "dataset": str(root),
         "global_step": trainer.global_step,
         "resumed_from_step": resumed_from,
-        "train_step_ms_median": timer.median_ms(),
+        "train_step_ms_median": callbacks["step_timer"].median_ms(),
         "train_wall_s": time.time() - start,
         "params": parameter_report(module.policy),
         "final": final,
@@ -256,7 +236,7 @@ def train(cfg: DictConfig, run_dir: Path) -> dict:
         "world_size": trainer.world_size,
         "is_global_zero": trainer.is_global_zero,
     }
-    if ranks.report:
-        metrics["ranks"] = ranks.report
+    if callbacks["rank_consistency"].report:
+        metrics["ranks"] = callbacks["rank_consistency"].report
     return metrics
 

@@ -45,9 +45,9 @@ def block_config(cfg: DictConfig, steps: int) -> DictConfig:
     cfg = copy.deepcopy(cfg)
     with open_dict(cfg):
         cfg.trainer.max_steps = steps
-        cfg.trainer.val_every_n_steps = steps + 1
+        cfg.trainer.val_check_interval = steps + 1
         cfg.trainer.limit_val_batches = 0
-        cfg.trainer.checkpoint_every_n_steps = steps + 1
+        cfg.callbacks.checkpoint.every_n_train_steps = steps + 1
         cfg.trainer.enable_progress_bar = False
         cfg.trainer.log_every_n_steps = min(cfg.trainer.log_every_n_steps, steps)
     return cfg
@@ -55,14 +55,13 @@ def block_config(cfg: DictConfig, steps: int) -> DictConfig:
 
 def lightning_block(cfg: DictConfig, data, module) -> list[float]:
     """``cfg.trainer.max_steps`` steps of dfx's own trainer (make_trainer, its callbacks and logger)."""
-    from dfx.training.callbacks import RngState, StepTimer
-    from dfx.training.run import make_trainer, quiet_lightning
+    from dfx.training.run import make_callbacks, make_trainer, quiet_lightning
 
     clock = BatchClock()
     quiet_lightning()
     logging.getLogger("lightning.pytorch").setLevel(logging.WARNING)  # no "GPU available" lines per block
     with tempfile.TemporaryDirectory(prefix="dfx-bench-") as run_dir:
-        trainer = make_trainer(cfg, Path(run_dir), [clock, StepTimer(), RngState()])
+        trainer = make_trainer(cfg, Path(run_dir), [clock, *make_callbacks(cfg, Path(run_dir)).values()])
         trainer.fit(module, datamodule=data)
     return clock.step_ms()
 

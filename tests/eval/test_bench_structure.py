@@ -30,8 +30,8 @@ def df_and_fm_checkpoints(tmp_path_factory, synthetic_root):
             f"model={model}",
             "task=synthetic",
             f"data.root={synthetic_root}",
+            "debug=smoke",
             "trainer.max_steps=5",
-            "trainer.enable_progress_bar=false",
         )
         ckpts[model] = train(cfg, tmp / "run")["checkpoint"]
     return ckpts

@@ -22,9 +22,7 @@ def tiny_mw_checkpoint(tmp_path_factory):
         "task=reach-v3",
         "task.episodes_per_task=2",
         f"paths.data_dir={tmp / 'data'}",
-        "trainer.max_steps=3",
-        "trainer.enable_progress_bar=false",
-        "data.batch_size=16",
+        "debug=smoke",
     )
     return train(cfg, tmp / "run")["checkpoint"]
 

@@ -8,8 +8,7 @@ from tests.conftest import run_cli
 def test_reevaluate_a_sweep_with_latency_and_aggregate_it(tmp_path):
     sweep = tmp_path / "sweep"
     run_cli(
-        "dfx.train", "-m", "model=df_tiny", "task=reach-v3", "task.episodes_per_task=2", "trainer.max_steps=3",
-        "trainer.enable_progress_bar=false", "data.batch_size=16", "eval.episodes_per_task=1", "seed=0,1",
+        "dfx.train", "-m", "model=df_tiny", "task=reach-v3", "task.episodes_per_task=2", "debug=smoke", "seed=0,1",
         f"paths.data_dir={tmp_path / 'data'}", f"hydra.sweep.dir={sweep}",
     )
     out = run_cli("dfx.reevaluate", f"sweep={sweep}", "latency=25", "episodes_per_task=1", "nfe=[10,2]").stdout

@@ -28,7 +28,7 @@ def test_image_dataset_and_a_training_step_end_to_end(vision_root, tmp_path):
         f"data.root={vision_root}",
         "trainer.max_steps=2",
         "data.batch_size=4",
-        "trainer.val_every_n_steps=2",
+        "trainer.val_check_interval=2",
         "trainer.limit_val_batches=1",
         "trainer.enable_progress_bar=false",
     )

@@ -5,6 +5,7 @@ from dfx.models.context import LayerwiseContext
 from dfx.models.dit import DualBranchDiT, FlowMatchingDiT
 from dfx.models.observation import StateInstructionEncoder
 from dfx.policies import discrete_forcing as df_module
+from dfx.policies.configuration import DiscreteForcingConfig, FlowMatchingConfig
 from dfx.policies.discrete_forcing import DiscreteForcingPolicy
 from dfx.policies.flow_matching import FlowMatchingPolicy
 
@@ -16,17 +17,17 @@ def encoder():
 
 
 def df_policy(**kw):
-    comm = kw.pop("branch_comm", False)
-    model = DualBranchDiT(
-        dim=32, depth=DEPTH, shared_layers=1, heads=4, context_dim=16, horizon=H, action_dim=D, branch_comm=comm
-    )
     kw.setdefault("repeats", 2)
-    return DiscreteForcingPolicy(encoder(), model, state_dim=S, action_dim=D, horizon=H, **kw)
+    config = DiscreteForcingConfig(dim=32, depth=DEPTH, heads=4, shared_layers=1, **kw)
+    model = DualBranchDiT(**config.network(), shared_layers=1, context_dim=16, horizon=H, action_dim=D,
+                          branch_comm=config.branch_comm)
+    return DiscreteForcingPolicy(encoder(), model, state_dim=S, action_dim=D, horizon=H, config=config)
 
 
 def fm_policy():
-    model = FlowMatchingDiT(dim=32, depth=DEPTH, heads=4, context_dim=16, horizon=H, action_dim=D)
-    return FlowMatchingPolicy(encoder(), model, state_dim=S, action_dim=D, horizon=H, repeats=2)
+    config = FlowMatchingConfig(dim=32, depth=DEPTH, heads=4, repeats=2)
+    model = FlowMatchingDiT(**config.network(), context_dim=16, horizon=H, action_dim=D)
+    return FlowMatchingPolicy(encoder(), model, state_dim=S, action_dim=D, horizon=H, config=config)
 
 
 def ctx(b=4):

@@ -54,7 +54,7 @@ def test_normalization_follows_each_policys_lerobot_convention(model, mode):
 def test_peer_trains_through_dfx_train_and_its_checkpoint_predicts(model, synthetic_root, tmp_path):
     run_cli(
         "dfx.train", f"model={model}", "task=synthetic", f"data.root={synthetic_root}", "trainer.max_steps=20",
-        "trainer.val_every_n_steps=10", "trainer.limit_val_batches=2", "trainer.enable_progress_bar=false",
+        "trainer.val_check_interval=10", "trainer.limit_val_batches=2", "trainer.enable_progress_bar=false",
         f"hydra.run.dir={tmp_path / 'run'}",
     )
     metrics = json.loads((tmp_path / "run" / "metrics.json").read_text())
@@ -72,7 +72,7 @@ def test_peer_rolls_out_in_dfx_evaluator(tmp_path):
     from dfx.training.run import train
 
     cfg = make_cfg("model=lerobot_act", "task=reach-v3", "task.episodes_per_task=2", f"paths.data_dir={tmp_path}",
-                   "trainer.max_steps=3", "trainer.enable_progress_bar=false", "data.batch_size=16")
+                   "debug=smoke")
     ckpt = train(cfg, tmp_path / "run")["checkpoint"]
     result = evaluate_checkpoint(ckpt, episodes_per_task=1, max_steps=16, out=tmp_path / "r.json", tensorboard=False)
     task = result["by_nfe"]["1"]["tasks"]["reach-v3"]

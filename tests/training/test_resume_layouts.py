@@ -29,7 +29,7 @@ def _cfg(root, out, batch_size, every):
     return make_cfg(
         "task=synthetic", "model=df_tiny", f"data.root={root}", f"paths.output_dir={out}",
         "data.val_fraction=0", f"data.batch_size={batch_size}", "trainer.max_steps=30",
-        f"trainer.checkpoint_every_n_steps={every}", "trainer.val_every_n_steps=1000",
+        f"callbacks.checkpoint.every_n_train_steps={every}", "trainer.val_check_interval=1000",
         "trainer.enable_progress_bar=false", "trainer.log_every_n_steps=5",
     )
 

@@ -43,7 +43,7 @@ def test_short_run_lowers_the_loss(model, synthetic_root, tmp_path):
             tmp_path,
             f"model={model}",
             "trainer.max_steps=150",
-            "trainer.val_every_n_steps=150",
+            "trainer.val_check_interval=150",
             "data.batch_size=32",
         )
     )
@@ -108,8 +108,8 @@ def _launch(args, log):
 @pytest.mark.slow  # starts training subprocesses
 def test_killed_run_resumes_exactly_from_last_checkpoint(synthetic_root, tmp_path):
     # Validation at every checkpoint (it runs after the save) must not shift the training noise.
-    extra = ("model=df_tiny", "trainer.max_steps=400", "trainer.checkpoint_every_n_steps=20",
-             "trainer.val_every_n_steps=20", "trainer.limit_val_batches=2")
+    extra = ("model=df_tiny", "trainer.max_steps=400", "callbacks.checkpoint.every_n_train_steps=20",
+             "trainer.val_check_interval=20", "trainer.limit_val_batches=2")
     args = tiny_overrides(synthetic_root, tmp_path, *extra)
     with open(tmp_path / "first.log", "w") as log:
         proc = _launch(args, log)
@@ -162,7 +162,7 @@ def test_multirun_sweep_composes_and_runs(synthetic_root, tmp_path):
         "alpha=0.3,0.5,0.7",
         *tiny_overrides(synthetic_root, tmp_path, "model=df_tiny"),
         "trainer.max_steps=3",
-        "trainer.val_every_n_steps=3",
+        "trainer.val_check_interval=3",
         "eval.episodes_per_task=0",
         f"hydra.sweep.dir={sweep}",
     )

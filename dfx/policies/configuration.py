@@ -1,0 +1,132 @@
+"""One config per policy: every setting of Discrete Forcing and of its flow-matching baseline, with its
+default (the paper's / SPEC's) and its check, in one place.
+
+A run's composed config (``conf/model/_df.yaml`` / ``_fm.yaml``, the preset, and the top-level knobs
+``shared_layers``, ``alpha``, ``order``, ``source``, ``train_source``, ``comm``) is read into one of these
+by :func:`policy_config`; validation is constructing it, and the policy and its network take it whole.
+The YAML files show the same defaults for ``--cfg job`` (``tests/test_config.py`` keeps them equal).
+Errors name the run-config key, so they read the same from the command line as from Python.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, fields
+
+from dfx.errors import ConfigError
+
+ORDERS = ("d2c", "d2d", "c2c")
+SOURCES = ("discrete_guided", "gaussian")
+TRAIN_SOURCES = ("gt", "predicted")
+
+
+def _require(ok: bool, message: str) -> None:
+    if not ok:
+        raise ConfigError(message)
+
+
+def _is_int(value) -> bool:
+    return isinstance(value, int) and not isinstance(value, bool)
+
+
+@dataclass(frozen=True)
+class ExpertConfig:
+    """The action expert's network and the training copies both methods share (SPEC §3, §4.1)."""
+
+    dim: int = 128  # model.dim: width d
+    depth: int = 4  # model.depth: L layers per execution path
+    heads: int = 4  # model.heads
+    mlp_ratio: float = 4.0  # model.mlp_ratio
+    interleave: bool = True  # model.interleave: self-attention and context cross-attention alternate
+    repeats: int = 8  # model.repeats: R copies of each sample per step
+    time_s: float = 0.999  # model.time_s: the s of the flow-time schedule
+
+    def __post_init__(self) -> None:
+        _require(_is_int(self.depth) and self.depth >= 1, f"model.depth={self.depth!r} must be an integer >= 1")
+        _require(
+            _is_int(self.dim) and _is_int(self.heads) and self.heads >= 1 and self.dim % self.heads == 0,
+            f"model.dim={self.dim!r} must be divisible by model.heads={self.heads!r}",
+        )
+        _require(0.0 < self.time_s <= 1.0, f"model.time_s={self.time_s!r} must be in (0, 1]")
+
+    def network(self) -> dict:
+        """Keyword arguments of the DiT (``dfx.models.dit``) this config describes."""
+        return {"dim": self.dim, "depth": self.depth, "heads": self.heads, "mlp_ratio": self.mlp_ratio,
+                "interleave": self.interleave}
+
+
+@dataclass(frozen=True)
+class FlowMatchingConfig(ExpertConfig):
+    """The baseline (SPEC §6): Gaussian source, L_FM only, K Euler steps at inference."""
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        r = self.repeats
+        _require(_is_int(r) and r >= 1, f"model.repeats={r!r} (R) must be an integer >= 1")
+
+
+@dataclass(frozen=True)
+class DiscreteForcingConfig(ExpertConfig):
+    """Discrete Forcing (SPEC §4-6) and its ablations (SPEC §6)."""
+
+    shared_layers: int = 1  # shared_layers: L_s of the L layers shared by both paths (paper: 2 of 24)
+    num_bins: int = 255  # model.num_bins: discrete action bins per dimension
+    alpha: float = 0.3  # alpha: source mix S = (1 − α)·ε + α·Q⁻¹(Z)
+    order: str = "d2c"  # order: d2c (DF) | d2d | c2c
+    source: str = "discrete_guided"  # source: discrete_guided | gaussian ("w/o discrete-guided source")
+    train_source: str = "gt"  # train_source: gt | predicted (S from the discrete branch's argmax)
+    branch_comm: bool = False  # comm.branch_comm: self-attention sees both branches' tokens
+    w_vis: float = 0.0  # model.w_vis: CE weight on visible tokens (paper 0, release 0.1)
+    lambda_1step: float = 0.5  # model.lambda_1step: weight of the one-step loss
+    lambda_disc: float = 0.1  # model.lambda_disc: weight of the discrete loss
+    p_1step: float = 1.0  # model.p_1step: fraction of continuous copies with the one-step loss
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        sl = self.shared_layers
+        _require(
+            _is_int(sl) and 0 <= sl <= self.depth,
+            f"shared_layers={sl!r} is out of range: it must be an integer in 0..{self.depth} "
+            f"(the model has depth L={self.depth} per execution path)",
+        )
+        a = self.alpha
+        _require(
+            isinstance(a, (int, float)) and not isinstance(a, bool) and 0.0 <= a <= 1.0,
+            f"alpha={a!r} is out of range: it must be a number in [0, 1]",
+        )
+        _require(self.order in ORDERS, f"order={self.order!r} is unknown: choose one of {', '.join(ORDERS)}")
+        _require(self.source in SOURCES, f"source={self.source!r} is unknown: choose one of {', '.join(SOURCES)}")
+        _require(
+            self.train_source in TRAIN_SOURCES,
+            f"train_source={self.train_source!r} is unknown: choose one of {', '.join(TRAIN_SOURCES)}",
+        )
+        _require(isinstance(self.branch_comm, bool), f"comm.branch_comm={self.branch_comm!r} must be true/false")
+        r = self.repeats
+        _require(
+            _is_int(r) and r >= 2 and r % 2 == 0,
+            f"model.repeats={r!r} (R) must be an even integer >= 2: half the copies train each branch",
+        )
+        _require(
+            not self.branch_comm or self.order == "d2c",
+            f"comm=on (branch communication) is defined for order=d2c only, got order={self.order}",
+        )
+        _require(
+            not self.branch_comm or self.train_source == "gt",
+            "comm=on with train_source=predicted is refused: branch communication feeds the continuous pass the "
+            "tokens its source is built from, so training would mix ground-truth tokens with a predicted source "
+            "(at inference both come from the prediction). Use comm=on with train_source=gt, or comm=off.",
+        )
+        for key in ("lambda_1step", "lambda_disc", "w_vis"):
+            _require(getattr(self, key) >= 0, f"model.{key}={getattr(self, key)!r} must be >= 0")
+        _require(0.0 <= self.p_1step <= 1.0, f"model.p_1step={self.p_1step!r} must be in [0, 1]")
+
+
+def policy_config(cfg) -> DiscreteForcingConfig | FlowMatchingConfig:
+    """The policy config a composed run config describes (``model.method`` df or fm); checks every value."""
+    m = cfg.model
+    kind = {"df": DiscreteForcingConfig, "fm": FlowMatchingConfig}[m.method]
+    top = {  # the paper's table knobs live at the top of the run config, not under model
+        "shared_layers": cfg.get("shared_layers"), "alpha": cfg.get("alpha"), "order": cfg.order.name,
+        "source": cfg.source.name, "train_source": cfg.get("train_source"), "branch_comm": cfg.comm.branch_comm,
+    }
+    values = {f.name: top[f.name] if f.name in top else m.get(f.name, f.default) for f in fields(kind)}
+    return kind(**values)

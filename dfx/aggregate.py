@@ -54,7 +54,7 @@ def aggregate(
     table = pivot(frame, suites, paired, refs)
     verdicts = None
     if spec.get("paper") and paired:
-        from dfx.eval.verdict import verdict_lines
+        from dfx.report.verdict import verdict_lines
 
         verdicts = verdict_lines(spec["paper"], paired, suites, lambda name: row_key(name, frame),
                                  spec.get("paper_source", ""))

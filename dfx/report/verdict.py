@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import math
 
+from dfx.report.render import markdown_table
+
 NO_EFFECT = 0.5  # points: the paper's +0.1 for the predicted source is "no difference", not "better"
 
 
@@ -51,7 +53,7 @@ def verdict_lines(claims: dict, paired: dict, suites: list[str], key_of, source:
     head = ["row", f"paper Δ{f' ({source})' if source else ''}"]
     for s in suites:
         head += [f"dfx Δ {s} [95% CI]", f"verdict {s}"]
-    lines = ["| " + " | ".join(head) + " |", "|" + "|".join("---" for _ in head) + "|"]
+    rows = []
     for name, claim in claims.items():
         key = key_of(name)
         cells = [name, show_claim(claim)]
@@ -64,5 +66,5 @@ def verdict_lines(claims: dict, paired: dict, suites: list[str], key_of, source:
             # one seed: the interval holds episode noise only, not seed-to-seed variance
             provisional = " (1 seed, provisional)" if p.seeds < 2 else ""
             cells += [f"{100 * p.delta:+.1f} [{100 * lo:+.1f}, {100 * hi:+.1f}]", verdict(claim, p) + provisional]
-        lines.append("| " + " | ".join(cells) + " |")
-    return lines
+        rows.append(cells)
+    return markdown_table(head, rows).splitlines()

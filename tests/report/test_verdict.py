@@ -1,7 +1,7 @@
 """Paper-vs-dfx verdicts from a claimed Δ and a measured paired interval."""
 
 from dfx.eval.paired import Paired
-from dfx.eval.verdict import claimed_sign, verdict
+from dfx.report.verdict import claimed_sign, verdict
 
 
 def measured(delta, lo, hi):
@@ -26,7 +26,7 @@ def test_verdicts_follow_the_interval_not_the_point_estimate():
 
 
 def test_a_one_seed_verdict_says_it_is_provisional():
-    from dfx.eval.verdict import verdict_lines
+    from dfx.report.verdict import verdict_lines
 
     one = Paired(delta=-0.05, ci=(-0.08, -0.02), se=0.01, p_improvement=0.3, mde80=0.03, seeds=1, episodes=250)
     key = ("variant=d2d", 2)

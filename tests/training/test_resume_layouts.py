@@ -6,11 +6,14 @@ step ends an epoch, so each checkpoint sits on an epoch boundary) and epochs tha
 checkpoints (5 batches per epoch, a checkpoint every 7 steps).
 """
 
+import copy
+
 import pytest
 import torch
 
 from dfx.data.demos import ensure_demos
 from dfx.training import run as training_run
+from dfx.training.callbacks import StepTimer
 from tests.conftest import make_cfg
 
 
@@ -34,26 +37,31 @@ def _cfg(root, out, batch_size, every):
     )
 
 
+class CrashingTimer(StepTimer):
+    def __init__(self, crash_at: int):
+        super().__init__()
+        self.crash_at = crash_at
+
+    def on_train_batch_end(self, trainer, *args):
+        super().on_train_batch_end(trainer, *args)
+        if trainer.global_step == self.crash_at:
+            raise Crash(f"stopped at step {self.crash_at}")
+
+
 def _weights(run_dir):
     return torch.load(run_dir / "checkpoints" / "last.ckpt", map_location="cpu", weights_only=False)["state_dict"]
 
 
 @pytest.mark.parametrize(("batch_size", "every", "crash_at"), [(64, 10, 13), (16, 7, 16)],
                          ids=["epoch-is-one-batch", "epoch-ends-between-checkpoints"])
-def test_crashed_run_resumes_bit_exactly(two_episode_root, tmp_path, monkeypatch, batch_size, every, crash_at):
+def test_crashed_run_resumes_bit_exactly(two_episode_root, tmp_path, batch_size, every, crash_at):
     cfg = _cfg(two_episode_root, tmp_path, batch_size, every)
     straight = training_run.train(cfg, tmp_path / "straight")
 
-    class CrashingTimer(training_run.StepTimer):
-        def on_train_batch_end(self, trainer, *args):
-            super().on_train_batch_end(trainer, *args)
-            if trainer.global_step == crash_at:
-                raise Crash(f"stopped at step {crash_at}")
-
-    with monkeypatch.context() as m:
-        m.setattr(training_run, "StepTimer", CrashingTimer)
-        with pytest.raises(Crash):
-            training_run.train(cfg, tmp_path / "resumed")
+    crashing = copy.deepcopy(cfg)  # the same run, with a step timer that stops it (callbacks are instantiated)
+    crashing.callbacks.step_timer = {"_target_": f"{__name__}.CrashingTimer", "crash_at": crash_at}
+    with pytest.raises(Crash):
+        training_run.train(crashing, tmp_path / "resumed")
     resumed = training_run.train(cfg, tmp_path / "resumed")
     assert resumed["resumed_from_step"] == (crash_at // every) * every
     assert straight["global_step"] == resumed["global_step"] == 30

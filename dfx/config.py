@@ -7,7 +7,7 @@ from pathlib import Path
 
 from omegaconf import DictConfig, OmegaConf
 
-from dfx.errors import ConfigError
+from dfx.errors import ConfigError, is_int, require
 from dfx.policies.lerobot_peer import PEERS
 
 PROJECT_DIR = str(Path(__file__).resolve().parent.parent)
@@ -83,11 +83,6 @@ def to_plain(value):
     return OmegaConf.to_container(value, resolve=True) if OmegaConf.is_config(value) else value
 
 
-def _require(ok: bool, message: str) -> None:
-    if not ok:
-        raise ConfigError(message)
-
-
 def _choice(cfg, group: str) -> str:
     """The option the user chose for ``group`` (Hydra's runtime choices), else the node's own name."""
     choice = OmegaConf.select(cfg, f"hydra.runtime.choices.{group}", default=None)
@@ -101,10 +96,6 @@ def _choice(cfg, group: str) -> str:
     return choice
 
 
-def _is_int(value) -> bool:
-    return isinstance(value, int) and not isinstance(value, bool)
-
-
 FIXED_NFES = {"df": (1, 2), "act": (1,)}  # methods whose NFE is not a free number of steps
 
 
@@ -115,39 +106,39 @@ def checked_nfes(nfe, method: str, key: str = "eval.nfe") -> list[int] | None:
     """
     if nfe is None:
         return None
-    values = [nfe] if _is_int(nfe) else list(nfe) if not isinstance(nfe, (str, float, bool)) else None
+    values = [nfe] if is_int(nfe) else list(nfe) if not isinstance(nfe, (str, float, bool)) else None
     allowed = {
         "df": "1 or 2 (DF: 2 = discrete pass + refinement, 1 = the coarse pass alone)",
         "act": "1 (ACT predicts a chunk in one pass)",
         "diffusion": "integers >= 1 (DDIM denoising steps of Diffusion Policy)",
     }.get(method, "integers >= 1 (Euler steps of the flow-matching baseline)")
     one_of = FIXED_NFES.get(method)
-    _require(
-        values is not None and all(_is_int(v) for v in values),
+    require(
+        values is not None and all(is_int(v) for v in values),
         f"{key}={nfe!r} must be a number or a list of numbers: {allowed}",
     )
-    _require(len(values) > 0, f"{key}=[] is empty: give at least one NFE setting, {allowed}")
+    require(len(values) > 0, f"{key}=[] is empty: give at least one NFE setting, {allowed}")
     bad = [v for v in values if (v not in one_of if one_of else v < 1)]
-    _require(not bad, f"{key}={list(values)} has {bad}: method {method} allows {allowed}")
+    require(not bad, f"{key}={list(values)} has {bad}: method {method} allows {allowed}")
     return [int(v) for v in values]
 
 
 def validate_train_config(cfg: DictConfig) -> None:
     """Fail before any data or model work, naming the key, the value and the allowed range."""
     m = cfg.model
-    _require(
+    require(
         all(k in m for k in ("name", "method")) and not str(m.name).startswith("_")
         and (m.method in PEERS or all(k in m for k in ("depth", "dim"))),
         f"model={_choice(cfg, 'model')} is not a model preset (files starting with '_' are shared parts of "
         "presets): choose one of the model options `python -m dfx.train --help` lists, e.g. model=df_small",
     )
-    _require(
+    require(
         m.method in ("df", "fm", *PEERS),
         f"model.method={m.method!r} must be 'df', 'fm' or a LeRobot peer ({', '.join(PEERS)})",
     )
     if m.method in PEERS:
-        _require(m.task_signal in ("onehot", "none"), f"model.task_signal={m.task_signal!r} must be onehot or none")
-        _require(
+        require(m.task_signal in ("onehot", "none"), f"model.task_signal={m.task_signal!r} must be onehot or none")
+        require(
             cfg.task.get("agent_state_dim") is not None and 0 < cfg.task.agent_state_dim < cfg.task.state_dim,
             f"task={cfg.task.name} needs task.agent_state_dim in 1..{cfg.task.state_dim - 1}: LeRobot peers split "
             "the state into observation.state (the robot) and observation.environment_state (the rest)",
@@ -167,21 +158,21 @@ def validate_train_config(cfg: DictConfig) -> None:
 def validate_run_settings(cfg: DictConfig) -> None:
     """Data, trainer, optimizer and evaluation keys every model shares."""
     m = cfg.model
-    _require(isinstance(cfg.data.horizon, int) and cfg.data.horizon >= 1, "data.horizon must be an integer >= 1")
-    _require(cfg.data.batch_size >= 1, f"data.batch_size={cfg.data.batch_size!r} must be >= 1")
-    _require(0.0 <= cfg.data.val_fraction < 1.0, f"data.val_fraction={cfg.data.val_fraction!r} must be in [0, 1)")
-    _require(cfg.trainer.max_steps >= 1, f"trainer.max_steps={cfg.trainer.max_steps!r} must be >= 1")
+    require(isinstance(cfg.data.horizon, int) and cfg.data.horizon >= 1, "data.horizon must be an integer >= 1")
+    require(cfg.data.batch_size >= 1, f"data.batch_size={cfg.data.batch_size!r} must be >= 1")
+    require(0.0 <= cfg.data.val_fraction < 1.0, f"data.val_fraction={cfg.data.val_fraction!r} must be in [0, 1)")
+    require(cfg.trainer.max_steps >= 1, f"trainer.max_steps={cfg.trainer.max_steps!r} must be >= 1")
     lr = cfg.optim.optimizer.lr
-    _require(lr > 0, f"optim.optimizer.lr={lr!r} must be > 0 (the model preset sets it: model.lr)")
+    require(lr > 0, f"optim.optimizer.lr={lr!r} must be > 0 (the model preset sets it: model.lr)")
     fused = cfg.optim.get("fused", "auto")
-    _require(fused is True or fused is False or fused == "auto", f"optim.fused={fused!r} must be true, false or auto")
+    require(fused is True or fused is False or fused == "auto", f"optim.fused={fused!r} must be true, false or auto")
     ev = cfg.eval
-    _require(
-        _is_int(ev.episodes_per_task) and ev.episodes_per_task >= 0,
+    require(
+        is_int(ev.episodes_per_task) and ev.episodes_per_task >= 0,
         f"eval.episodes_per_task={ev.episodes_per_task!r} must be an integer >= 0 (0 = train without evaluating)",
     )
-    _require(
-        _is_int(ev.batch_size) and ev.batch_size >= 1, f"eval.batch_size={ev.batch_size!r} must be an integer >= 1"
+    require(
+        is_int(ev.batch_size) and ev.batch_size >= 1, f"eval.batch_size={ev.batch_size!r} must be an integer >= 1"
     )
     nfes = checked_nfes(ev.nfe, m.method) or []
     from dfx.eval.latency import parse

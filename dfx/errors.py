@@ -20,6 +20,17 @@ class ConfigError(DfxError, ValueError):
     """An invalid configuration value; the message names the key, the value and what is allowed."""
 
 
+def require(ok: bool, message: str) -> None:
+    """Raise ConfigError(message) unless ``ok``: config checks read as a list of requirements."""
+    if not ok:
+        raise ConfigError(message)
+
+
+def is_int(value) -> bool:
+    """An integer that is not a bool (YAML's true/false would pass ``isinstance(v, int)``)."""
+    return isinstance(value, int) and not isinstance(value, bool)
+
+
 class BusyError(DfxError):
     """Another process holds the lock of a dataset root or a run directory."""
 

@@ -23,4 +23,4 @@ repeats: 8
 lr: 1.0e-5
 min_lr: 1.0e-6
 warmup_steps: 1000
-scale: 5b            # df_5b and fm_5b are this scale's two methods (the bench builds one from the other)
+scale: 5b  # df_5b and fm_5b are this scale's two methods (the bench builds one from the other)

@@ -8,4 +8,4 @@ repeats: 2
 lr: 3.0e-4
 min_lr: 1.0e-5
 warmup_steps: 200
-scale: base            # df_base and fm_base are this scale's two methods (the bench builds one from the other)
+scale: base  # df_base and fm_base are this scale's two methods (the bench builds one from the other)

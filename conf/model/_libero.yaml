@@ -10,4 +10,4 @@ repeats: 8
 lr: 1.0e-5
 min_lr: 1.0e-6
 warmup_steps: 1000
-scale: libero            # df_libero and fm_libero are this scale's two methods (the bench builds one from the other)
+scale: libero  # df_libero and fm_libero are this scale's two methods (the bench builds one from the other)

@@ -8,4 +8,4 @@ repeats: 2
 lr: 5.0e-4
 min_lr: 1.0e-5
 warmup_steps: 100
-scale: small            # df_small and fm_small are this scale's two methods (the bench builds one from the other)
+scale: small  # df_small and fm_small are this scale's two methods (the bench builds one from the other)

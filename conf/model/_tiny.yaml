@@ -8,4 +8,4 @@ repeats: 2
 lr: 1.0e-3
 min_lr: 1.0e-5
 warmup_steps: 20
-scale: tiny            # df_tiny and fm_tiny are this scale's two methods (the bench builds one from the other)
+scale: tiny  # df_tiny and fm_tiny are this scale's two methods (the bench builds one from the other)

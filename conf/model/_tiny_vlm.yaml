@@ -23,4 +23,4 @@ repeats: 2
 lr: 1.0e-3
 min_lr: 1.0e-5
 warmup_steps: 20
-scale: tiny_vlm            # df_tiny_vlm and fm_tiny_vlm are this scale's two methods (the bench builds one from the other)
+scale: tiny_vlm  # df_tiny_vlm and fm_tiny_vlm are this scale's two methods (the bench builds one from the other)

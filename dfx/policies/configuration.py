@@ -12,20 +12,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass, fields
 
-from dfx.errors import ConfigError
+from dfx.errors import is_int, require
 
 ORDERS = ("d2c", "d2d", "c2c")
 SOURCES = ("discrete_guided", "gaussian")
 TRAIN_SOURCES = ("gt", "predicted")
-
-
-def _require(ok: bool, message: str) -> None:
-    if not ok:
-        raise ConfigError(message)
-
-
-def _is_int(value) -> bool:
-    return isinstance(value, int) and not isinstance(value, bool)
 
 
 @dataclass(frozen=True)
@@ -41,12 +32,12 @@ class ExpertConfig:
     time_s: float = 0.999  # model.time_s: the s of the flow-time schedule
 
     def __post_init__(self) -> None:
-        _require(_is_int(self.depth) and self.depth >= 1, f"model.depth={self.depth!r} must be an integer >= 1")
-        _require(
-            _is_int(self.dim) and _is_int(self.heads) and self.heads >= 1 and self.dim % self.heads == 0,
+        require(is_int(self.depth) and self.depth >= 1, f"model.depth={self.depth!r} must be an integer >= 1")
+        require(
+            is_int(self.dim) and is_int(self.heads) and self.heads >= 1 and self.dim % self.heads == 0,
             f"model.dim={self.dim!r} must be divisible by model.heads={self.heads!r}",
         )
-        _require(0.0 < self.time_s <= 1.0, f"model.time_s={self.time_s!r} must be in (0, 1]")
+        require(0.0 < self.time_s <= 1.0, f"model.time_s={self.time_s!r} must be in (0, 1]")
 
     def network(self) -> dict:
         """Keyword arguments of the DiT (``dfx.models.dit``) this config describes."""
@@ -61,7 +52,7 @@ class FlowMatchingConfig(ExpertConfig):
     def __post_init__(self) -> None:
         super().__post_init__()
         r = self.repeats
-        _require(_is_int(r) and r >= 1, f"model.repeats={r!r} (R) must be an integer >= 1")
+        require(is_int(r) and r >= 1, f"model.repeats={r!r} (R) must be an integer >= 1")
 
 
 @dataclass(frozen=True)
@@ -83,41 +74,41 @@ class DiscreteForcingConfig(ExpertConfig):
     def __post_init__(self) -> None:
         super().__post_init__()
         sl = self.shared_layers
-        _require(
-            _is_int(sl) and 0 <= sl <= self.depth,
+        require(
+            is_int(sl) and 0 <= sl <= self.depth,
             f"shared_layers={sl!r} is out of range: it must be an integer in 0..{self.depth} "
             f"(the model has depth L={self.depth} per execution path)",
         )
         a = self.alpha
-        _require(
+        require(
             isinstance(a, (int, float)) and not isinstance(a, bool) and 0.0 <= a <= 1.0,
             f"alpha={a!r} is out of range: it must be a number in [0, 1]",
         )
-        _require(self.order in ORDERS, f"order={self.order!r} is unknown: choose one of {', '.join(ORDERS)}")
-        _require(self.source in SOURCES, f"source={self.source!r} is unknown: choose one of {', '.join(SOURCES)}")
-        _require(
+        require(self.order in ORDERS, f"order={self.order!r} is unknown: choose one of {', '.join(ORDERS)}")
+        require(self.source in SOURCES, f"source={self.source!r} is unknown: choose one of {', '.join(SOURCES)}")
+        require(
             self.train_source in TRAIN_SOURCES,
             f"train_source={self.train_source!r} is unknown: choose one of {', '.join(TRAIN_SOURCES)}",
         )
-        _require(isinstance(self.branch_comm, bool), f"comm.branch_comm={self.branch_comm!r} must be true/false")
+        require(isinstance(self.branch_comm, bool), f"comm.branch_comm={self.branch_comm!r} must be true/false")
         r = self.repeats
-        _require(
-            _is_int(r) and r >= 2 and r % 2 == 0,
+        require(
+            is_int(r) and r >= 2 and r % 2 == 0,
             f"model.repeats={r!r} (R) must be an even integer >= 2: half the copies train each branch",
         )
-        _require(
+        require(
             not self.branch_comm or self.order == "d2c",
             f"comm=on (branch communication) is defined for order=d2c only, got order={self.order}",
         )
-        _require(
+        require(
             not self.branch_comm or self.train_source == "gt",
             "comm=on with train_source=predicted is refused: branch communication feeds the continuous pass the "
             "tokens its source is built from, so training would mix ground-truth tokens with a predicted source "
             "(at inference both come from the prediction). Use comm=on with train_source=gt, or comm=off.",
         )
         for key in ("lambda_1step", "lambda_disc", "w_vis"):
-            _require(getattr(self, key) >= 0, f"model.{key}={getattr(self, key)!r} must be >= 0")
-        _require(0.0 <= self.p_1step <= 1.0, f"model.p_1step={self.p_1step!r} must be in [0, 1]")
+            require(getattr(self, key) >= 0, f"model.{key}={getattr(self, key)!r} must be >= 0")
+        require(0.0 <= self.p_1step <= 1.0, f"model.p_1step={self.p_1step!r} must be in [0, 1]")
 
 
 def policy_config(cfg) -> DiscreteForcingConfig | FlowMatchingConfig:

@@ -39,18 +39,13 @@ class DiscreteForcingPolicy(ActionPolicy):
         self.config = config
         self.model = model
         self.quantizer = Quantizer(config.num_bins)
-        c = config
-        self.alpha, self.order, self.source, self.train_source = c.alpha, c.order, c.source, c.train_source
-        self.repeats, self.w_vis, self.p_1step, self.time_s = c.repeats, c.w_vis, c.p_1step, c.time_s
-        self.lambda_1step, self.lambda_disc = c.lambda_1step, c.lambda_disc
         self.num_tokens = horizon * action_dim
 
     # ---------------------------------------------------------------- training (SPEC §4)
     def phase_copies(self) -> tuple[int, int]:
         """(discrete, continuous) copies per sample: d2c splits R, d2d and c2c train one branch."""
-        return {"d2c": (self.repeats // 2, self.repeats // 2), "d2d": (self.repeats, 0), "c2c": (0, self.repeats)}[
-            self.order
-        ]
+        r = self.config.repeats
+        return {"d2c": (r // 2, r // 2), "d2d": (r, 0), "c2c": (0, r)}[self.config.order]
 
     def compute_loss(self, context: LayerwiseContext, actions: torch.Tensor, valid: torch.Tensor):
         n_disc, n_cont = self.phase_copies()
@@ -60,7 +55,7 @@ class DiscreteForcingPolicy(ActionPolicy):
         if n_disc:
             idx = rows.repeat_interleave(n_disc)
             l_disc, d_logs = self.discrete_loss(context.index_select(idx), actions[idx], valid[idx])
-            loss = loss + self.lambda_disc * l_disc
+            loss = loss + self.config.lambda_disc * l_disc
             logs |= d_logs
         if n_cont:
             idx = rows.repeat_interleave(n_cont)
@@ -87,7 +82,7 @@ class DiscreteForcingPolicy(ActionPolicy):
         tok_valid = valid.repeat_interleave(self.action_dim, dim=1)
         ce_masked = self._per_sample_mean(ce, masked & tok_valid)
         ce_visible = self._per_sample_mean(ce, ~masked & tok_valid)
-        loss = ce_masked + self.w_vis * ce_visible
+        loss = ce_masked + self.config.w_vis * ce_visible
         hit = (logits.argmax(-1) == z).float()
         return loss, {
             "loss_disc": loss.detach(),
@@ -104,18 +99,19 @@ class DiscreteForcingPolicy(ActionPolicy):
 
     def build_source(self, actions: torch.Tensor, eps: torch.Tensor, context: LayerwiseContext) -> torch.Tensor:
         """Training source S of the continuous branch (SPEC §4.3, §6)."""
-        if self.order == "c2c":
+        if self.config.order == "c2c":
             # Half pure noise (its pass 1), half guided by the ground-truth chunk itself (its pass 2).
-            guided = (1 - self.alpha) * eps + self.alpha * actions
+            guided = (1 - self.config.alpha) * eps + self.config.alpha * actions
             half = torch.arange(actions.shape[0], device=actions.device) % 2 == 1
             return torch.where(half[:, None, None], guided, eps)
-        if self.source == "gaussian":
+        if self.config.source == "gaussian":
             return eps
-        return (1 - self.alpha) * eps + self.alpha * self._training_coarse(actions, eps, context)
+        alpha = self.config.alpha
+        return (1 - alpha) * eps + alpha * self._training_coarse(actions, eps, context)
 
     def _training_coarse(self, actions: torch.Tensor, eps: torch.Tensor, context: LayerwiseContext) -> torch.Tensor:
         """Q⁻¹(Z) of S: the ground truth's tokens (gt), or pass 1's argmax (predicted, one extra forward)."""
-        if self.train_source == "predicted":
+        if self.config.train_source == "predicted":
             with torch.no_grad():
                 return self.quantizer.decode(self._predict_tokens(context, eps), check=False).view_as(actions)
         return self.quantizer.decode(self.quantizer.encode(actions), check=False)
@@ -128,9 +124,9 @@ class DiscreteForcingPolicy(ActionPolicy):
         b = actions.shape[0]
         eps = torch.randn_like(actions)
         src = self.build_source(actions, eps, context)
-        gamma = sample_flow_time(b, self.time_s, actions.device)
+        gamma = sample_flow_time(b, self.config.time_s, actions.device)
         x = gamma[:, None, None] * src + (1 - gamma[:, None, None]) * actions
-        n_one = round(self.p_1step * b) if self.lambda_1step > 0 else 0
+        n_one = round(self.config.p_1step * b) if self.config.lambda_1step > 0 else 0
         one = torch.randperm(b, device=actions.device)[:n_one]
         rows = torch.cat([torch.arange(b, device=actions.device), one])
         x_in = torch.cat([x, src[one]])
@@ -143,7 +139,7 @@ class DiscreteForcingPolicy(ActionPolicy):
         w = valid[rows][..., None]
         l_fm = masked_mean(err[:b], w[:b])
         l_one = masked_mean(err[b:], w[b:]) if n_one else torch.zeros((), device=actions.device)
-        loss = l_fm + self.lambda_1step * l_one
+        loss = l_fm + self.config.lambda_1step * l_one
         return loss, {"loss_cont": loss.detach(), "loss_fm": l_fm.detach(), "loss_1step": l_one.detach()}
 
     def _noise_companion(self, b: int, device) -> dict:
@@ -183,10 +179,10 @@ class DiscreteForcingPolicy(ActionPolicy):
             raise ValueError(f"Discrete Forcing runs 2 function evaluations (or 1 for its coarse pass), got nfe={nfe}")
         eps = self.noise(context.batch_size, context.layers[0].device, generator)
         # Only the paths this order runs (d2d never runs the continuous branch, c2c never the discrete).
-        paths = {"discrete": self.order != "c2c", "continuous": self.order != "d2d"}
+        paths = {"discrete": self.config.order != "c2c", "continuous": self.config.order != "d2d"}
         kv = self.model.precompute_context(context, **paths) if use_cache else None
         by_order = {"d2c": self._sample_d2c, "d2d": self._sample_d2d, "c2c": self._sample_c2c}
-        return by_order[self.order](context, eps, kv, nfe, generator)
+        return by_order[self.config.order](context, eps, kv, nfe, generator)
 
     def _sample_d2c(self, context, eps, kv, nfe: int, generator) -> dict:
         """DF (SPEC §5): tokens Ẑ from all-[MASK], then one continuous step from S = (1 − α)·ε + α·Q⁻¹(Ẑ)."""
@@ -194,7 +190,8 @@ class DiscreteForcingPolicy(ActionPolicy):
         coarse = self._decode(tokens)
         if nfe == 1:
             return {"actions": coarse, "coarse": coarse, "nfe": 1}
-        src = eps if self.source == "gaussian" else (1 - self.alpha) * eps + self.alpha * coarse
+        alpha = self.config.alpha
+        src = eps if self.config.source == "gaussian" else (1 - alpha) * eps + alpha * coarse
         return {"actions": self._continuous_step(context, src, tokens, kv), "coarse": coarse, "nfe": 2}
 
     def _sample_d2d(self, context, eps, kv, nfe: int, generator) -> dict:
@@ -211,7 +208,8 @@ class DiscreteForcingPolicy(ActionPolicy):
         first = self._continuous_step(context, eps, None, kv)
         if nfe == 1:
             return {"actions": first, "coarse": first, "nfe": 1}
-        src = (1 - self.alpha) * self.noise(eps.shape[0], eps.device, generator) + self.alpha * first
+        alpha = self.config.alpha
+        src = (1 - alpha) * self.noise(eps.shape[0], eps.device, generator) + alpha * first
         return {"actions": self._continuous_step(context, src, None, kv), "coarse": first, "nfe": 2}
 
     def _remask_and_predict(self, context, tokens, logits, kv) -> torch.Tensor:

@@ -29,13 +29,13 @@ class FlowMatchingPolicy(ActionPolicy):
     ):
         super().__init__(encoder, state_dim=state_dim, action_dim=action_dim, horizon=horizon)
         self.config = config
-        self.model, self.repeats, self.time_s = model, config.repeats, config.time_s
+        self.model = model
 
     def compute_loss(self, context: LayerwiseContext, actions: torch.Tensor, valid: torch.Tensor):
-        idx = torch.arange(actions.shape[0], device=actions.device).repeat_interleave(self.repeats)
+        idx = torch.arange(actions.shape[0], device=actions.device).repeat_interleave(self.config.repeats)
         context, actions, valid = context.index_select(idx), actions[idx], valid[idx]
         eps = torch.randn_like(actions)
-        tau = sample_flow_time(actions.shape[0], self.time_s, actions.device)
+        tau = sample_flow_time(actions.shape[0], self.config.time_s, actions.device)
         x = tau[:, None, None] * eps + (1 - tau[:, None, None]) * actions
         err = (self.model(context, x, tau) - (eps - actions)) ** 2
         loss = masked_mean(err, valid[..., None])

@@ -33,3 +33,17 @@ def compose_config(config_name: str, overrides: list[str]) -> DictConfig:
 
     with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
         return compose(config_name=config_name, overrides=quote_paths(list(overrides)))
+
+
+def compose_sweep(sweep_name: str, overrides: list[str]) -> DictConfig:
+    """One run's config of ``sweeps/<sweep_name>.yaml`` (what ``dfx.train --config-dir sweeps
+    --config-name <sweep_name> <overrides>`` would train), composed without running it."""
+    from hydra import compose, initialize_config_dir
+
+    from dfx.config import PROJECT_DIR
+
+    with initialize_config_dir(config_dir=f"{PROJECT_DIR}/sweeps", version_base="1.3"):
+        return compose(
+            config_name=sweep_name,
+            overrides=[f"hydra.searchpath=[file://{CONF_DIR}]", *quote_paths(list(overrides))],
+        )

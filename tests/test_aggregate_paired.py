@@ -160,3 +160,39 @@ def test_a_sweep_that_fixes_its_suite_in_its_config_lists_no_finished_run_as_mis
     md = aggregate(sweep)["md"].read_text()
     missing = [line for line in md.splitlines() if line.startswith("- missing")]
     assert missing == ["- missing: seed=3 variant=ref", "- missing: seed=3 variant=new"]
+
+
+def test_a_row_may_stand_in_for_another_sweeps_identical_runs_and_is_refused_when_they_differ(tmp_path):
+    """sweeps/shared_layers.yaml: its L_s=1 row is the ablation sweep's DF runs, checked config by config."""
+    from omegaconf import OmegaConf
+
+    from dfx.cli import compose_sweep
+
+    ablation, shared = tmp_path / "ablation", tmp_path / "shared_layers"
+    for sweep, config_name in ((ablation, "ablation"), (shared, "shared_layers")):
+        sweep.mkdir()
+        (sweep / "multirun.yaml").write_text(yaml.safe_dump(
+            {"hydra": {"job": {"config_name": config_name}, "sweeper": {"params": {}}, "overrides": {"task": []}}}))
+    rng = np.random.default_rng(1)
+    for seed in range(3):
+        base = (rng.random(100) < 0.7).astype(int)
+        worse = base.copy()
+        worse[np.flatnonzero(base == 1)[:5]] = 0
+        for sweep, row, successes in ((ablation, "variant=df", base), (shared, "shared_layers=0", worse)):
+            run = write_run(sweep, row, seed, {"a": successes[:50].tolist(), "b": successes[50:].tolist()}, "df", 2)
+            (run / ".hydra" / "overrides.yaml").write_text(yaml.safe_dump([f"seed={seed}", row]))
+        config = compose_sweep("ablation", [f"seed={seed}", "variant=df"])
+        OmegaConf.save(config, ablation / "variant=df" / f"seed={seed}" / "config.yaml", resolve=True)
+    md = aggregate(shared)["md"].read_text()
+    table = [line for line in md.splitlines() if line.startswith("| shared_layers=") and " | df | " in line]
+    rows = {line.split(" | ")[0].strip("| "): line for line in table}
+    assert set(rows) == {"shared_layers=0", "shared_layers=1"}
+    assert "| ref |" in rows["shared_layers=1"] and "-5.0 [" in rows["shared_layers=0"]
+    assert "missing" not in md
+
+    changed = ablation / "variant=df" / "seed=1" / "config.yaml"
+    changed.write_text(changed.read_text().replace("lr: 0.0005", "lr: 0.001", 1))
+    import pytest
+
+    with pytest.raises(SystemExit, match=r"train differently:\n  model.lr: 0.001 there, 0.0005 here"):
+        aggregate(shared)

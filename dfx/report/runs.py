@@ -27,6 +27,7 @@ class Run:
     metrics: dict | None = None
     ignore: tuple[str, ...] = ()  # keys that do not change a run's identity (Hydra's exclude_keys)
     broken: str | None = None  # why a finished run's records cannot be used
+    alias: str | None = None  # the row it stands for in another sweep's table (table.include_rows mapping)
 
     @property
     def seed(self) -> str:
@@ -40,6 +41,8 @@ class Run:
 
     @property
     def row(self) -> str:
+        if self.alias:
+            return self.alias
         keep = [o for o in self.overrides if o.split("=", 1)[0] not in (*NOT_IDENTITY, *self.ignore)]
         return ",".join(sorted(keep)) or "default"
 
@@ -82,15 +85,79 @@ def find_runs(sweep_dir: Path) -> list[Run]:
 
 def sweep_runs(sweep_dir: Path, spec: dict) -> list[Run]:
     """The sweep's runs, plus the finished runs of the rows ``table.include`` takes from sibling sweeps
-    (``include_rows``; all of them if not given), e.g. the peers' table next to the main sweep's DF."""
+    (``include_rows``; all of them if not given), e.g. the peers' table next to the main sweep's DF.
+
+    ``include_rows`` may map a row of the other sweep to a row of this one (``{variant=df:
+    shared_layers=1}``): those runs then stand for that row, once their configs are checked to be
+    the runs this sweep would train for it (``check_same_training``)."""
     runs = find_runs(sweep_dir)
+    own = {(r.row, r.seed) for r in runs if r.done}
+    rows = spec.get("include_rows")
     for other in spec.get("include") or []:
         folder = sweep_dir.parent / other
         if not folder.is_dir():
             raise SystemExit(f"table.include names {other}, but {folder} does not exist: run that sweep first")
-        rows = spec.get("include_rows")
-        runs += [r for r in find_runs(folder) if r.done and (rows is None or r.row in rows)]
+        for run in find_runs(folder):
+            if not run.done or (rows is not None and run.row not in rows):
+                continue
+            if isinstance(rows, dict):
+                run.alias = rows[run.row]
+                if (run.alias, run.seed) in own:  # this sweep trained that run itself
+                    continue
+                check_same_training(run, other, sweep_dir)
+            runs.append(run)
     return runs
+
+
+# What decides a run's numbers: the method, its data, the step budget, the evaluation. Trainer and
+# logger plumbing, paths and table presentation are left out (their names changed over time while
+# training stayed bit-identical, RESULTS.md "Structure").
+TRAINING_KEYS = (
+    "model", "order", "comm", "source", "task", "data", "seed", "shared_layers", "alpha",
+    "train_source", "eval", "trainer.max_steps", "trainer.precision", "trainer.gradient_clip_val",
+)
+
+
+NOT_TRAINING = ("model.scale",)  # the scale's name, read by dfx.bench to build twins (added later)
+
+
+def training_of(cfg) -> dict:
+    """``TRAINING_KEYS`` of a config, resolved, as flat ``a.b.c: value`` leaves."""
+    from omegaconf import Container, OmegaConf
+
+    def leaves(prefix, node):
+        if isinstance(node, dict):
+            return {k: v for key, sub in node.items() for k, v in leaves(f"{prefix}.{key}", sub).items()}
+        return {} if prefix in NOT_TRAINING else {prefix: node}
+
+    flat = {}
+    for key in TRAINING_KEYS:
+        node = OmegaConf.select(cfg, key)
+        flat |= leaves(key, OmegaConf.to_container(node, resolve=True) if isinstance(node, Container) else node)
+    return flat
+
+
+def check_same_training(run: Run, other: str, sweep_dir: Path) -> None:
+    """Refuse an included run that is not the run this sweep would train for the row it stands for."""
+    from omegaconf import OmegaConf
+
+    from dfx.cli import compose_sweep
+
+    name = launched_config_name(sweep_dir) or sweep_dir.name
+    config = RunDir(run.path).config_path
+    if not config.is_file():
+        raise SystemExit(f"table.include_rows: {run.path} has no {config.name}, so it cannot stand for {run.alias}")
+    kept = [o for o in run.overrides if o.split("=", 1)[0] in NOT_IDENTITY]  # its seed and suite
+    ours = training_of(compose_sweep(name, [*run.alias.split(","), *kept]))
+    theirs = training_of(OmegaConf.load(config))
+    differ = [f"{k}: {theirs.get(k, '(absent)')!r} there, {ours.get(k, '(absent)')!r} here"
+              for k in sorted(ours.keys() | theirs.keys()) if ours.get(k) != theirs.get(k)]
+    if differ:
+        raise SystemExit(
+            f"table.include_rows lets {other}'s run {run.path} stand for "
+            f"{run.alias} of sweeps/{name}.yaml, but they train differently:\n  " + "\n  ".join(differ)
+            + f"\nRun that row in {name} instead, or take it out of include_rows."
+        )
 
 
 def expected_runs(sweep_dir: Path) -> list[list[str]]:

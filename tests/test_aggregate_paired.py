@@ -196,3 +196,36 @@ def test_a_row_may_stand_in_for_another_sweeps_identical_runs_and_is_refused_whe
 
     with pytest.raises(SystemExit, match=r"train differently:\n  model.lr: 0.001 there, 0.0005 here"):
         aggregate(shared)
+
+
+def test_included_runs_are_filtered_by_suite_and_checked_against_the_sweep_that_takes_them(tmp_path):
+    """sweeps/scaling.yaml takes main's df_small/fm_small on hard_mixed only, each checked."""
+    from omegaconf import OmegaConf
+
+    from dfx.cli import compose_sweep
+    from dfx.report.runs import sweep_runs, sweep_table_spec
+
+    main, scaling = tmp_path / "main", tmp_path / "scaling"
+    for sweep, config_name in ((main, "main"), (scaling, "scaling")):
+        sweep.mkdir()
+        (sweep / "multirun.yaml").write_text(yaml.safe_dump(
+            {"hydra": {"job": {"config_name": config_name}, "sweeper": {"params": {}}, "overrides": {"task": []}}}))
+    for task in ("mt10", "hard_mixed"):
+        for model in ("df_small", "df_tiny"):
+            run = write_run(main / task, f"model={model}", 0, {"a": [1, 0]}, "df", 2)
+            overrides = ["seed=0", f"task={task}", f"model={model}"]
+            (run / ".hydra" / "overrides.yaml").write_text(yaml.safe_dump(overrides))
+            metrics = json.loads((run / "metrics.json").read_text())
+            (run / "metrics.json").write_text(json.dumps({**metrics, "suite": task}))
+            OmegaConf.save(compose_sweep("main", overrides), run / "config.yaml", resolve=True)
+    spec = sweep_table_spec(scaling)
+    assert spec["include_suites"] == ["hard_mixed"]
+    taken = [(r.row, r.suite) for r in sweep_runs(scaling, spec)]
+    assert taken == [("model=df_small", "hard_mixed")]  # not mt10's, not a row scaling does not take
+
+    config = main / "hard_mixed" / "model=df_small" / "seed=0" / "config.yaml"
+    config.write_text(config.read_text().replace("max_steps: 3000", "max_steps: 300"))
+    import pytest
+
+    with pytest.raises(SystemExit, match="trainer.max_steps: 300 there, 3000 here"):
+        sweep_runs(scaling, spec)

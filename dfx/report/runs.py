@@ -85,26 +85,31 @@ def find_runs(sweep_dir: Path) -> list[Run]:
 
 def sweep_runs(sweep_dir: Path, spec: dict) -> list[Run]:
     """The sweep's runs, plus the finished runs of the rows ``table.include`` takes from sibling sweeps
-    (``include_rows``; all of them if not given), e.g. the peers' table next to the main sweep's DF.
+    (``include_rows``; all of them if not given; only suites in ``include_suites`` if given), e.g. the
+    peers' table next to the main sweep's DF.
 
     ``include_rows`` may map a row of the other sweep to a row of this one (``{variant=df:
-    shared_layers=1}``): those runs then stand for that row, once their configs are checked to be
-    the runs this sweep would train for it (``check_same_training``)."""
+    shared_layers=1}``): those runs then stand for that row. Every included run is checked to be the
+    run this sweep would train for its row (``check_same_training``), where the sweep's config is
+    in ``sweeps/``."""
     runs = find_runs(sweep_dir)
-    own = {(r.row, r.seed) for r in runs if r.done}
-    rows = spec.get("include_rows")
+    own = {(r.row, r.suite, r.seed) for r in runs if r.done}
+    rows, suites = spec.get("include_rows"), spec.get("include_suites")
+    name = launched_config_name(sweep_dir) or sweep_dir.name
+    checkable = (Path(PROJECT_DIR) / "sweeps" / f"{name}.yaml").is_file()
     for other in spec.get("include") or []:
         folder = sweep_dir.parent / other
         if not folder.is_dir():
             raise SystemExit(f"table.include names {other}, but {folder} does not exist: run that sweep first")
         for run in find_runs(folder):
-            if not run.done or (rows is not None and run.row not in rows):
+            if not run.done or (rows is not None and run.row not in rows) or (suites and run.suite not in suites):
                 continue
             if isinstance(rows, dict):
                 run.alias = rows[run.row]
-                if (run.alias, run.seed) in own:  # this sweep trained that run itself
-                    continue
-                check_same_training(run, other, sweep_dir)
+            if (run.row, run.suite, run.seed) in own:  # this sweep trained that run itself
+                continue
+            if checkable or run.alias:
+                check_same_training(run, other, name)
             runs.append(run)
     return runs
 
@@ -137,25 +142,25 @@ def training_of(cfg) -> dict:
     return flat
 
 
-def check_same_training(run: Run, other: str, sweep_dir: Path) -> None:
-    """Refuse an included run that is not the run this sweep would train for the row it stands for."""
+def check_same_training(run: Run, other: str, name: str) -> None:
+    """Refuse an included run that is not the run ``sweeps/<name>.yaml`` would train for its row."""
     from omegaconf import OmegaConf
 
     from dfx.cli import compose_sweep
 
-    name = launched_config_name(sweep_dir) or sweep_dir.name
     config = RunDir(run.path).config_path
     if not config.is_file():
-        raise SystemExit(f"table.include_rows: {run.path} has no {config.name}, so it cannot stand for {run.alias}")
+        raise SystemExit(f"table.include: {run.path} has no {config.name}, so it cannot stand for {run.row} of {name}")
     kept = [o for o in run.overrides if o.split("=", 1)[0] in NOT_IDENTITY]  # its seed and suite
-    ours = training_of(compose_sweep(name, [*run.alias.split(","), *kept]))
+    row = [] if run.row == "default" else run.row.split(",")
+    ours = training_of(compose_sweep(name, [*row, *kept]))
     theirs = training_of(OmegaConf.load(config))
     differ = [f"{k}: {theirs.get(k, '(absent)')!r} there, {ours.get(k, '(absent)')!r} here"
               for k in sorted(ours.keys() | theirs.keys()) if ours.get(k) != theirs.get(k)]
     if differ:
         raise SystemExit(
-            f"table.include_rows lets {other}'s run {run.path} stand for "
-            f"{run.alias} of sweeps/{name}.yaml, but they train differently:\n  " + "\n  ".join(differ)
+            f"table.include lets {other}'s run {run.path} stand for "
+            f"{run.row} of sweeps/{name}.yaml, but they train differently:\n  " + "\n  ".join(differ)
             + f"\nRun that row in {name} instead, or take it out of include_rows."
         )
 

@@ -9,7 +9,7 @@ import yaml
 from dfx.aggregate import aggregate
 
 
-def write_run(sweep: Path, row: str, seed: int, successes: dict[str, list[int]], method="fm", nfe=10):
+def write_run(sweep: Path, row: str, seed: int, successes: dict[str, list[int]], method="fm", nfe=10, suite="toy"):
     run = sweep / row / f"seed={seed}"
     (run / ".hydra").mkdir(parents=True)
     (run / ".hydra" / "overrides.yaml").write_text(yaml.safe_dump([row, f"seed={seed}", "task=toy"]))
@@ -22,7 +22,7 @@ def write_run(sweep: Path, row: str, seed: int, successes: dict[str, list[int]],
           "episodes": sum(len(v) for v in successes.values()), "policy_call_ms": 1.0, "tasks": tasks}
     (run / "results.json").write_text(json.dumps({"by_nfe": {str(nfe): ev}}))
     summary = {**ev, "tasks": {t: {k: v for k, v in d.items() if k != "episodes_detail"} for t, d in tasks.items()}}
-    metrics = {"model": "fm_small", "method": method, "suite": "toy", "params": {"total": 1, "path": 1},
+    metrics = {"model": "fm_small", "method": method, "suite": suite, "params": {"total": 1, "path": 1},
                "eval": {str(nfe): summary}}
     (run / "metrics.json").write_text(json.dumps(metrics))
     (run / "done").write_text("")
@@ -179,7 +179,8 @@ def test_a_row_may_stand_in_for_another_sweeps_identical_runs_and_is_refused_whe
         worse = base.copy()
         worse[np.flatnonzero(base == 1)[:5]] = 0
         for sweep, row, successes in ((ablation, "variant=df", base), (shared, "shared_layers=0", worse)):
-            run = write_run(sweep, row, seed, {"a": successes[:50].tolist(), "b": successes[50:].tolist()}, "df", 2)
+            halves = {"a": successes[:50].tolist(), "b": successes[50:].tolist()}
+            run = write_run(sweep, row, seed, halves, "df", 2, "hard_mixed")
             (run / ".hydra" / "overrides.yaml").write_text(yaml.safe_dump([f"seed={seed}", row]))
         config = compose_sweep("ablation", [f"seed={seed}", "variant=df"])
         OmegaConf.save(config, ablation / "variant=df" / f"seed={seed}" / "config.yaml", resolve=True)
@@ -212,11 +213,9 @@ def test_included_runs_are_filtered_by_suite_and_checked_against_the_sweep_that_
             {"hydra": {"job": {"config_name": config_name}, "sweeper": {"params": {}}, "overrides": {"task": []}}}))
     for task in ("mt10", "hard_mixed"):
         for model in ("df_small", "df_tiny"):
-            run = write_run(main / task, f"model={model}", 0, {"a": [1, 0]}, "df", 2)
+            run = write_run(main / task, f"model={model}", 0, {"a": [1, 0]}, "df", 2, task)
             overrides = ["seed=0", f"task={task}", f"model={model}"]
             (run / ".hydra" / "overrides.yaml").write_text(yaml.safe_dump(overrides))
-            metrics = json.loads((run / "metrics.json").read_text())
-            (run / "metrics.json").write_text(json.dumps({**metrics, "suite": task}))
             OmegaConf.save(compose_sweep("main", overrides), run / "config.yaml", resolve=True)
     spec = sweep_table_spec(scaling)
     assert spec["include_suites"] == ["hard_mixed"]

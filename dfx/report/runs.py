@@ -151,9 +151,8 @@ def check_same_training(run: Run, other: str, name: str) -> None:
     config = RunDir(run.path).config_path
     if not config.is_file():
         raise SystemExit(f"table.include: {run.path} has no {config.name}, so it cannot stand for {run.row} of {name}")
-    kept = [o for o in run.overrides if o.split("=", 1)[0] in NOT_IDENTITY]  # its seed and suite
     row = [] if run.row == "default" else run.row.split(",")
-    ours = training_of(compose_sweep(name, [*row, *kept]))
+    ours = training_of(compose_sweep(name, [*row, f"seed={run.seed}", f"task={run.suite}"]))
     theirs = training_of(OmegaConf.load(config))
     differ = [f"{k}: {theirs.get(k, '(absent)')!r} there, {ours.get(k, '(absent)')!r} here"
               for k in sorted(ours.keys() | theirs.keys()) if ours.get(k) != theirs.get(k)]

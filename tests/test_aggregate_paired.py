@@ -29,13 +29,16 @@ def write_run(sweep: Path, row: str, seed: int, successes: dict[str, list[int]],
     return run
 
 
+def write_multirun(sweep: Path, config_name: str, table: dict | None = None) -> None:
+    """A sweep folder's multirun.yaml: the config it was launched from (and a table block)."""
+    sweep.mkdir()
+    hydra = {"job": {"config_name": config_name}, "sweeper": {"params": {}}, "overrides": {"task": []}}
+    (sweep / "multirun.yaml").write_text(yaml.safe_dump({"hydra": hydra, **({"table": table} if table else {})}))
+
+
 def write_sweep(tmp_path, name="toy"):
     sweep = tmp_path / name
-    sweep.mkdir()
-    (sweep / "multirun.yaml").write_text(yaml.safe_dump({
-        "table": {"delta_vs": "variant=ref", "title": "toy table"},
-        "hydra": {"job": {"config_name": name}, "sweeper": {"params": {}}, "overrides": {"task": []}},
-    }))
+    write_multirun(sweep, name, {"delta_vs": "variant=ref", "title": "toy table"})
     rng = np.random.default_rng(0)
     for seed, rate in enumerate((0.60, 0.75, 0.90)):
         base = (rng.random(100) < rate).astype(int)
@@ -148,6 +151,12 @@ def test_a_table_includes_rows_another_sweep_trained(tmp_path):
 
     with pytest.raises(SystemExit, match="table.include names main"):
         aggregate(peers)
+    (tmp_path / "gone").rename(tmp_path / "main")
+    spec = yaml.safe_load((peers / "multirun.yaml").read_text())
+    spec["table"]["include_rows"] = {"variant=ref": "variant=peer_ref"}  # toy_peers has no sweeps/ file
+    (peers / "multirun.yaml").write_text(yaml.safe_dump(spec))
+    with pytest.raises(SystemExit, match="needs sweeps/toy_peers.yaml to check them against"):
+        aggregate(peers)
 
 
 def test_a_sweep_that_fixes_its_suite_in_its_config_lists_no_finished_run_as_missing(tmp_path):
@@ -170,9 +179,7 @@ def test_a_row_may_stand_in_for_another_sweeps_identical_runs_and_is_refused_whe
 
     ablation, shared = tmp_path / "ablation", tmp_path / "shared_layers"
     for sweep, config_name in ((ablation, "ablation"), (shared, "shared_layers")):
-        sweep.mkdir()
-        (sweep / "multirun.yaml").write_text(yaml.safe_dump(
-            {"hydra": {"job": {"config_name": config_name}, "sweeper": {"params": {}}, "overrides": {"task": []}}}))
+        write_multirun(sweep, config_name)
     rng = np.random.default_rng(1)
     for seed in range(3):
         base = (rng.random(100) < 0.7).astype(int)
@@ -208,9 +215,7 @@ def test_included_runs_are_filtered_by_suite_and_checked_against_the_sweep_that_
 
     main, scaling = tmp_path / "main", tmp_path / "scaling"
     for sweep, config_name in ((main, "main"), (scaling, "scaling")):
-        sweep.mkdir()
-        (sweep / "multirun.yaml").write_text(yaml.safe_dump(
-            {"hydra": {"job": {"config_name": config_name}, "sweeper": {"params": {}}, "overrides": {"task": []}}}))
+        write_multirun(sweep, config_name)
     for task in ("mt10", "hard_mixed"):
         for model in ("df_small", "df_tiny"):
             run = write_run(main / task, f"model={model}", 0, {"a": [1, 0]}, "df", 2, task)

@@ -96,7 +96,9 @@ def sweep_runs(sweep_dir: Path, spec: dict) -> list[Run]:
     own = {(r.row, r.suite, r.seed) for r in runs if r.done}
     rows, suites = spec.get("include_rows"), spec.get("include_suites")
     name = launched_config_name(sweep_dir) or sweep_dir.name
-    checkable = (Path(PROJECT_DIR) / "sweeps" / f"{name}.yaml").is_file()
+    checkable = (Path(PROJECT_DIR) / "sweeps" / f"{name}.yaml").is_file()  # not for test fixtures
+    if isinstance(rows, dict) and not checkable:
+        raise SystemExit(f"table.include_rows maps rows, which needs sweeps/{name}.yaml to check them against")
     for other in spec.get("include") or []:
         folder = sweep_dir.parent / other
         if not folder.is_dir():
@@ -108,7 +110,7 @@ def sweep_runs(sweep_dir: Path, spec: dict) -> list[Run]:
                 run.alias = rows[run.row]
             if (run.row, run.suite, run.seed) in own:  # this sweep trained that run itself
                 continue
-            if checkable or run.alias:
+            if checkable:
                 check_same_training(run, other, name)
             runs.append(run)
     return runs
@@ -128,7 +130,9 @@ NOT_TRAINING = ("model.scale",)  # the scale's name, read by dfx.bench to build 
 
 def training_of(cfg) -> dict:
     """``TRAINING_KEYS`` of a config, resolved, as flat ``a.b.c: value`` leaves."""
-    from omegaconf import Container, OmegaConf
+    from omegaconf import OmegaConf
+
+    from dfx.config import to_plain
 
     def leaves(prefix, node):
         if isinstance(node, dict):
@@ -137,8 +141,7 @@ def training_of(cfg) -> dict:
 
     flat = {}
     for key in TRAINING_KEYS:
-        node = OmegaConf.select(cfg, key)
-        flat |= leaves(key, OmegaConf.to_container(node, resolve=True) if isinstance(node, Container) else node)
+        flat |= leaves(key, to_plain(OmegaConf.select(cfg, key)))
     return flat
 
 

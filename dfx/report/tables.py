@@ -9,6 +9,8 @@ import pandas as pd
 
 from dfx.report.render import latex_table, markdown_table
 
+FULL_SEEDS = 3  # a table cell is a mean over 3 seeds; fewer are marked (n=k) and verdicts "provisional"
+
 
 def fmt_cell(cell) -> str:
     if cell is None:
@@ -16,7 +18,7 @@ def fmt_cell(cell) -> str:
     mean, lo, hi, n = cell
     half = (hi - lo) / 2 * 100 if not math.isnan(lo) else math.nan
     text = f"{100 * mean:.1f}" + (f" ± {half:.1f}" if not math.isnan(half) else "")
-    return text + ("" if n >= 3 else f" (n={int(n)})")
+    return text + ("" if n >= FULL_SEEDS else f" (n={int(n)})")
 
 
 def best_index(table: pd.DataFrame, column: str) -> int | None:

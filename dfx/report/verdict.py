@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 
 from dfx.report.render import markdown_table
+from dfx.report.tables import FULL_SEEDS
 
 NO_EFFECT = 0.5  # points: the paper's +0.1 for the predicted source is "no difference", not "better"
 
@@ -63,8 +64,8 @@ def verdict_lines(claims: dict, paired: dict, suites: list[str], key_of, source:
                 cells += ["—", "not measured"]
                 continue
             lo, hi = p.ci
-            # one seed: the interval holds episode noise only, not seed-to-seed variance
-            provisional = " (1 seed, provisional)" if p.seeds < 2 else ""
+            # one seed: the interval holds episode noise only; two: seed-to-seed variance is barely sampled
+            provisional = f" ({p.seeds} seed{'s' if p.seeds > 1 else ''}, provisional)" if p.seeds < FULL_SEEDS else ""
             cells += [f"{100 * p.delta:+.1f} [{100 * lo:+.1f}, {100 * hi:+.1f}]", verdict(claim, p) + provisional]
         rows.append(cells)
     return markdown_table(head, rows).splitlines()

@@ -25,10 +25,14 @@ def test_verdicts_follow_the_interval_not_the_point_estimate():
     assert verdict(-1.6, None) == "not measured"
 
 
-def test_a_one_seed_verdict_says_it_is_provisional():
+def test_a_verdict_on_fewer_than_three_seeds_says_it_is_provisional():
     from dfx.report.verdict import verdict_lines
 
-    one = Paired(delta=-0.05, ci=(-0.08, -0.02), se=0.01, p_improvement=0.3, mde80=0.03, seeds=1, episodes=250)
     key = ("variant=d2d", 2)
-    lines = verdict_lines({"variant=d2d": -1.6}, {(*key, "toy"): one}, ["toy"], lambda name: key)
-    assert lines[-1].endswith("| agrees (1 seed, provisional) |")
+    ends = {}
+    for seeds in (1, 2, 3):
+        p = Paired(delta=-0.05, ci=(-0.08, -0.02), se=0.01, p_improvement=0.3, mde80=0.03, seeds=seeds, episodes=250)
+        ends[seeds] = verdict_lines({"variant=d2d": -1.6}, {(*key, "toy"): p}, ["toy"], lambda name: key)[-1]
+    assert ends[1].endswith("| agrees (1 seed, provisional) |")
+    assert ends[2].endswith("| agrees (2 seeds, provisional) |")
+    assert ends[3].endswith("| agrees |")

@@ -12,6 +12,7 @@ defaults:
 table:
   include: [main]
   include_rows: [model=df_small, model=fm_small]
+  include_suites: [mt10]    # not main's hard_mixed runs: this table is moving and mt10
   delta_vs: model=df_small@2
   title: "Latency in the loop (success rate, mean over seeds, 95% CI; Δ vs DF@2)"
 hydra:

@@ -105,7 +105,7 @@ def to_markdown(table, suites, title, problems, paired=None, refs=None, verdicts
     lines += [
         "",
         "Success rate in %, mean over seeds ± half-width of the 95% Student-t interval across seeds; "
-        "(n=k) marks cells with fewer than 3 seeds (one seed: no interval). Policy call: ms per batched "
+        f"(n=k) marks cells with fewer than {FULL_SEEDS} seeds (one seed: no interval). Policy call: ms per batched "
         "call during evaluation (median over the row's runs of each run's mean).",
     ]
     if paired:

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 
 
@@ -28,6 +29,11 @@ def scaling_plot(table: pd.DataFrame, suites: list[str], path: Path) -> None:
                 continue
             x, y = part[key].to_numpy(dtype=float), part["average"].to_numpy() * 100
             ax.plot(x, y, "-", color=colour, alpha=0.5)
+            if len(suites) == 1:  # one suite: its cells carry the 95% interval over seeds (none for one seed)
+                low, high = (np.array([c[i] if isinstance(c, tuple) else np.nan for c in part[suites[0]]]) * 100
+                             for i in (1, 2))
+                err = np.nan_to_num(np.stack([y - low.clip(0, 100), high.clip(0, 100) - y]))
+                ax.errorbar(x, y, yerr=err, fmt="none", ecolor=colour, capsize=3, alpha=0.7)
             ax.scatter(x, y, s=30 + 200 * x / table[key].max(), color=colour, label=label, zorder=3)
             for xi, yi, ms in zip(x, y, part["policy_call_ms"]):
                 ax.annotate(f"{ms:.1f} ms", (xi, yi), textcoords="offset points", xytext=(5, 5), fontsize=7)
@@ -35,7 +41,8 @@ def scaling_plot(table: pd.DataFrame, suites: list[str], path: Path) -> None:
         ax.set_xlabel(xlabel)
         ax.legend(fontsize=8)
     axes[0].set_ylabel(f"success rate (%), mean over {', '.join(suites)}")
-    fig.suptitle("scaling: marker size = parameters, label = policy call latency (ms per batched call)", fontsize=9)
+    fig.suptitle("scaling: marker size = parameters, label = policy call latency (ms per batched call), "
+                 "bars = 95% interval over seeds (one suite)", fontsize=9)
     fig.tight_layout()
     fig.savefig(path, dpi=150)
     plt.close(fig)

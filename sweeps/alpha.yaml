@@ -1,14 +1,15 @@
 # Paper Table 7 shape: source mix alpha (S = (1 - alpha)·eps + alpha·Q^-1(Z)), on the reporting suite.
-# alpha=0.3 is df_small's default, i.e. the ablation sweep's DF row: those runs stand for it here
-# (checked to train identically; run `make table-ablation` first), so the sweep trains 0.5 and 0.7 only.
+# alpha=0.3 is df_small's default, i.e. the main sweep's df_small on hard_mixed: those runs stand for it
+# here (checked to train identically; run `make table-main` first), so the sweep trains 0.5 and 0.7 only.
 #   make table-alpha
 defaults:
   - train
   - override task: hard_mixed   # the reporting suite (RESULTS.md): mt10 is saturated
   - _self_
 table:
-  include: [ablation]
-  include_rows: {variant=df: alpha=0.3}
+  include: [main]
+  include_rows: {model=df_small: alpha=0.3}
+  include_suites: [hard_mixed]
   delta_vs: alpha=0.3       # the paper's default
   paper_source: "Table 7, LIBERO-Long"
   paper:
@@ -20,4 +21,4 @@ hydra:
   sweeper:
     params:
       seed: 0,1,2           # first: early runs already cover every row (a one-seed pilot)
-      alpha: 0.5,0.7        # and 0.3: the ablation sweep's DF runs (table.include_rows)
+      alpha: 0.5,0.7        # and 0.3: the main sweep's df_small (table.include_rows)

@@ -1,16 +1,17 @@
 # Paper Table 6 shape: number of shared layers, on the reporting suite. The paper sweeps
 # 0,2,4,6,8,10,22 of L=24 (best: 2); the same fractions of df_small's L=4, rounded, are
 # 0,0,1,1,1,2,4 → we sweep 0,1,2,4 (plus 3), with L_s=1 (1/4, like the paper's 4-6 of 24) as reference.
-# L_s=1 is df_small's default, i.e. the ablation sweep's DF row: those runs stand for it here (checked
-# to train identically; run `make table-ablation` first), so the sweep trains 0,2,3,4 only.
+# L_s=1 is df_small's default, i.e. the main sweep's df_small on hard_mixed: those runs stand for it
+# here (checked to train identically; run `make table-main` first), so the sweep trains 0,2,3,4 only.
 #   make table-shared_layers
 defaults:
   - train
   - override task: hard_mixed   # the reporting suite (RESULTS.md): mt10 is saturated
   - _self_
 table:
-  include: [ablation]
-  include_rows: {variant=df: shared_layers=1}
+  include: [main]
+  include_rows: {model=df_small: shared_layers=1}
+  include_suites: [hard_mixed]
   delta_vs: shared_layers=1 # df_small's default L_s
   title: "Shared layers L_s of L=4 (success rate, mean over seeds, 95% CI)"
   paper_source: "Table 6, LIBERO-Long, vs 2 of 24"
@@ -24,4 +25,4 @@ hydra:
   sweeper:
     params:
       seed: 0,1,2           # first: early runs already cover every row (a one-seed pilot)
-      shared_layers: 0,2,3,4  # and 1: the ablation sweep's DF runs (table.include_rows)
+      shared_layers: 0,2,3,4  # and 1: the main sweep's df_small (table.include_rows)

@@ -4,6 +4,7 @@ import json
 from pathlib import Path
 
 import numpy as np
+import pytest
 import yaml
 
 from dfx.aggregate import aggregate
@@ -147,7 +148,6 @@ def test_a_table_includes_rows_another_sweep_trained(tmp_path):
     assert rows == {"variant=ref", "variant=peer"}  # variant=new of the main sweep is not included
     assert "| variant=peer | fm | 0.00M | 0.00M | 10 |" in md and "+0.0 [+0.0, +0.0]" in md
     (tmp_path / "main").rename(tmp_path / "gone")
-    import pytest
 
     with pytest.raises(SystemExit, match="table.include names main"):
         aggregate(peers)
@@ -172,25 +172,30 @@ def test_a_sweep_that_fixes_its_suite_in_its_config_lists_no_finished_run_as_mis
 
 
 def test_a_row_may_stand_in_for_another_sweeps_identical_runs_and_is_refused_when_they_differ(tmp_path):
-    """sweeps/shared_layers.yaml: its L_s=1 row is the ablation sweep's DF runs, checked config by config."""
+    """sweeps/shared_layers.yaml: its L_s=1 row is the main sweep's df_small on hard_mixed, checked config by config."""
     from omegaconf import OmegaConf
 
     from dfx.cli import compose_sweep
 
-    ablation, shared = tmp_path / "ablation", tmp_path / "shared_layers"
-    for sweep, config_name in ((ablation, "ablation"), (shared, "shared_layers")):
+    main, shared = tmp_path / "main", tmp_path / "shared_layers"
+    for sweep, config_name in ((main, "main"), (shared, "shared_layers")):
         write_multirun(sweep, config_name)
     rng = np.random.default_rng(1)
     for seed in range(3):
         base = (rng.random(100) < 0.7).astype(int)
         worse = base.copy()
         worse[np.flatnonzero(base == 1)[:5]] = 0
-        for sweep, row, successes in ((ablation, "variant=df", base), (shared, "shared_layers=0", worse)):
+        for sweep, overrides, successes in (
+            (main, ["task=hard_mixed", "model=df_small"], base),
+            (main, ["task=mt10", "model=df_small"], worse),  # another suite: not taken
+            (shared, ["shared_layers=0"], worse),
+        ):
             halves = {"a": successes[:50].tolist(), "b": successes[50:].tolist()}
-            run = write_run(sweep, row, seed, halves, "df", 2, "hard_mixed")
-            (run / ".hydra" / "overrides.yaml").write_text(yaml.safe_dump([f"seed={seed}", row]))
-        config = compose_sweep("ablation", [f"seed={seed}", "variant=df"])
-        OmegaConf.save(config, ablation / "variant=df" / f"seed={seed}" / "config.yaml", resolve=True)
+            suite = "mt10" if "task=mt10" in overrides else "hard_mixed"
+            run = write_run(sweep / suite, overrides[-1], seed, halves, "df", 2, suite)
+            (run / ".hydra" / "overrides.yaml").write_text(yaml.safe_dump([f"seed={seed}", *overrides]))
+            if sweep is main:
+                OmegaConf.save(compose_sweep("main", [f"seed={seed}", *overrides]), run / "config.yaml", resolve=True)
     md = aggregate(shared)["md"].read_text()
     table = [line for line in md.splitlines() if line.startswith("| shared_layers=") and " | df | " in line]
     rows = {line.split(" | ")[0].strip("| "): line for line in table}
@@ -198,12 +203,23 @@ def test_a_row_may_stand_in_for_another_sweeps_identical_runs_and_is_refused_whe
     assert "| ref |" in rows["shared_layers=1"] and "-5.0 [" in rows["shared_layers=0"]
     assert "missing" not in md
 
-    changed = ablation / "variant=df" / "seed=1" / "config.yaml"
+    changed = main / "hard_mixed" / "model=df_small" / "seed=1" / "config.yaml"
     changed.write_text(changed.read_text().replace("lr: 0.0005", "lr: 0.001", 1))
-    import pytest
 
     with pytest.raises(SystemExit, match=r"train differently:\n  model.lr: 0.001 there, 0.0005 here"):
         aggregate(shared)
+
+
+@pytest.mark.parametrize("name, row", [("ablation", "variant=df"), ("alpha", "alpha=0.3"),
+                                       ("shared_layers", "shared_layers=1"), ("scaling", "model=df_small")])
+def test_the_reference_rows_taken_from_main_compose_to_mains_training(name, row):
+    """Every sweep that takes main's df_small on hard_mixed for one of its rows would train exactly that run."""
+    from dfx.cli import compose_sweep
+    from dfx.report.runs import training_of
+
+    for seed in (0, 2):
+        main = training_of(compose_sweep("main", ["model=df_small", f"seed={seed}", "task=hard_mixed"]))
+        assert training_of(compose_sweep(name, [row, f"seed={seed}", "task=hard_mixed"])) == main
 
 
 def test_included_runs_are_filtered_by_suite_and_checked_against_the_sweep_that_takes_them(tmp_path):
@@ -229,7 +245,6 @@ def test_included_runs_are_filtered_by_suite_and_checked_against_the_sweep_that_
 
     config = main / "hard_mixed" / "model=df_small" / "seed=0" / "config.yaml"
     config.write_text(config.read_text().replace("max_steps: 3000", "max_steps: 300"))
-    import pytest
 
     with pytest.raises(SystemExit, match="trainer.max_steps: 300 there, 3000 here"):
         sweep_runs(scaling, spec)

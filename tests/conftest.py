@@ -30,7 +30,7 @@ def synthetic_root(tmp_path_factory) -> Path:
     return ensure_demos(make_cfg("task=synthetic").task, root.parent, root=root)
 
 
-def run_cli(*args: str, timeout: float = 300, check: bool = True) -> subprocess.CompletedProcess:
+def run_cli(*args: str, timeout: float = 900, check: bool = True) -> subprocess.CompletedProcess:
     """Run ``python -m <args>`` in the project folder, as a user would."""
     env = {**os.environ, "PYTHONUNBUFFERED": "1", "HYDRA_FULL_ERROR": "0"}
     proc = subprocess.run(

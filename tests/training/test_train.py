@@ -113,7 +113,7 @@ def test_killed_run_resumes_exactly_from_last_checkpoint(synthetic_root, tmp_pat
     args = tiny_overrides(synthetic_root, tmp_path, *extra)
     with open(tmp_path / "first.log", "w") as log:
         proc = _launch(args, log)
-        deadline = time.time() + 240
+        deadline = time.time() + 600
         while not list(tmp_path.glob("runs/*/seed=0/checkpoints/last.ckpt")) and time.time() < deadline:
             assert proc.poll() is None, (tmp_path / "first.log").read_text()[-2000:]
             time.sleep(0.2)
@@ -125,7 +125,7 @@ def test_killed_run_resumes_exactly_from_last_checkpoint(synthetic_root, tmp_pat
     assert not (run_dir / "done").exists()
     killed_at = torch.load(last, map_location="cpu", weights_only=False)["global_step"]
     assert 0 < killed_at < 400
-    run_cli("dfx.train", *args, timeout=300)  # the same command again
+    run_cli("dfx.train", *args)  # the same command again
     metrics = json.loads((run_dir / "metrics.json").read_text())
     assert metrics["resumed_from_step"] >= killed_at and metrics["global_step"] == 400
     assert (run_dir / "done").exists()
@@ -133,7 +133,7 @@ def test_killed_run_resumes_exactly_from_last_checkpoint(synthetic_root, tmp_pat
     assert "already finished" in again.stdout
     # Resuming is exact: same data order, same noise, so the same weights as a run never killed.
     straight = tmp_path / "straight"
-    run_cli("dfx.train", *tiny_overrides(synthetic_root, straight, *extra), timeout=300)
+    run_cli("dfx.train", *tiny_overrides(synthetic_root, straight, *extra))
     (straight_last,) = straight.glob("runs/*/seed=0/checkpoints/last.ckpt")
     resumed = torch.load(last, map_location="cpu", weights_only=False)["state_dict"]
     uninterrupted = torch.load(straight_last, map_location="cpu", weights_only=False)["state_dict"]

@@ -15,7 +15,7 @@ from dfx.config import PROJECT_DIR
 from dfx.errors import report_errors
 from dfx.report.cells import collect, paired_columns, paired_csv, pivot, reference_keys, row_key
 from dfx.report.plots import nfe_plot, scaling_plot
-from dfx.report.runs import problems_of, sweep_runs, sweep_table_spec
+from dfx.report.runs import missing_includes, problems_of, sweep_runs, sweep_table_spec
 from dfx.report.tables import to_latex, to_markdown
 
 
@@ -42,6 +42,7 @@ def aggregate(
     runs = [r for r in sweep_runs(sweep_dir, spec) if all(o in r.overrides for o in only or [])]
     frame, suites, cells = collect(runs, eval_file)
     problems = [p for p in problems_of(sweep_dir, runs) if all(o in p for o in only or [])]
+    problems += missing_includes(sweep_dir, spec)
     if eval_file:
         problems += [f"no {eval_file}: {r.path}" for r in runs if r.done and not (r.path / eval_file).is_file()]
     name = sweep_dir.name + "".join(f"-{o}" for o in only or []) + (f"-{Path(eval_file).stem}" if eval_file else "")

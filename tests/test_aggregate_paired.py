@@ -149,8 +149,8 @@ def test_a_table_includes_rows_another_sweep_trained(tmp_path):
     assert "| variant=peer | fm | 0.00M | 0.00M | 10 |" in md and "+0.0 [+0.0, +0.0]" in md
     (tmp_path / "main").rename(tmp_path / "gone")
 
-    with pytest.raises(SystemExit, match="table.include names main"):
-        aggregate(peers)
+    alone = aggregate(peers)["md"].read_text()  # without the reference row: the peer's cells, no Δ
+    assert "| variant=peer |" in alone and "not included: main" in alone
     (tmp_path / "gone").rename(tmp_path / "main")
     spec = yaml.safe_load((peers / "multirun.yaml").read_text())
     spec["table"]["include_rows"] = {"variant=ref": "variant=peer_ref"}  # toy_peers has no sweeps/ file
@@ -248,3 +248,17 @@ def test_included_runs_are_filtered_by_suite_and_checked_against_the_sweep_that_
 
     with pytest.raises(SystemExit, match="trainer.max_steps: 300 there, 3000 here"):
         sweep_runs(scaling, spec)
+
+
+def test_a_table_whose_included_sweep_has_not_run_is_written_and_says_so(tmp_path):
+    """scaling, peers, ablation... take rows from main: without main the table still comes out, its
+    own rows complete, and the missing sweep is named with the command that makes it."""
+    sweep = write_sweep(tmp_path)
+    spec = yaml.safe_load((sweep / "multirun.yaml").read_text())
+    spec["table"]["include"] = ["main"]
+    (sweep / "multirun.yaml").write_text(yaml.safe_dump(spec))
+    md = aggregate(sweep)["md"].read_text()
+    assert "| variant=new |" in md and "| variant=ref |" in md
+    assert f"not included: main ({tmp_path / 'main'} does not exist: run `make table-main` first)" in md
+    (tmp_path / "main").mkdir()
+    assert "not included" not in aggregate(sweep)["md"].read_text()

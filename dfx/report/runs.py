@@ -101,8 +101,8 @@ def sweep_runs(sweep_dir: Path, spec: dict) -> list[Run]:
         raise SystemExit(f"table.include_rows maps rows, which needs sweeps/{name}.yaml to check them against")
     for other in spec.get("include") or []:
         folder = sweep_dir.parent / other
-        if not folder.is_dir():
-            raise SystemExit(f"table.include names {other}, but {folder} does not exist: run that sweep first")
+        if not folder.is_dir():  # listed by missing_includes: the table is written without those rows
+            continue
         for run in find_runs(folder):
             if not run.done or (rows is not None and run.row not in rows) or (suites and run.suite not in suites):
                 continue
@@ -230,6 +230,12 @@ def episode_records(run: Run, eval_file: str | None) -> dict[str, dict[str, dict
         }
         for nfe, ev in by_nfe.items()
     }
+
+
+def missing_includes(sweep_dir: Path, spec: dict) -> list[str]:
+    """A problem line for each sweep ``table.include`` names that has not been run (no folder)."""
+    return [f"not included: {other} ({sweep_dir.parent / other} does not exist: run `make table-{other}` first)"
+            for other in spec.get("include") or [] if not (sweep_dir.parent / other).is_dir()]
 
 
 def problems_of(sweep_dir: Path, runs: list[Run]) -> list[str]:

@@ -29,12 +29,15 @@ def results_name(latency, name: str | None) -> str:
 
 def sweep_runs(sweep: Path) -> list:
     """Finished runs of ``sweep`` and of the sweeps its table includes."""
+    from dfx.report.runs import missing_includes, sweep_table_spec
     from dfx.report.runs import sweep_runs as all_runs
-    from dfx.report.runs import sweep_table_spec
 
     if not sweep.is_dir():
         raise ConfigError(f"sweep={sweep} is not a folder: run the sweep first (python -m dfx.train --config-dir ...)")
-    return [r for r in all_runs(sweep, sweep_table_spec(sweep)) if r.done]
+    spec = sweep_table_spec(sweep)
+    for line in missing_includes(sweep, spec):  # those runs are not re-evaluated; the table names them too
+        log.warning(line)
+    return [r for r in all_runs(sweep, spec) if r.done]
 
 
 def own_nfes(nfe, method: str) -> list[int] | None:

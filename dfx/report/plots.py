@@ -13,6 +13,7 @@ def scaling_plot(table: pd.DataFrame, suites: list[str], path: Path) -> None:
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    from matplotlib.ticker import NullFormatter
 
     # Two panels: total parameters, and parameters on one execution path (what one pass runs, SPEC §3).
     fig, axes = plt.subplots(1, 2, figsize=(10, 4), sharey=True)
@@ -38,7 +39,7 @@ def scaling_plot(table: pd.DataFrame, suites: list[str], path: Path) -> None:
             for xi, yi, ms in zip(x, y, part["policy_call_ms"]):
                 ax.annotate(f"{ms:.1f} ms", (xi, yi), textcoords="offset points", xytext=(5, 5), fontsize=7)
         ax.set_xscale("log")
-        ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())  # minor labels overlap on a short range
+        ax.xaxis.set_minor_formatter(NullFormatter())  # minor labels overlap on a short range
         ax.set_xlabel(xlabel)
         ax.legend(fontsize=8)
     axes[0].set_ylabel(f"success rate (%), mean over {', '.join(suites)}")

@@ -95,6 +95,13 @@ def evaluate_policy(
 
     nfe_used = nfe if nfe is not None else policy.default_nfe
     delay = Latency(latency, policy.method, nfe_used, FPS)
+    horizon = getattr(policy, "horizon", None)
+    if delay.kind == "fixed" and horizon is not None and delay.delay_steps(0.0) >= horizon:
+        log.warning(
+            "eval.latency %s for %s@%d is at least the chunk length H=%d: each chunk arrives after its last "
+            "action's time, so none of its actions run and the robot keeps holding its last action",
+            delay.describe(), policy.method, nfe_used, horizon,
+        )
     from tqdm import tqdm
 
     from dfx.envs.metaworld_env import make_env
@@ -141,6 +148,8 @@ def evaluate_policy(
     }
     if delay.kind != "none":  # recorded only when charged, so records without latency stay as they were
         out["latency"] = delay.describe()
+        # control steps charged per call (varies with the machine's load under `measured`)
+        out["latency_steps_mean"] = float(np.mean([delay.delay_steps(t) for t in call_times])) if call_times else 0.0
     return out
 
 

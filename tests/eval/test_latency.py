@@ -99,3 +99,16 @@ class SteadyPolicy:
 
     def predict_chunk(self, state, tasks, nfe=None, generator=None):
         return torch.full((len(state), 8, 4), 0.3)
+
+
+def test_a_latency_of_a_whole_chunk_is_named_in_the_log_and_recorded(caplog):
+    from dfx.eval.closed_loop import evaluate_policy
+
+    policy = SteadyPolicy()
+    policy.horizon, policy.eval = 8, lambda: None
+    with caplog.at_level("WARNING", logger="dfx.eval.closed_loop"):
+        out = evaluate_policy(policy, ["reach-v3"], episodes_per_task=1, nfe=10, max_steps=24, latency="paper")
+    assert "at least the chunk length H=8" in caplog.text  # FM@10 in the paper: 145.46 ms = 12 steps at 80 Hz
+    assert out["latency"] == "145.46 ms (12 steps)" and out["latency_steps_mean"] == 12.0
+    quick = evaluate_policy(policy, ["reach-v3"], episodes_per_task=1, nfe=10, max_steps=24, latency=25)
+    assert quick["latency_steps_mean"] == 2.0

@@ -96,7 +96,7 @@ def evaluate_policy(
     nfe_used = nfe if nfe is not None else policy.default_nfe
     delay = Latency(latency, policy.method, nfe_used, FPS)
     horizon = getattr(policy, "horizon", None)
-    if delay.kind == "fixed" and horizon is not None and delay.delay_steps(0.0) >= horizon:
+    if delay.fixed_steps is not None and horizon is not None and delay.fixed_steps >= horizon:
         log.warning(
             "eval.latency %s for %s@%d is at least the chunk length H=%d: each chunk arrives after its last "
             "action's time, so none of its actions run and the robot keeps holding its last action",

@@ -39,12 +39,17 @@ class Latency:
         ms = 1000.0 * call_seconds if self.kind == "measured" else self.ms
         return int(round(ms / self.period_ms))
 
+    @property
+    def fixed_steps(self) -> int | None:
+        """The steps every call costs under a fixed latency (None: none or measured)."""
+        return self.delay_steps(0.0) if self.kind == "fixed" else None
+
     def describe(self) -> str:
         if self.kind == "none":
             return "none"
         if self.kind == "measured":
             return "measured"
-        return f"{self.ms:g} ms ({int(round(self.ms / self.period_ms))} steps)"
+        return f"{self.ms:g} ms ({self.fixed_steps} steps)"
 
 
 def parse(setting, method: str, nfe: int) -> tuple[str, float | None]:

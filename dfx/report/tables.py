@@ -64,6 +64,12 @@ def render(value, key) -> str:
     return str(value)
 
 
+def count_range(counts) -> str:
+    """"3", or "2-3" when the table's rows were measured on different counts (a row still short of seeds)."""
+    counts = set(counts)
+    return str(max(counts)) if len(counts) == 1 else f"{min(counts)}-{max(counts)}"
+
+
 def power_lines(paired: dict) -> list[str]:
     """The smallest Δ this table detects with 80% power, per suite (from the measured variance)."""
     lines = []
@@ -71,10 +77,10 @@ def power_lines(paired: dict) -> list[str]:
         mdes = [p.mde80 for (row, nfe, s), p in paired.items() if s == suite]
         mdes = [m for m in mdes if not math.isnan(m)]
         if mdes:
-            seeds = max(p.seeds for k, p in paired.items() if k[2] == suite)
-            pairs = max(p.episodes for k, p in paired.items() if k[2] == suite)
+            seeds = count_range(p.seeds for k, p in paired.items() if k[2] == suite)
+            pairs = count_range(p.episodes for k, p in paired.items() if k[2] == suite)
             span = f"{100 * min(mdes):.1f}" + (f"-{100 * max(mdes):.1f}" if max(mdes) - min(mdes) >= 5e-4 else "")
-            plural = "s" if seeds != 1 else ""
+            plural = "s" if seeds != "1" else ""
             lines.append(f"- {suite}: {span} points ({seeds} seed{plural} × {pairs} paired episodes)")
     return lines
 

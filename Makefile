@@ -18,7 +18,7 @@ train: install ## the main job: generate MT10 demos if missing, train DF, evalua
 	$(PY) -m dfx.train $(ARGS)
 
 test: install ## the test suite CI runs: every CPU test, the slow (subprocess) ones included
-	$(PY) -m pytest
+	$(PY) -m pytest --durations=15
 
 test-fast: install ## the CPU tests without the slow ones (subprocess training: kill/resume, DDP, submitit, lerobot-train)
 	$(PY) -m pytest -m "not slow and not gpu"

@@ -74,11 +74,12 @@ def power_lines(paired: dict) -> list[str]:
     """The smallest Δ this table detects with 80% power, per suite (from the measured variance)."""
     lines = []
     for suite in sorted({k[2] for k in paired}):
-        mdes = [p.mde80 for (row, nfe, s), p in paired.items() if s == suite]
-        mdes = [m for m in mdes if not math.isnan(m)]
-        if mdes:
-            seeds = count_range(p.seeds for k, p in paired.items() if k[2] == suite)
-            pairs = count_range(p.episodes for k, p in paired.items() if k[2] == suite)
+        # only rows with a measured interval: a row with no common seed has none and counts 0 seeds
+        measured = [p for (row, nfe, s), p in paired.items() if s == suite and not math.isnan(p.mde80)]
+        if measured:
+            mdes = [p.mde80 for p in measured]
+            seeds = count_range(p.seeds for p in measured)
+            pairs = count_range(p.episodes for p in measured)
             span = f"{100 * min(mdes):.1f}" + (f"-{100 * max(mdes):.1f}" if max(mdes) - min(mdes) >= 5e-4 else "")
             plural = "s" if seeds != "1" else ""
             lines.append(f"- {suite}: {span} points ({seeds} seed{plural} × {pairs} paired episodes)")

@@ -8,7 +8,7 @@ from dfx.config import ConfigError
 from dfx.data.demos import ensure_demos
 from dfx.policies.checkpoint import CheckpointError
 from dfx.training.run import train
-from tests.conftest import make_cfg, run_cli
+from tests.conftest import make_cfg, run_cli, run_main
 
 
 def one_clear_line(proc, *fragments):
@@ -52,7 +52,7 @@ def test_invalid_values_fail_with_one_line_before_any_directory_is_made(tmp_path
 
 def test_generate_needs_a_positive_episode_count(tmp_path):
     for n in (0, -1):
-        proc = run_cli("dfx.generate", "task=synthetic", f"episodes_per_task={n}", f"root={tmp_path / 'x'}",
+        proc = run_main("dfx.generate", "task=synthetic", f"episodes_per_task={n}", f"root={tmp_path / 'x'}",
                        check=False)
         one_clear_line(proc, f"episodes_per_task={n} must be an integer >= 1")
     assert not (tmp_path / "x").exists()
@@ -108,7 +108,7 @@ def test_evaluate_refuses_bad_settings_and_keeps_the_results_file(reach):
         with pytest.raises(ConfigError, match=match):
             evaluate_checkpoint(ckpts["df_tiny"], **kwargs)
     assert json.loads(results.read_text()) == {"kept": True}
-    proc = run_cli("dfx.evaluate", f"ckpt={ckpts['df_tiny']}", "nfe=[]", check=False)
+    proc = run_main("dfx.evaluate", f"ckpt={ckpts['df_tiny']}", "nfe=[]", check=False)
     one_clear_line(proc, "nfe=[] is empty")
 
 
@@ -118,9 +118,9 @@ def test_a_reevaluation_writes_beside_the_training_record_never_over_it(reach):
     _, ckpts = reach
     run_dir = RunDir.of_checkpoint(ckpts["fm_tiny"]).path
     (run_dir / "results.json").write_text('{"training": true}')
-    run_cli("dfx.evaluate", f"ckpt={ckpts['fm_tiny']}", "nfe=[1]", "episodes_per_task=2")
+    run_main("dfx.evaluate", f"ckpt={ckpts['fm_tiny']}", "nfe=[1]", "episodes_per_task=2")
     out = run_dir / "evals" / "reach-v3-nfe1-2ep.json"
     assert json.loads(out.read_text())["by_nfe"]["1"]["episodes"] == 2
     assert json.loads((run_dir / "results.json").read_text()) == {"training": True}
-    again = run_cli("dfx.evaluate", f"ckpt={ckpts['fm_tiny']}", "nfe=[1]", "episodes_per_task=2", check=False)
+    again = run_main("dfx.evaluate", f"ckpt={ckpts['fm_tiny']}", "nfe=[1]", "episodes_per_task=2", check=False)
     one_clear_line(again, "exists: pass overwrite=true")

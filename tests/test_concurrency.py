@@ -11,7 +11,7 @@ import pytest
 
 from dfx.config import PROJECT_DIR
 from dfx.data.demos import DatasetCorruptError, check_dataset_files
-from tests.conftest import run_cli
+from tests.conftest import run_cli, run_main
 
 
 def _popen(*args):
@@ -42,7 +42,7 @@ def test_a_damaged_dataset_is_refused_before_reuse_naming_the_file(synthetic_roo
     parquet.write_bytes(parquet.read_bytes()[: parquet.stat().st_size // 2])  # truncated
     with pytest.raises(DatasetCorruptError, match=r"file-000\.parquet cannot be read"):
         check_dataset_files(root)
-    proc = run_cli("dfx.generate", "task=synthetic", f"root={root}", check=False)
+    proc = run_main("dfx.generate", "task=synthetic", f"root={root}", check=False)
     assert proc.returncode == 1 and "is damaged" in proc.stderr and "Traceback" not in proc.stderr
     proc = run_cli("dfx.train", "task=synthetic", f"data.root={root}", f"paths.output_dir={tmp_path / 'out'}",
                    check=False)

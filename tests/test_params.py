@@ -1,7 +1,7 @@
 import json
 
 from dfx.policies.parameters import meta_policy, parameter_report
-from tests.conftest import make_cfg, run_cli
+from tests.conftest import make_cfg, run_main
 
 
 def test_paper_scale_counts_on_the_meta_device():
@@ -13,8 +13,8 @@ def test_paper_scale_counts_on_the_meta_device():
 
 
 def test_json_report_and_paths_match_the_baseline():
-    df = json.loads(run_cli("dfx.params", "model=df_small", "format=json").stdout)
-    fm = json.loads(run_cli("dfx.params", "model=fm_small", "format=json").stdout)
+    df = json.loads(run_main("dfx.params", "model=df_small", "format=json").stdout)
+    fm = json.loads(run_main("dfx.params", "model=fm_small", "format=json").stdout)
     assert df["continuous_path"] == fm["expert_total"]
     assert (
         df["expert_total"]
@@ -24,7 +24,7 @@ def test_json_report_and_paths_match_the_baseline():
 
 
 def test_table_lists_every_part():
-    out = run_cli("dfx.params", "model=df_tiny").stdout
+    out = run_main("dfx.params", "model=df_tiny").stdout
     for label in (
         "expert total",
         "discrete path",

@@ -57,9 +57,9 @@ def test_a_half_written_dataset_is_rebuilt(tmp_path):
 
 
 def test_the_generate_command_writes_a_dataset_and_prints_its_size(tmp_path):
-    from tests.conftest import run_cli
+    from tests.conftest import run_main
 
-    proc = run_cli("dfx.generate", "task=synthetic", "episodes_per_task=1", f"root={tmp_path / 'g'}")
+    proc = run_main("dfx.generate", "task=synthetic", "episodes_per_task=1", f"root={tmp_path / 'g'}")
     assert "2 episodes, 80 frames" in proc.stdout
 
 
@@ -85,7 +85,7 @@ def test_a_killed_generation_is_detected_and_rebuilt(tmp_path):
     import time
 
     from dfx.config import PROJECT_DIR
-    from tests.conftest import run_cli
+    from tests.conftest import run_main
 
     root = tmp_path / "killed"
     args = ["dfx.generate", "task=reach-v3", "episodes_per_task=40", f"root={root}"]
@@ -98,6 +98,6 @@ def test_a_killed_generation_is_detected_and_rebuilt(tmp_path):
     proc.send_signal(signal.SIGKILL)
     proc.wait()
     assert partial_path(root).exists() and not root.exists()  # never under the final name half-written
-    rerun = run_cli(*args)
+    rerun = run_main(*args)
     assert "left incomplete by a killed run" in rerun.stderr + rerun.stdout
     assert read_manifest(root)["episodes"] == 40 and not partial_path(root).exists()

@@ -6,11 +6,11 @@ import pytest
 
 from dfx.bench import COLUMNS
 from dfx.training.run import train
-from tests.conftest import make_cfg, run_cli
+from tests.conftest import make_cfg, run_main
 
 
 def test_bench_writes_the_table_in_the_papers_shape(tmp_path):
-    out = run_cli("dfx.bench", "model=df_tiny", "calls=3", "warmup=1", f"out={tmp_path}").stdout
+    out = run_main("dfx.bench", "model=df_tiny", "calls=3", "warmup=1", f"out={tmp_path}").stdout
     assert "DF@2 / FM@10" in out and "threads" in out
     rows = list(csv.DictReader(open(tmp_path / "bench.csv")))
     assert list(rows[0]) == COLUMNS
@@ -38,7 +38,7 @@ def df_and_fm_checkpoints(tmp_path_factory, synthetic_root):
 
 
 def test_structure_analysis_end_to_end(df_and_fm_checkpoints, tmp_path):
-    run_cli(
+    run_main(
         "dfx.structure",
         f"ckpt={df_and_fm_checkpoints['df_tiny']}",
         f"baseline={df_and_fm_checkpoints['fm_tiny']}",
@@ -55,7 +55,7 @@ def test_structure_analysis_end_to_end(df_and_fm_checkpoints, tmp_path):
 
 
 def test_structure_refuses_swapped_checkpoints(df_and_fm_checkpoints, tmp_path):
-    proc = run_cli(
+    proc = run_main(
         "dfx.structure",
         f"ckpt={df_and_fm_checkpoints['fm_tiny']}",
         f"baseline={df_and_fm_checkpoints['df_tiny']}",

@@ -10,7 +10,7 @@ from dfx.eval.checkpoint_eval import evaluate_checkpoint
 from dfx.eval.closed_loop import rollout_batch
 from dfx.policies.checkpoint import CheckpointError
 from dfx.training.run import train
-from tests.conftest import make_cfg, run_cli
+from tests.conftest import make_cfg, run_main
 
 
 @pytest.fixture(scope="module")
@@ -29,7 +29,7 @@ def tiny_mw_checkpoint(tmp_path_factory):
 
 def test_tiny_evaluation_writes_well_formed_results(tiny_mw_checkpoint, tmp_path):
     out = tmp_path / "results.json"
-    run_cli(
+    run_main(
         "dfx.evaluate", f"ckpt={tiny_mw_checkpoint}", "episodes_per_task=2", "max_steps=24", f"out={out}", "nfe=[2,1]"
     )
     r = json.loads(out.read_text())
@@ -99,7 +99,7 @@ def test_incompatible_checkpoints_fail_clearly(tiny_mw_checkpoint, tmp_path, syn
 
 
 def test_unknown_task_name_lists_the_choices(tiny_mw_checkpoint):
-    proc = run_cli("dfx.evaluate", f"ckpt={tiny_mw_checkpoint}", "task=reach-v9", check=False)
+    proc = run_main("dfx.evaluate", f"ckpt={tiny_mw_checkpoint}", "task=reach-v9", check=False)
     assert proc.returncode != 0 and "task/reach-v9" in proc.stderr and "reach-v3" in proc.stderr
 
 
@@ -117,8 +117,8 @@ def test_evaluate_takes_every_kind_of_latency_setting(tiny_mw_checkpoint, tmp_pa
              "paper": "24.91 ms (2 steps)"}
     for i, (setting, charged) in enumerate(cases.items()):
         out = tmp_path / f"{i}.json"
-        run_cli("dfx.evaluate", f"ckpt={tiny_mw_checkpoint}", "episodes_per_task=1", "max_steps=16",
+        run_main("dfx.evaluate", f"ckpt={tiny_mw_checkpoint}", "episodes_per_task=1", "max_steps=16",
                 f"latency={setting}", f"out={out}")
         assert json.loads(out.read_text())["by_nfe"]["2"]["latency"] == charged
-    bad = run_cli("dfx.evaluate", f"ckpt={tiny_mw_checkpoint}", "latency={fm:{10:145}}", check=False)
+    bad = run_main("dfx.evaluate", f"ckpt={tiny_mw_checkpoint}", "latency={fm:{10:145}}", check=False)
     assert bad.returncode == 1 and "no entry for df at NFE 2" in bad.stdout + bad.stderr

@@ -2,22 +2,23 @@
 
 import json
 
-from tests.conftest import run_cli
+from tests.conftest import run_cli, run_main
 
 
 def test_reevaluate_a_sweep_with_latency_and_aggregate_it(tmp_path):
     sweep = tmp_path / "sweep"
     run_cli(
         "dfx.train", "-m", "model=df_tiny", "task=reach-v3", "task.episodes_per_task=2", "debug=smoke", "seed=0,1",
+        "task.max_episode_steps=60",
         f"paths.data_dir={tmp_path / 'data'}", f"hydra.sweep.dir={sweep}",
     )
-    out = run_cli("dfx.reevaluate", f"sweep={sweep}", "latency=25", "episodes_per_task=1", "nfe=[10,2]").stdout
+    out = run_main("dfx.reevaluate", f"sweep={sweep}", "latency=25", "episodes_per_task=1", "nfe=[10,2]").stdout
     files = sorted(sweep.rglob("evals/latency_25ms.json"))
     assert len(files) == 2 and "wrote 2 results files" in out
     result = json.loads(files[0].read_text())
     assert result["latency"] == 25 and set(result["by_nfe"]) == {"2"}  # DF keeps its own NFE
     assert result["by_nfe"]["2"]["latency"] == "25 ms (2 steps)"
-    again = run_cli("dfx.reevaluate", f"sweep={sweep}", "latency=25", "episodes_per_task=1").stdout
+    again = run_main("dfx.reevaluate", f"sweep={sweep}", "latency=25", "episodes_per_task=1").stdout
     assert "wrote 0 results files" in again  # resumable: finished files are kept
-    table = run_cli("dfx.aggregate", str(sweep), "--eval-file", "evals/latency_25ms.json").stdout
+    table = run_main("dfx.aggregate", str(sweep), "--eval-file", "evals/latency_25ms.json").stdout
     assert "reach-v3" in table and "(n=2)" in table

@@ -8,7 +8,7 @@ import torch
 from dfx.eval.checkpoint_eval import evaluate_checkpoint
 from dfx.policies.checkpoint import load_policy
 from dfx.policies.factory import build_policy
-from tests.conftest import make_cfg, run_cli
+from tests.conftest import make_cfg, run_cli, run_main
 
 PEERS = ("lerobot_act", "lerobot_diffusion")
 
@@ -54,7 +54,8 @@ def test_normalization_follows_each_policys_lerobot_convention(model, mode):
 def test_peer_trains_through_dfx_train_and_its_checkpoint_predicts(model, synthetic_root, tmp_path):
     run_cli(
         "dfx.train", f"model={model}", "task=synthetic", f"data.root={synthetic_root}", "trainer.max_steps=20",
-        "trainer.val_check_interval=10", "trainer.limit_val_batches=2", "trainer.enable_progress_bar=false",
+        "data.batch_size=8", "trainer.val_check_interval=10", "trainer.limit_val_batches=2",
+        "trainer.enable_progress_bar=false",
         f"hydra.run.dir={tmp_path / 'run'}",
     )
     metrics = json.loads((tmp_path / "run" / "metrics.json").read_text())
@@ -77,12 +78,12 @@ def test_peer_rolls_out_in_dfx_evaluator(tmp_path):
     result = evaluate_checkpoint(ckpt, episodes_per_task=1, max_steps=16, out=tmp_path / "r.json", tensorboard=False)
     task = result["by_nfe"]["1"]["tasks"]["reach-v3"]
     assert task["episodes"] == 1 and 0 < task["episodes_detail"][0]["steps"] <= 16
-    bad = run_cli("dfx.evaluate", f"ckpt={ckpt}", "nfe=2", check=False)
+    bad = run_main("dfx.evaluate", f"ckpt={ckpt}", "nfe=2", check=False)
     assert bad.returncode == 1 and "ACT predicts a chunk in one pass" in bad.stdout + bad.stderr
 
 
 def test_bench_times_a_peer_next_to_df(tmp_path):
-    out = run_cli("dfx.bench", "model=lerobot_act", "calls=3", "warmup=1", f"out={tmp_path}").stdout
+    out = run_main("dfx.bench", "model=lerobot_act", "calls=3", "warmup=1", f"out={tmp_path}").stdout
     rows = [line for line in (tmp_path / "bench.md").read_text().splitlines() if line.startswith("| lerobot_act")
             or line.startswith("| df_small")]
     assert "End-to-end latency, model=lerobot_act vs DF@2" in out and len(rows) == 2
@@ -90,5 +91,5 @@ def test_bench_times_a_peer_next_to_df(tmp_path):
 
 
 def test_params_reports_a_peers_size():
-    out = run_cli("dfx.params", "model=lerobot_act").stdout
+    out = run_main("dfx.params", "model=lerobot_act").stdout
     assert "model=lerobot_act (LeRobot act): 3,057,604 parameters" in out

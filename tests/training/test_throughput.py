@@ -8,7 +8,7 @@ import torch
 
 from dfx.training.run import make_datamodule, make_module
 from dfx.training.throughput import bare_block, block_config, lightning_block
-from tests.conftest import make_cfg, run_cli
+from tests.conftest import make_cfg, run_main
 
 
 def test_bare_loop_trains_exactly_like_dfx_lightning_step(synthetic_root):
@@ -28,12 +28,12 @@ def test_bare_loop_trains_exactly_like_dfx_lightning_step(synthetic_root):
 
 
 def test_train_mode_of_the_bench_prints_and_writes_both_loops(synthetic_root, tmp_path):
-    out = run_cli("dfx.bench", "mode=train", "model=df_tiny", "task=synthetic", f"data.root={synthetic_root}",
+    out = run_main("dfx.bench", "mode=train", "model=df_tiny", "task=synthetic", f"data.root={synthetic_root}",
                   "train_steps=6", "train_rounds=2", "train_skip=2", f"out={tmp_path}").stdout
     assert "| lightning |" in out and "| bare |" in out and "Lightning overhead over the bare loop" in out
     result = json.loads((tmp_path / "train_bench.json").read_text())
     for loop in ("lightning", "bare"):
         assert result[loop]["steps"] == 8 and result[loop]["median_ms"] > 0  # 2 rounds × (6 - 2) steps
     assert abs(result["overhead"] - (result["lightning"]["median_ms"] / result["bare"]["median_ms"] - 1)) < 1e-9
-    bad = run_cli("dfx.bench", "mode=training", "model=df_tiny", check=False)
+    bad = run_main("dfx.bench", "mode=training", "model=df_tiny", check=False)
     assert bad.returncode == 1 and "mode='training' is not one of latency, train" in bad.stdout + bad.stderr

@@ -1,6 +1,7 @@
 """Short real runs on a synthetic LeRobotDataset: the loss goes down, runs resume, errors are clear."""
 
 import json
+import os
 import signal
 import subprocess
 import sys
@@ -99,41 +100,45 @@ def test_train_val_split_is_by_episode_and_disjoint():
     assert split_episodes(40, 0.1) == (train, val)
 
 
-def _launch(args, log):
-    return subprocess.Popen(
-        [sys.executable, "-m", "dfx.train", *args], cwd=PROJECT_DIR, stdout=log, stderr=subprocess.STDOUT
-    )
+def _launch(args, log, env=None):
+    return subprocess.Popen([sys.executable, "-m", "dfx.train", *args], cwd=PROJECT_DIR, stdout=log,
+                            stderr=subprocess.STDOUT, env={**os.environ, **(env or {})})
 
 
 @pytest.mark.slow  # starts training subprocesses
 def test_killed_run_resumes_exactly_from_last_checkpoint(synthetic_root, tmp_path):
     # Validation at every checkpoint (it runs after the save) must not shift the training noise.
-    extra = ("model=df_tiny", "trainer.max_steps=400", "callbacks.checkpoint.every_n_train_steps=20",
-             "trainer.val_check_interval=20", "trainer.limit_val_batches=2")
+    # Batches of 16 (a third of the step time of 64): 200 steps still cross 2 epochs (90 steps each).
+    extra = ("model=df_tiny", "trainer.max_steps=200", "callbacks.checkpoint.every_n_train_steps=20",
+             "trainer.val_check_interval=20", "trainer.limit_val_batches=2", "data.batch_size=16")
     args = tiny_overrides(synthetic_root, tmp_path, *extra)
-    with open(tmp_path / "first.log", "w") as log:
-        proc = _launch(args, log)
+    # One thread per process: the uninterrupted reference trains beside the run that gets killed, and
+    # every run compared bit for bit computes with the same thread count.
+    one_thread = {"OMP_NUM_THREADS": "1"}
+    straight = tmp_path / "straight"
+    with open(tmp_path / "straight.log", "w") as straight_log, open(tmp_path / "first.log", "w") as log:
+        reference = _launch(tiny_overrides(synthetic_root, straight, *extra), straight_log, one_thread)
+        proc = _launch(args, log, one_thread)
         deadline = time.time() + 600
         while not list(tmp_path.glob("runs/*/seed=0/checkpoints/last.ckpt")) and time.time() < deadline:
             assert proc.poll() is None, (tmp_path / "first.log").read_text()[-2000:]
             time.sleep(0.2)
-        time.sleep(1.0)
+        time.sleep(0.3)  # the checkpoint is written; the kill lands a few steps later, well before step 200
         proc.send_signal(signal.SIGKILL)
         proc.wait()
-    (last,) = tmp_path.glob("runs/*/seed=0/checkpoints/last.ckpt")
-    run_dir = last.parent.parent
-    assert not (run_dir / "done").exists()
-    killed_at = torch.load(last, map_location="cpu", weights_only=False)["global_step"]
-    assert 0 < killed_at < 400
-    run_cli("dfx.train", *args)  # the same command again
+        (last,) = tmp_path.glob("runs/*/seed=0/checkpoints/last.ckpt")
+        run_dir = last.parent.parent
+        assert not (run_dir / "done").exists()
+        killed_at = torch.load(last, map_location="cpu", weights_only=False)["global_step"]
+        assert 0 < killed_at < 200
+        run_cli("dfx.train", *args, env=one_thread)  # the same command again
+        assert reference.wait(timeout=600) == 0, (tmp_path / "straight.log").read_text()[-2000:]
     metrics = json.loads((run_dir / "metrics.json").read_text())
-    assert metrics["resumed_from_step"] >= killed_at and metrics["global_step"] == 400
+    assert metrics["resumed_from_step"] >= killed_at and metrics["global_step"] == 200
     assert (run_dir / "done").exists()
     again = run_cli("dfx.train", *args)  # finished: nothing is retrained
     assert "already finished" in again.stdout
     # Resuming is exact: same data order, same noise, so the same weights as a run never killed.
-    straight = tmp_path / "straight"
-    run_cli("dfx.train", *tiny_overrides(synthetic_root, straight, *extra))
     (straight_last,) = straight.glob("runs/*/seed=0/checkpoints/last.ckpt")
     resumed = torch.load(last, map_location="cpu", weights_only=False)["state_dict"]
     uninterrupted = torch.load(straight_last, map_location="cpu", weights_only=False)["state_dict"]

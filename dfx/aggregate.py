@@ -13,7 +13,7 @@ from pathlib import Path
 
 from dfx.config import PROJECT_DIR
 from dfx.errors import report_errors
-from dfx.report.cells import collect, paired_columns, paired_csv, pivot, reference_keys, row_key
+from dfx.report.cells import collect, paired_columns, paired_csv, pivot, reference_keys, row_key, same_row_columns
 from dfx.report.plots import nfe_plot, scaling_plot
 from dfx.report.runs import missing_includes, problems_of, sweep_runs, sweep_table_spec
 from dfx.report.tables import to_latex, to_markdown
@@ -29,10 +29,13 @@ def default_tables_dir(sweep_dir: Path) -> Path:
 
 
 def aggregate(
-    sweep_dir: Path, out_dir: Path | None = None, eval_file: str | None = None, only: list[str] | None = None
+    sweep_dir: Path, out_dir: Path | None = None, eval_file: str | None = None, only: list[str] | None = None,
+    vs_eval_file: str | None = None,
 ) -> dict[str, Path]:
     """``eval_file``: read each run's evaluation from that file (a later ``dfx.evaluate out=``) instead
-    of metrics.json; ``only``: keep runs whose overrides include each ``key=value``."""
+    of metrics.json; ``only``: keep runs whose overrides include each ``key=value``; ``vs_eval_file``:
+    Δ of each row against the same row in that evaluation file (e.g. latency against none) instead of
+    against the sweep's reference row."""
     sweep_dir = Path(sweep_dir)
     if not sweep_dir.is_dir():
         raise SystemExit(f"no sweep directory {sweep_dir} (run the sweep first, e.g. `make table-{sweep_dir.name}`)")
@@ -46,21 +49,28 @@ def aggregate(
     if eval_file:
         problems += [f"no {eval_file}: {r.path}" for r in runs if r.done and not (r.path / eval_file).is_file()]
     name = sweep_dir.name + "".join(f"-{o}" for o in only or []) + (f"-{Path(eval_file).stem}" if eval_file else "")
+    name += f"-vs-{Path(vs_eval_file).stem}" if vs_eval_file else ""
     paths = {ext: out_dir / f"{name}.{ext}" for ext in ("md", "tex", "csv")}
     if frame.empty:
         paths["md"].write_text(f"### {spec['title']}\n\nno finished runs yet\n" + "".join(f"- {p}\n" for p in problems))
         return {"md": paths["md"]}
-    refs = reference_keys(spec.get("delta_vs"), frame)
-    paired = paired_columns(cells, refs)
+    reference = None
+    if vs_eval_file:
+        refs, reference = {}, f"the same row and seed in {vs_eval_file}"
+        paired = same_row_columns(cells, collect(runs, vs_eval_file)[2])
+        problems += [f"no {vs_eval_file}: {r.path}" for r in runs if r.done and not (r.path / vs_eval_file).is_file()]
+    else:
+        refs = reference_keys(spec.get("delta_vs"), frame)
+        paired = paired_columns(cells, refs)
     table = pivot(frame, suites, paired, refs)
     verdicts = None
-    if spec.get("paper") and paired:
+    if spec.get("paper") and paired and not vs_eval_file:
         from dfx.report.verdict import verdict_lines
 
         verdicts = verdict_lines(spec["paper"], paired, suites, lambda name: row_key(name, frame),
                                  spec.get("paper_source", ""))
     paired_csv(frame, paired).to_csv(paths["csv"], index=False)
-    paths["md"].write_text(to_markdown(table, suites, spec["title"], problems, paired, refs, verdicts))
+    paths["md"].write_text(to_markdown(table, suites, spec["title"], problems, paired, refs, verdicts, reference))
     paths["tex"].write_text(to_latex(table, suites, spec["title"]))
     if spec.get("plot") == "scaling":
         paths["png"] = out_dir / f"{name}.png"
@@ -89,8 +99,14 @@ def main(argv: list[str] | None = None) -> None:
         metavar="KEY=VALUE",
         help="keep runs with this override (repeatable), e.g. --only task=bimodal",
     )
+    parser.add_argument(
+        "--vs-eval-file",
+        default=None,
+        help="Δ of each row against the same row in this evaluation file, paired by seed and episode "
+        "(e.g. --eval-file evals/latency_paper.json --vs-eval-file evals/latency_none.json: what latency costs)",
+    )
     args = parser.parse_args(argv)
-    paths = aggregate(args.sweep_dir, args.out, args.eval_file, args.only)
+    paths = aggregate(args.sweep_dir, args.out, args.eval_file, args.only, args.vs_eval_file)
     print(paths["md"].read_text())
     print("wrote " + ", ".join(str(p) for p in paths.values()))
 

@@ -262,3 +262,27 @@ def test_a_table_whose_included_sweep_has_not_run_is_written_and_says_so(tmp_pat
     assert f"not included: main ({tmp_path / 'main'} does not exist: run `make table-main` first)" in md
     (tmp_path / "main").mkdir()
     assert "not included" not in aggregate(sweep)["md"].read_text()
+
+
+def test_delta_against_the_same_row_in_another_evaluation_file(tmp_path):
+    # What a later evaluation (e.g. under latency) costs each row: each run's evals/slow.json is its
+    # results.json with 3 successes of every seed turned into failures; fast.json is unchanged.
+    sweep = write_sweep(tmp_path)
+    for run in sweep.glob("variant=*/seed=*"):
+        results = json.loads((run / "results.json").read_text())
+        (run / "evals").mkdir()
+        (run / "evals" / "fast.json").write_text(json.dumps(results))
+        flipped = 0
+        for episode in results["by_nfe"]["10"]["tasks"]["a"]["episodes_detail"]:
+            if episode["success"] and flipped < 3:
+                episode["success"], flipped = False, flipped + 1
+        (run / "evals" / "slow.json").write_text(json.dumps(results))
+    (sweep / "variant=ref" / "seed=2" / "evals" / "fast.json").unlink()
+    md = aggregate(sweep, eval_file="evals/slow.json", vs_eval_file="evals/fast.json")["md"].read_text()
+    header = next(line for line in md.splitlines() if line.startswith("| run")).split(" | ")
+    rows = {line.split(" | ")[0].strip("| "): line.split(" | ") for line in md.splitlines() if "variant=" in line}
+    col = header.index("Δ toy [95% CI]")
+    # 3 of 100 episodes per seed: -3.0 points on both rows, no row is "ref"; ref's seed 2 has no fast.json
+    assert rows["variant=new"][col].startswith("-3.0") and rows["variant=ref"][col].startswith("-3.0")
+    assert "the same row and seed in evals/fast.json" in md and "no evals/fast.json" in md
+    assert (sweep / "tables" / "toy-slow-vs-fast.md").is_file() and "Paper vs dfx" not in md

@@ -121,6 +121,15 @@ def paired_columns(cells: dict, refs: dict) -> dict:
     return out
 
 
+def same_row_columns(cells: dict, base: dict) -> dict:
+    """(row, nfe, suite) → Paired of each cell against the same cell of another evaluation of the same
+    runs (``base``, e.g. without latency): what the change of evaluation costs each row."""
+    from dfx.eval.paired import paired_delta
+
+    return {key: paired_delta(cell.episodes, base[key].episodes) for key, cell in cells.items()
+            if key in base and cell.episodes and base[key].episodes}
+
+
 def pivot(frame: pd.DataFrame, suites: list[str], paired: dict, refs: dict | None = None) -> pd.DataFrame:
     """Rows (row, nfe) × suites (+ each suite's paired Δ and P(improvement)), and the average over suites."""
     rows = []

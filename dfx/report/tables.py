@@ -107,7 +107,8 @@ def text_rows(table, suites) -> tuple[list[str], list[list[str]], set[tuple[int,
     return [h for _, h in cols], rows, bold
 
 
-def to_markdown(table, suites, title, problems, paired=None, refs=None, verdicts=None) -> str:
+def to_markdown(table, suites, title, problems, paired=None, refs=None, verdicts=None, reference=None) -> str:
+    """``reference``: what Δ is taken against, when it is not a reference row (``refs``)."""
     lines = [f"### {title}", "", markdown_table(*text_rows(table, suites))]
     lines += [
         "",
@@ -118,7 +119,7 @@ def to_markdown(table, suites, title, problems, paired=None, refs=None, verdicts
     if paired:
         lines += [
             "",
-            f"Δ: paired difference to {reference_text(refs)} of the same suite, in points, with the 95% "
+            f"Δ: paired difference to {reference or reference_text(refs)} of the same suite, in points, with the 95% "
             "interval of a paired bootstrap over training seeds and, within each seed, evaluation episodes "
             "(same seed index, same evaluation seeds). P(>ref): rliable's probability of improvement over "
             "per-seed task success rates. Smallest Δ detectable with 80% power (2.80 × the bootstrap "

@@ -30,11 +30,15 @@ $(addprefix table-,$(SWEEPS)): table-%: install ## run a paper table's sweep and
 	$(PY) -m dfx.train --config-dir sweeps --config-name $* $(ARGS)
 	$(PY) -m dfx.aggregate outputs/sweeps/$*
 
-table-latency: install ## the latency table: train on the dynamic task, re-evaluate with latency none / measured / paper, aggregate each
+table-latency: install ## the latency table: train on the dynamic task, re-evaluate with latency none / measured / paper, aggregate each (Δ vs DF@2, and vs the same row without latency)
 	$(PY) -m dfx.train --config-dir sweeps --config-name latency $(ARGS)
 	for L in none measured paper; do \
 		$(PY) -m dfx.reevaluate sweep=outputs/sweeps/latency latency=$$L nfe=[10,4,2] && \
 		$(PY) -m dfx.aggregate outputs/sweeps/latency --eval-file evals/latency_$$L.json || exit 1; \
+	done
+	for L in measured paper; do \
+		$(PY) -m dfx.aggregate outputs/sweeps/latency --eval-file evals/latency_$$L.json \
+			--vs-eval-file evals/latency_none.json || exit 1; \
 	done
 
 bench: install ## CPU latency table: DF@2 vs baseline@10/4/2 at the CPU preset (outputs/bench/df_small)

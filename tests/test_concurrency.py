@@ -59,7 +59,7 @@ def test_a_second_training_in_one_run_directory_fails_naming_it(synthetic_root, 
         while not list(tmp_path.glob("runs/*/seed=0/tensorboard")) and time.time() < deadline:
             assert first.poll() is None
             time.sleep(0.2)
-        second = run_cli(*args, check=False, timeout=120)
+        second = run_cli(*args, check=False, timeout=120, env={"OMP_NUM_THREADS": "1"})  # beside the first
         assert second.returncode == 1
         assert "is in use by another process" in second.stderr and f"pid {first.pid}" in second.stderr
         assert "Traceback" not in second.stderr

@@ -25,6 +25,7 @@ def test_ddp_on_cpu_ends_with_identical_weights_on_both_ranks(synthetic_root, tm
         "trainer.enable_progress_bar=false",
         f"hydra.run.dir={tmp_path}",
         timeout=300,
+        env={"OMP_NUM_THREADS": "1"},  # two ranks on two cores: two threads each would oversubscribe them
     )
     metrics = json.loads((tmp_path / "metrics.json").read_text())
     assert metrics["world_size"] == 2 and metrics["global_step"] == 6
@@ -65,6 +66,7 @@ def test_two_job_sweep_through_the_submitit_local_executor(synthetic_root, tmp_p
         "trainer.enable_progress_bar=false",
         f"hydra.sweep.dir={tmp_path}",
         timeout=600,
+        env={"OMP_NUM_THREADS": "1"},  # the jobs may run side by side
     )
     runs = sorted(tmp_path.glob("*/seed=0/metrics.json"))
     assert len(runs) == 2

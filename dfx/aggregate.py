@@ -46,8 +46,8 @@ def aggregate(
     frame, suites, cells = collect(runs, eval_file)
     problems = [p for p in problems_of(sweep_dir, runs) if all(o in p for o in only or [])]
     problems += missing_includes(sweep_dir, spec)
-    if eval_file:
-        problems += [f"no {eval_file}: {r.path}" for r in runs if r.done and not (r.path / eval_file).is_file()]
+    for file in filter(None, (eval_file, vs_eval_file)):  # a done run without a file it is read from
+        problems += [f"no {file}: {r.path}" for r in runs if r.done and not (r.path / file).is_file()]
     name = sweep_dir.name + "".join(f"-{o}" for o in only or []) + (f"-{Path(eval_file).stem}" if eval_file else "")
     name += f"-vs-{Path(vs_eval_file).stem}" if vs_eval_file else ""
     paths = {ext: out_dir / f"{name}.{ext}" for ext in ("md", "tex", "csv")}
@@ -58,7 +58,6 @@ def aggregate(
     if vs_eval_file:
         refs, reference = {}, f"the same row and seed in {vs_eval_file}"
         paired = same_row_columns(cells, collect(runs, vs_eval_file)[2])
-        problems += [f"no {vs_eval_file}: {r.path}" for r in runs if r.done and not (r.path / vs_eval_file).is_file()]
     else:
         refs = reference_keys(spec.get("delta_vs"), frame)
         paired = paired_columns(cells, refs)

@@ -105,7 +105,7 @@ def test_killed_sweep_relaunch_skips_finished_and_resumes_partial(synthetic_root
         "task=synthetic",
         f"data.root={synthetic_root}",
         "trainer.max_steps=240",
-        "data.batch_size=16",  # a third of the step time of the default 64; the kill still lands mid-run
+        "data.batch_size=16",  # ~40% of the step time of the default 64; the kill still lands mid-run
         "callbacks.checkpoint.every_n_train_steps=20",
         "trainer.val_check_interval=240",
         "trainer.enable_progress_bar=false",

@@ -108,7 +108,7 @@ def _launch(args, log, env=None):
 @pytest.mark.slow  # starts training subprocesses
 def test_killed_run_resumes_exactly_from_last_checkpoint(synthetic_root, tmp_path):
     # Validation at every checkpoint (it runs after the save) must not shift the training noise.
-    # Batches of 16 (a third of the step time of 64): 200 steps still cross 2 epochs (90 steps each).
+    # Batches of 16 (~40% of the step time of 64): 200 steps still cross 2 epochs (90 steps each).
     extra = ("model=df_tiny", "trainer.max_steps=200", "callbacks.checkpoint.every_n_train_steps=20",
              "trainer.val_check_interval=20", "trainer.limit_val_batches=2", "data.batch_size=16")
     args = tiny_overrides(synthetic_root, tmp_path, *extra)

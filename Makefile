@@ -5,7 +5,7 @@ ARGS ?=
 
 SWEEPS := $(filter-out latency,$(basename $(notdir $(wildcard sweeps/*.yaml))))
 
-.PHONY: help install train test test-fast test-gpu lint clean-outputs table-latency $(addprefix table-,$(SWEEPS))
+.PHONY: help install lock train test test-fast test-gpu lint clean-outputs table-latency $(addprefix table-,$(SWEEPS))
 
 help: ## show this help
 	@awk 'BEGIN {FS = ":.*## "} /^[$$(a-zA-Z_%-][^:]*:.*## / {sub(/^\$$\(addprefix table-.*/, "table-<sweep>", $$1); \
@@ -13,6 +13,9 @@ help: ## show this help
 
 install: ## create the Python 3.12 environment (.venv) and install dfx into it
 	@scripts/install.sh
+
+lock: install ## pin every package .venv holds into requirements.lock (install.sh installs with it)
+	@scripts/lock.sh
 
 train: install ## the main job: generate MT10 demos if missing, train DF, evaluate (ARGS="key=value ...")
 	$(PY) -m dfx.train $(ARGS)

@@ -5,6 +5,7 @@ named by the run's overrides, not a timestamp, so relaunching the same command f
 
     .hydra/overrides.yaml     the run's identity (Hydra writes it)
     config.yaml               the resolved config the run trained with
+    environment.txt           Python, platform and every package's version at its first start (dfx.provenance)
     checkpoints/last.ckpt     where a relaunch resumes (ckpt_path=last)
     metrics.json              training record + the end-of-training evaluation (no per-episode detail)
     results.json              that evaluation with every episode (paired Δ reads it)
@@ -28,6 +29,7 @@ DONE = "done"
 METRICS = "metrics.json"
 RESULTS = "results.json"
 CONFIG = "config.yaml"
+ENVIRONMENT = "environment.txt"
 EVALS = "evals"
 OVERRIDES = ".hydra/overrides.yaml"
 LAST_CHECKPOINT = "checkpoints/last.ckpt"
@@ -72,6 +74,10 @@ class RunDir:
     @property
     def config_path(self) -> Path:
         return self.path / CONFIG
+
+    @property
+    def environment_path(self) -> Path:
+        return self.path / ENVIRONMENT
 
     @property
     def checkpoints_dir(self) -> Path:

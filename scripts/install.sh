@@ -2,8 +2,11 @@
 # Create (or reuse) dfx's virtual environment and install dfx into it.
 #
 # The environment is ~6 GB (LeRobot pins torch < 2.12, so pip takes a CUDA build), so it lives
-# outside the checkout, keyed by a hash of pyproject.toml: a fresh clone with the same
-# dependencies reuses it, a changed dependency list builds a new one. `.venv` links to it.
+# outside the checkout, keyed by a hash of pyproject.toml and requirements.lock: a fresh clone with the
+# same dependencies reuses it, a changed dependency list builds a new one. `.venv` links to it.
+# requirements.lock pins every package to the versions the recorded results ran with (`make lock`
+# writes it from .venv), so a fresh install months later resolves the same ones; without it pip
+# resolves pyproject.toml's ranges afresh.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -23,7 +26,8 @@ PY=${PYTHON312:-$(find_python312)} || {
   exit 1
 }
 
-HASH=$(cat pyproject.toml | sha1sum | cut -c1-12)
+LOCK=requirements.lock
+HASH=$(cat pyproject.toml $( [ -f $LOCK ] && echo $LOCK ) | sha1sum | cut -c1-12)
 CACHE=${DFX_VENV_CACHE:-$HOME/.cache/dfx/venvs}
 VENV="$CACHE/py312-$HASH"
 
@@ -33,7 +37,7 @@ if [ ! -f "$VENV/.dfx-complete" ]; then
   mkdir -p "$CACHE"
   "$PY" -m venv "$VENV"
   "$VENV/bin/python" -m pip install --quiet --upgrade pip
-  "$VENV/bin/python" -m pip install --quiet -e '.[dev]'
+  "$VENV/bin/python" -m pip install --quiet $( [ -f $LOCK ] && echo "-c $LOCK" ) -e '.[dev]'
   touch "$VENV/.dfx-complete"   # written last: an interrupted install is redone
 fi
 ln -sfn "$VENV" .venv

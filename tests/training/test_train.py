@@ -1,5 +1,6 @@
 """Short real runs on a synthetic LeRobotDataset: the loss goes down, runs resume, errors are clear."""
 
+import importlib.metadata
 import json
 import os
 import signal
@@ -64,6 +65,8 @@ def test_short_run_lowers_the_loss(model, synthetic_root, tmp_path):
     assert metrics["global_step"] == 150
     assert after < 0.6 * before, (before, after)
     assert (tmp_path / "run" / "config.yaml").is_file()
+    recorded = (tmp_path / "run" / "environment.txt").read_text().splitlines()
+    assert f"torch=={importlib.metadata.version('torch')}" in recorded
     assert list((tmp_path / "run" / "tensorboard").glob("events.out.tfevents.*"))
 
 

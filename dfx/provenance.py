@@ -1,0 +1,78 @@
+"""What a run trained with besides its config: Python, platform and every installed package's version.
+
+A rerun that does not match an earlier one to the last digit is first a question of versions (a fresh
+install resolves a dependency range again), so each run records them in ``<run>/environment.txt``;
+``python -m dfx.provenance RUN_A RUN_B`` prints what differs between two runs.
+"""
+
+from __future__ import annotations
+
+import importlib.metadata
+import logging
+import platform
+import sys
+from pathlib import Path
+
+log = logging.getLogger("dfx.provenance")
+
+
+def environment_lines() -> list[str]:
+    """``python==X``, ``platform==X`` and ``name==version`` of every installed distribution, sorted."""
+    packages = {}
+    for dist in importlib.metadata.distributions():
+        name = (dist.metadata["Name"] or "").strip()
+        if name:
+            packages[name.lower().replace("_", "-")] = dist.version
+    head = [f"python=={platform.python_version()}", f"platform=={platform.platform()}"]
+    return head + [f"{name}=={version}" for name, version in sorted(packages.items())]
+
+
+def parse(text: str) -> dict[str, str]:
+    return dict(line.split("==", 1) for line in text.splitlines() if "==" in line)
+
+
+def differences(old: dict[str, str], new: dict[str, str]) -> list[str]:
+    """``name: old -> new`` for every entry that differs (``-`` where one side lacks it)."""
+    return [
+        f"{k}: {old.get(k, '-')} -> {new.get(k, '-')}"
+        for k in sorted(old.keys() | new.keys())
+        if old.get(k) != new.get(k)
+    ]
+
+
+def record_environment(path: Path) -> list[str]:
+    """Write this process's environment to ``path`` the first time; on a resume, keep the first record
+    and return (and log) how the environment changed since, [] if it did not."""
+    path = Path(path)
+    now = environment_lines()
+    if not path.is_file():
+        path.write_text("\n".join(now) + "\n")
+        return []
+    changed = differences(parse(path.read_text()), parse("\n".join(now)))
+    if changed:
+        log.warning(
+            "resumed in a different environment than %s records (a rerun may not match to the last digit): %s",
+            path,
+            "; ".join(changed),
+        )
+    return changed
+
+
+def main(argv: list[str] | None = None) -> None:
+    from dfx.rundir import RunDir
+
+    args = sys.argv[1:] if argv is None else argv
+    if len(args) != 2:
+        raise SystemExit("usage: python -m dfx.provenance RUN_A RUN_B  (two run directories)")
+    texts = []
+    for run in args:
+        path = RunDir(Path(run)).environment_path
+        if not path.is_file():
+            raise SystemExit(f"error: {path} not found: runs record their environment from this version of dfx on")
+        texts.append(parse(path.read_text()))
+    changed = differences(*texts)
+    print("\n".join(changed) if changed else "same environment")
+
+
+if __name__ == "__main__":
+    main()

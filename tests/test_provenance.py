@@ -1,0 +1,57 @@
+"""Each run records its environment once; a resume in a changed one warns; two runs compare by name."""
+
+import importlib.metadata
+import logging
+
+import pytest
+
+from dfx.provenance import environment_lines, main, parse, record_environment
+
+
+def test_first_start_writes_every_package_version(tmp_path):
+    path = tmp_path / "environment.txt"
+    assert record_environment(path) == []
+    recorded = parse(path.read_text())
+    assert recorded["torch"] == importlib.metadata.version("torch")
+    assert recorded["numpy"] == importlib.metadata.version("numpy")
+    assert recorded["python"].startswith("3.12")
+
+
+def test_resume_keeps_the_first_record_and_names_what_changed(tmp_path, caplog):
+    path = tmp_path / "environment.txt"
+    older = [line if not line.startswith("torch==") else "torch==2.7.0" for line in environment_lines()]
+    path.write_text("\n".join(older + ["gone-package==1.0"]) + "\n")
+    with caplog.at_level(logging.WARNING, logger="dfx.provenance"):
+        changed = record_environment(path)
+    torch_now = importlib.metadata.version("torch")
+    assert changed == ["gone-package: 1.0 -> -", f"torch: 2.7.0 -> {torch_now}"]
+    assert "torch: 2.7.0" in caplog.text
+    assert "torch==2.7.0" in path.read_text()  # the first record is kept
+    assert record_environment(tmp_path / "fresh.txt") == [] and record_environment(tmp_path / "fresh.txt") == []
+
+
+def test_cli_compares_two_runs(tmp_path, capsys):
+    a, b = tmp_path / "a", tmp_path / "b"
+    a.mkdir(), b.mkdir()
+    (a / "environment.txt").write_text("python==3.12.1\ntorch==2.11.0\nnumpy==2.2.6\n")
+    (b / "environment.txt").write_text("python==3.12.1\ntorch==2.11.0\nnumpy==2.3.0\n")
+    main([str(a), str(a)])
+    assert capsys.readouterr().out.strip() == "same environment"
+    main([str(a), str(b)])
+    assert capsys.readouterr().out.strip() == "numpy: 2.2.6 -> 2.3.0"
+    with pytest.raises(SystemExit, match="nowhere/environment.txt not found"):
+        main([str(a), str(tmp_path / "nowhere")])
+
+
+def test_the_environment_is_the_one_requirements_lock_pins():
+    """install.sh installs with requirements.lock as constraints: a package that differs means the lock
+    is stale (a dependency changed without `make lock`) or the environment was changed by hand."""
+    from pathlib import Path
+
+    from dfx.config import PROJECT_DIR
+
+    lock = Path(PROJECT_DIR) / "requirements.lock"
+    pinned = {k.lower().replace("_", "-"): v for k, v in parse(lock.read_text()).items()}
+    installed = parse("\n".join(environment_lines()))
+    assert {"torch", "lightning", "lerobot", "mujoco", "metaworld"} <= pinned.keys()
+    assert [f"{k}: lock {v}, installed {installed.get(k)}" for k, v in pinned.items() if installed.get(k) != v] == []

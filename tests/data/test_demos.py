@@ -2,6 +2,7 @@
 
 import json
 
+import numpy as np
 import pytest
 
 from dfx.data.demos import DatasetSettingsError, default_root, demo_settings, ensure_demos
@@ -76,6 +77,13 @@ def test_a_tiny_meta_world_generation_is_a_lerobot_dataset(tmp_path):
     assert ds.meta.features["observation.state"]["shape"] == (39,) and ds.meta.features["action"]["shape"] == (4,)
     assert sorted(ds.meta.tasks.index) == sorted(INSTRUCTIONS[t] for t in tasks)
     assert ds[0]["task"] == INSTRUCTIONS["reach-v3"] and ds[0]["observation.state"].shape == (39,)
+
+    # Generation is deterministic: the same settings into another root give the same frames, bit for
+    # bit, so a regenerated dataset (a fresh clone, a lost data/) trains the same runs.
+    again = LeRobotDataset("local/mw2", root=ensure_demos(task, tmp_path, root=tmp_path / "mw2"))
+    for key in ("observation.state", "action", "episode_index", "frame_index"):
+        first, second = (np.stack(d.hf_dataset.with_format("numpy")[key]) for d in (ds, again))
+        assert first.shape == second.shape and (first == second).all(), key
 
 
 def test_a_killed_generation_is_detected_and_rebuilt(tmp_path):

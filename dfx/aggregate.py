@@ -15,7 +15,7 @@ from dfx.config import PROJECT_DIR
 from dfx.errors import report_errors
 from dfx.report.cells import collect, paired_columns, paired_csv, pivot, reference_keys, row_key, same_row_columns
 from dfx.report.plots import nfe_plot, scaling_plot
-from dfx.report.runs import missing_includes, problems_of, sweep_runs, sweep_table_spec
+from dfx.report.runs import environment_notes, missing_includes, problems_of, sweep_runs, sweep_table_spec
 from dfx.report.tables import to_latex, to_markdown
 
 
@@ -69,7 +69,8 @@ def aggregate(
         verdicts = verdict_lines(spec["paper"], paired, suites, lambda name: row_key(name, frame),
                                  spec.get("paper_source", ""))
     paired_csv(frame, paired).to_csv(paths["csv"], index=False)
-    paths["md"].write_text(to_markdown(table, suites, spec["title"], problems, paired, refs, verdicts, reference))
+    paths["md"].write_text(to_markdown(table, suites, spec["title"], problems, paired, refs, verdicts, reference,
+                                         environment_notes(runs)))
     paths["tex"].write_text(to_latex(table, suites, spec["title"]))
     if spec.get("plot") == "scaling":
         paths["png"] = out_dir / f"{name}.png"

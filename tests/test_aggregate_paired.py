@@ -286,3 +286,18 @@ def test_delta_against_the_same_row_in_another_evaluation_file(tmp_path):
     assert rows["variant=new"][col].startswith("-3.0") and rows["variant=ref"][col].startswith("-3.0")
     assert "the same row and seed in evals/fast.json" in md and "no evals/fast.json" in md
     assert (sweep / "tables" / "toy-slow-vs-fast.md").is_file() and "Paper vs dfx" not in md
+
+
+def test_runs_trained_in_different_package_environments_are_noted(tmp_path):
+    sweep = write_sweep(tmp_path)
+    same = "python==3.12.1\nplatform==Linux-a\ntorch==2.11.0\nnumpy==2.2.6\n"
+    for run in sweep.glob("variant=*/seed=*"):
+        (run / "environment.txt").write_text(same.replace("Linux-a", f"Linux-{run.name}"))  # platform is ignored
+    assert "package environments" not in aggregate(sweep)["md"].read_text()
+    newer = sweep / "variant=new" / "seed=2"
+    (newer / "environment.txt").write_text(same.replace("numpy==2.2.6", "numpy==2.3.0"))
+    md = aggregate(sweep)["md"].read_text()
+    note = next(line for line in md.splitlines() if "package environments" in line)
+    assert "runs trained in 2 package environments (differing: numpy;" in note and "dfx.provenance" in note
+    assert str(newer) in note
+    assert "variant=new" in md.split("**Note:**")[0]  # the run stays in the table

@@ -253,3 +253,23 @@ def problems_of(sweep_dir: Path, runs: list[Run]) -> list[str]:
             shown = [o for o in combo if o.split("=", 1)[0] not in ignore]
             problems.append(f"missing: {' '.join(shown)}")
     return problems
+
+
+def environment_notes(runs: list[Run]) -> list[str]:
+    """One line when the table's finished runs were trained with different package versions (their
+    ``environment.txt``): such runs may differ for that reason alone. Runs without the file are skipped."""
+    from dfx.provenance import differences, parse
+
+    envs: dict[tuple, list[Run]] = {}
+    for run in runs:
+        path = RunDir(run.path).environment_path
+        if run.done and path.is_file():
+            packages = {k: v for k, v in parse(path.read_text()).items() if k != "platform"}
+            envs.setdefault(tuple(sorted(packages.items())), []).append(run)
+    if len(envs) < 2:
+        return []
+    (first, first_runs), *others = envs.items()
+    changed = sorted({line.split(":")[0] for other, _ in others for line in differences(dict(first), dict(other))})
+    return [f"runs trained in {len(envs)} package environments (differing: {', '.join(changed)}; "
+            f"`python -m dfx.provenance {first_runs[0].path} {others[0][1][0].path}`)"]
+

@@ -107,8 +107,10 @@ def text_rows(table, suites) -> tuple[list[str], list[list[str]], set[tuple[int,
     return [h for _, h in cols], rows, bold
 
 
-def to_markdown(table, suites, title, problems, paired=None, refs=None, verdicts=None, reference=None) -> str:
-    """``reference``: what Δ is taken against, when it is not a reference row (``refs``)."""
+def to_markdown(table, suites, title, problems, paired=None, refs=None, verdicts=None, reference=None,
+                notes=None) -> str:
+    """``reference``: what Δ is taken against, when it is not a reference row (``refs``); ``notes``: lines
+    about the runs in the table (e.g. trained in different package environments)."""
     lines = [f"### {title}", "", markdown_table(*text_rows(table, suites))]
     lines += [
         "",
@@ -133,6 +135,8 @@ def to_markdown(table, suites, title, problems, paired=None, refs=None, verdicts
                   "effect this table could see). A paper Δ under 0.5 points is read as a claim of no effect."]
     if problems:
         lines += ["", "**Not in the table** (missing or unfinished runs):", *[f"- {p}" for p in problems]]
+    if notes:
+        lines += ["", "**Note:**", *[f"- {n}" for n in notes]]
     return "\n".join(lines) + "\n"
 
 

@@ -1,10 +1,12 @@
 # `python -m dfx.bench model=df_small [ckpt=...] [out=DIR]`: DF@2 vs the baseline at NFE 10/4/2.
 # `python -m dfx.bench mode=train model=df_small [trainer.precision=bf16-mixed]`: training step time,
 #   dfx's Lightning loop next to a bare PyTorch loop (same policy, optimizer, batches).
+# `python -m dfx.bench mode=passes model=df_small [batch_sizes=[1,50]]`: one DF discrete pass, one DF
+#   continuous pass and one baseline step at each batch size.
 defaults:
   - train
   - _self_
-mode: latency         # latency (inference, batch 1) | train (training step throughput)
+mode: latency         # latency (inference, batch 1) | train (training step throughput) | passes (one pass of each kind)
 train_steps: 40       # mode=train: steps per timed block
 train_rounds: 3       # mode=train: Lightning and bare blocks, alternating
 train_skip: 5         # mode=train: warm-up steps dropped at the start of each block
@@ -13,6 +15,7 @@ baseline_ckpt: null   # baseline checkpoint (null = random weights)
 nfe: [10, 4, 2]       # baseline NFE settings
 calls: 100            # timed calls per row (after warm-up), interleaved across rows
 warmup: 10
+batch_sizes: [1, 50]  # mode=passes: a robot's batch and the evaluator's
 device: auto          # auto = cuda if available, else cpu
 compile: false        # add a +compile row (torch.compile)
 bf16: false           # CUDA: add a +bf16 row (autocast)

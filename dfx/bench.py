@@ -78,8 +78,10 @@ def main(argv: list[str] | None = None) -> None:
     )
     if cfg.mode == "train":
         return train_bench(cfg)
+    if cfg.mode == "passes":
+        return passes_bench(cfg, device)
     if cfg.mode != "latency":
-        raise ConfigError(f"mode={cfg.mode!r} is not one of latency, train")
+        raise ConfigError(f"mode={cfg.mode!r} is not one of latency, train, passes")
     if cfg.model.method in PEERS:
         return peer_bench(cfg, device)
     torch.manual_seed(0)
@@ -118,6 +120,22 @@ def main(argv: list[str] | None = None) -> None:
 
         print(profile_passes(df, fm, state, tasks, context, device))
     print(f"wrote {out / 'bench.csv'} and {out / 'bench.md'}")
+
+
+def passes_bench(cfg, device) -> None:
+    """``mode=passes``: one pass of each kind at each of ``batch_sizes`` (DF's discrete and continuous
+    passes, one baseline step), so DF@2's cost can be read in baseline steps at a robot's batch (1) and
+    at an evaluator's (50)."""
+    from dfx.timing.profiling import pass_times
+
+    if cfg.model.method != "df":
+        raise ConfigError(f"mode=passes times Discrete Forcing's two passes: model={cfg.model.name} is not a DF model")
+    torch.manual_seed(0)
+    df, fm = build_pair(cfg, device)
+    where = torch.cuda.get_device_name(device) if device.type == "cuda" else f"CPU, {torch.get_num_threads()} threads"
+    print(f"### One pass each, model={cfg.model.name}, median of {cfg.calls} interleaved calls after {cfg.warmup} "
+          f"warm-up, with the context's K/V cached ({where}; ms)\n")
+    print(pass_times(df, fm, cfg.task.state_dim, list(cfg.batch_sizes), cfg.calls, cfg.warmup, device))
 
 
 def peer_bench(cfg, device) -> None:

@@ -21,6 +21,17 @@ def test_bench_writes_the_table_in_the_papers_shape(tmp_path):
     assert all(float(r[k]) > 0 for r in rows for k in COLUMNS[2:])
 
 
+def test_passes_mode_times_each_pass_at_each_batch_size():
+    out = run_main("dfx.bench", "mode=passes", "model=df_tiny", "calls=2", "warmup=1", "batch_sizes=[1,3]").stdout
+    # mt10's chunk: H = 8 steps of D = 4 → 32 discrete tokens, 8 continuous ones
+    assert "DF discrete pass (32 tokens) | DF continuous pass (8 tokens) | baseline step (8 tokens)" in out
+    rows = [line.split(" | ") for line in out.splitlines() if line.startswith(("| 1 |", "| 3 |"))]
+    assert [r[0] for r in rows] == ["| 1", "| 3"]
+    assert all(float(x.strip(" |")) > 0 for r in rows for x in r[1:])
+    bad = run_main("dfx.bench", "mode=passes", "model=fm_tiny", check=False)
+    assert bad.returncode != 0 and "model=fm_tiny is not a DF model" in bad.stderr
+
+
 @pytest.fixture(scope="module")
 def df_and_fm_checkpoints(tmp_path_factory, synthetic_root):
     ckpts = {}

@@ -130,6 +130,8 @@ def passes_bench(cfg, device) -> None:
 
     if cfg.model.method != "df":
         raise ConfigError(f"mode=passes times Discrete Forcing's two passes: model={cfg.model.name} is not a DF model")
+    if not cfg.batch_sizes or any(not isinstance(b, int) or b < 1 for b in cfg.batch_sizes):
+        raise ConfigError(f"batch_sizes={list(cfg.batch_sizes)} must list positive integers, e.g. batch_sizes=[1,50]")
     torch.manual_seed(0)
     df, fm = build_pair(cfg, device)
     where = torch.cuda.get_device_name(device) if device.type == "cuda" else f"CPU, {torch.get_num_threads()} threads"

@@ -16,19 +16,26 @@ from pathlib import Path
 log = logging.getLogger("dfx.provenance")
 
 
+def canonical(name: str) -> str:
+    """A distribution's name as pip compares it (``Jinja2`` = ``jinja2``, ``a_b`` = ``a-b``)."""
+    return name.strip().lower().replace("_", "-")
+
+
 def environment_lines() -> list[str]:
     """``python==X``, ``platform==X`` and ``name==version`` of every installed distribution, sorted."""
     packages = {}
     for dist in importlib.metadata.distributions():
-        name = (dist.metadata["Name"] or "").strip()
-        if name:
-            packages[name.lower().replace("_", "-")] = dist.version
+        name = dist.metadata["Name"] or ""
+        if name.strip():
+            packages[canonical(name)] = dist.version
     head = [f"python=={platform.python_version()}", f"platform=={platform.platform()}"]
     return head + [f"{name}=={version}" for name, version in sorted(packages.items())]
 
 
 def parse(text: str) -> dict[str, str]:
-    return dict(line.split("==", 1) for line in text.splitlines() if "==" in line)
+    """``name==version`` lines (an environment.txt, a ``pip freeze``) → {canonical name: version}."""
+    pairs = (line.split("==", 1) for line in text.splitlines() if "==" in line and not line.startswith("#"))
+    return {canonical(name): version.strip() for name, version in pairs}
 
 
 def differences(old: dict[str, str], new: dict[str, str]) -> list[str]:

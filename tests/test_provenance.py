@@ -51,7 +51,7 @@ def test_the_environment_is_the_one_requirements_lock_pins():
     from dfx.config import PROJECT_DIR
 
     lock = Path(PROJECT_DIR) / "requirements.lock"
-    pinned = {k.lower().replace("_", "-"): v for k, v in parse(lock.read_text()).items()}
+    pinned = parse(lock.read_text())
     installed = parse("\n".join(environment_lines()))
     assert {"torch", "lightning", "lerobot", "mujoco", "metaworld"} <= pinned.keys()
     assert [f"{k}: lock {v}, installed {installed.get(k)}" for k, v in pinned.items() if installed.get(k) != v] == []

@@ -272,4 +272,3 @@ def environment_notes(runs: list[Run]) -> list[str]:
     changed = sorted({line.split(":")[0] for other, _ in others for line in differences(dict(first), dict(other))})
     return [f"runs trained in {len(envs)} package environments (differing: {', '.join(changed)}; "
             f"`python -m dfx.provenance {first_runs[0].path} {others[0][1][0].path}`)"]
-

@@ -31,9 +31,11 @@ def pass_times(df, fm, state_dim: int, batch_sizes, calls: int, warmup: int, dev
     is compute-bound the discrete pass costs about H·D / H times a continuous one, so DF@2 is not the
     cost of two baseline steps there."""
     import statistics
-    import time
     from functools import partial
 
+    from dfx.timing.harness import Timer
+
+    timer = Timer(device)
     tasks = "pick up the puck and place it at the goal"
     lines = [
         f"| batch | DF discrete pass ({df.num_tokens} tokens) | DF continuous pass ({df.horizon} tokens) | "
@@ -55,14 +57,9 @@ def pass_times(df, fm, state_dim: int, batch_sizes, calls: int, warmup: int, dev
             ms = [[] for _ in passes]
             for i in range(warmup + calls):
                 for times, run in zip(ms, passes):
-                    if device.type == "cuda":
-                        torch.cuda.synchronize(device)
-                    start = time.perf_counter()
-                    run()
-                    if device.type == "cuda":
-                        torch.cuda.synchronize(device)
+                    elapsed = timer(run)
                     if i >= warmup:
-                        times.append((time.perf_counter() - start) * 1e3)
+                        times.append(elapsed)
         med = [statistics.median(t) for t in ms]
         lines.append(f"| {b} | {med[0]:.2f} | {med[1]:.2f} | {med[2]:.2f} | {med[0] / med[2]:.2f} |")
     return "\n".join(lines)

@@ -30,6 +30,8 @@ def test_passes_mode_times_each_pass_at_each_batch_size():
     assert all(float(x.strip(" |")) > 0 for r in rows for x in r[1:])
     bad = run_main("dfx.bench", "mode=passes", "model=fm_tiny", check=False)
     assert bad.returncode != 0 and "model=fm_tiny is not a DF model" in bad.stderr
+    bad = run_main("dfx.bench", "mode=passes", "model=df_tiny", "batch_sizes=[1,0]", check=False)
+    assert bad.returncode != 0 and "batch_sizes=[1, 0] must list positive integers" in bad.stderr
 
 
 @pytest.fixture(scope="module")

@@ -1,7 +1,7 @@
 # Tuning the LeRobot peers on mt10 (the tuning suite), one seed: a learning-rate grid around each
-# policy's LeRobot default (Diffusion Policy 1e-4, ACT 1e-5), and the task signal on/off at the default.
+# policy's LeRobot default (Diffusion Policy 1e-4, ACT 1e-5), then the task signal off at each chosen lr.
 #   python -m dfx.train --config-dir sweeps --config-name peer_tuning            # the lr grid (8 runs)
-#   python -m dfx.train --config-dir sweeps --config-name peer_tuning model.lr=1e-4 model.task_signal=none
+#   python -m dfx.train --config-dir sweeps --config-name peer_tuning model=<peer> model.lr=<chosen> model.task_signal=none
 #   python -m dfx.aggregate outputs/sweeps/peer_tuning
 # The chosen lr goes into conf/model/lerobot_*.yaml; RESULTS.md records every run of this grid.
 defaults:

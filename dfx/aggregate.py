@@ -2,7 +2,7 @@
 
 Runs → cells → table text → files: the steps live in ``dfx.report`` (``runs``: discovery and missing
 runs; ``cells``: means, intervals and paired Δ; ``tables``: the text; ``plots``: the figures).
-Writes ``<tables>/<sweep>.{md,tex,csv}`` (and ``.png`` for ``plot: scaling``/``nfe``): ``outputs/tables``
+Writes ``<tables>/<sweep>.{md,tex,csv}``, ``<sweep>-tasks.md`` (each row per task) (and ``.png`` for ``plot: scaling``/``nfe``): ``outputs/tables``
 for the project's own ``outputs/sweeps/<name>``, else a ``tables/`` folder inside the sweep folder.
 """
 
@@ -16,7 +16,7 @@ from dfx.errors import report_errors
 from dfx.report.cells import collect, paired_columns, paired_csv, pivot, reference_keys, row_key, same_row_columns
 from dfx.report.plots import nfe_plot, scaling_plot
 from dfx.report.runs import environment_notes, missing_includes, problems_of, sweep_runs, sweep_table_spec
-from dfx.report.tables import to_latex, to_markdown
+from dfx.report.tables import to_latex, to_markdown, to_task_markdown
 
 
 def default_tables_dir(sweep_dir: Path) -> Path:
@@ -72,6 +72,8 @@ def aggregate(
     paths["md"].write_text(to_markdown(table, suites, spec["title"], problems, paired, refs, verdicts, reference,
                                          environment_notes(runs)))
     paths["tex"].write_text(to_latex(table, suites, spec["title"]))
+    paths["tasks"] = out_dir / f"{name}-tasks.md"
+    paths["tasks"].write_text(to_task_markdown(cells, suites, spec["title"]))
     if spec.get("plot") == "scaling":
         paths["png"] = out_dir / f"{name}.png"
         scaling_plot(table, suites, paths["png"])

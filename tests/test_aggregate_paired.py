@@ -301,3 +301,18 @@ def test_runs_trained_in_different_package_environments_are_noted(tmp_path):
     assert "runs trained in 2 package environments (differing: numpy;" in note and "dfx.provenance" in note
     assert str(newer) in note
     assert "variant=new" in md.split("**Note:**")[0]  # the run stays in the table
+
+
+def test_the_per_task_table_averages_each_task_over_seeds(tmp_path):
+    sweep = tmp_path / "toy"
+    write_multirun(sweep, "toy", {"title": "toy table"})
+    for seed, (a, b) in enumerate(((1, 0), (1, 1), (0, 0))):  # task a: 2 of 3 seeds all succeed
+        write_run(sweep, "variant=new", seed, {"a": [a] * 10, "b": [b] * 10})
+    write_run(sweep, "variant=ref", 0, {"a": [0] * 10, "b": [1] * 10})
+    md = aggregate(sweep)["tasks"].read_text()
+    rows = {line.split(" | ")[0].strip("| "): [c.strip("*| ") for c in line.split(" | ")]
+            for line in md.splitlines() if line.startswith("| variant=")}
+    assert "| run | NFE | seeds | a | b | mean |" in md
+    assert rows["variant=new"][2:] == ["3", "66.7", "33.3", "50.0"]
+    assert rows["variant=ref"][2:] == ["1", "0.0", "100.0", "50.0"]
+    assert "| **66.7** |" in md and "| **100.0** |" in md  # each task's best is bold

@@ -20,6 +20,7 @@ from dfx.report.runs import Run, episode_records, evaluations
 class Cell:
     values: list[float] = field(default_factory=list)
     episodes: dict = field(default_factory=dict)  # seed → task → evaluation seed → success
+    tasks: dict = field(default_factory=dict)  # task → per-seed success (the per-task table)
 
     def mean(self) -> float:
         return float(np.mean(self.values)) if self.values else math.nan
@@ -49,6 +50,8 @@ def collect(runs: list[Run], eval_file: str | None = None) -> tuple[pd.DataFrame
             key = (run.row, int(nfe), run.suite)
             cell = cells.setdefault(key, Cell())
             cell.values.append(ev["success"])
+            for task, result in (ev.get("tasks") or {}).items():
+                cell.tasks.setdefault(task, []).append(result["success"])
             if details.get(str(nfe)) and all(details[str(nfe)].values()):
                 cell.episodes[run.seed] = details[str(nfe)]
             params = m["params"]

@@ -143,3 +143,23 @@ def to_markdown(table, suites, title, problems, paired=None, refs=None, verdicts
 def to_latex(table, suites, title) -> str:
     header, rows, bold = text_rows(table, suites)
     return latex_table(header, rows, title, bold)
+
+
+def to_task_markdown(cells: dict, suites: list[str], title: str) -> str:
+    """One table per suite: each row's success per task (mean over seeds), to see where rows differ."""
+    lines = [f"### {title}: per task", ""]
+    for suite in suites:
+        keys = sorted((k for k in cells if k[2] == suite), key=lambda k: (k[0], -k[1]))
+        tasks = list(dict.fromkeys(t for k in keys for t in cells[k].tasks))
+        if not tasks:
+            continue
+        header = ["run", "NFE", "seeds", *tasks, "mean"]
+        means = [[np.mean(cells[k].tasks[t]) if t in cells[k].tasks else math.nan for t in tasks] for k in keys]
+        rows = [[k[0], str(k[1]), str(len(cells[k].values)),
+                 *("—" if math.isnan(m) else f"{100 * m:.1f}" for m in row), f"{100 * cells[k].mean():.1f}"]
+                for k, row in zip(keys, means)]
+        bold = {(int(i), j + 3) for j, col in enumerate(np.array(means).T) if not np.isnan(col).all()
+                for i in np.flatnonzero(col == np.nanmax(col))}  # every tie: many tasks sit at 100
+        lines += [f"#### {suite}", "", markdown_table(header, rows, bold), ""]
+    lines.append("Success rate in % per task, mean over the row's seeds (each column's best in bold, ties included).")
+    return "\n".join(lines) + "\n"

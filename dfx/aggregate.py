@@ -2,8 +2,9 @@
 
 Runs → cells → table text → files: the steps live in ``dfx.report`` (``runs``: discovery and missing
 runs; ``cells``: means, intervals and paired Δ; ``tables``: the text; ``plots``: the figures).
-Writes ``<tables>/<sweep>.{md,tex,csv}``, ``<sweep>-tasks.md`` (each row per task) (and ``.png`` for ``plot: scaling``/``nfe``): ``outputs/tables``
-for the project's own ``outputs/sweeps/<name>``, else a ``tables/`` folder inside the sweep folder.
+Writes ``<tables>/<sweep>.{md,tex,csv}``, ``<sweep>-tasks.md`` (each row per task) and ``.png`` for
+``plot: scaling``/``nfe``: ``outputs/tables`` for the project's own ``outputs/sweeps/<name>``, else a
+``tables/`` folder inside the sweep folder.
 """
 
 from __future__ import annotations

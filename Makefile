@@ -3,9 +3,9 @@
 PY := .venv/bin/python
 ARGS ?=
 
-SWEEPS := $(filter-out latency,$(basename $(notdir $(wildcard sweeps/*.yaml))))
+SWEEPS := $(filter-out latency peer_tuning,$(basename $(notdir $(wildcard sweeps/*.yaml))))
 
-.PHONY: help install lock train test test-fast test-gpu lint clean-outputs table-latency $(addprefix table-,$(SWEEPS))
+.PHONY: help install lock train test test-fast test-gpu lint clean-outputs table-latency table-peer_tuning $(addprefix table-,$(SWEEPS))
 
 help: ## show this help
 	@awk 'BEGIN {FS = ":.*## "} /^[$$(a-zA-Z_%-][^:]*:.*## / {sub(/^\$$\(addprefix table-.*/, "table-<sweep>", $$1); \
@@ -29,7 +29,7 @@ test-fast: install ## the CPU tests without the slow ones (subprocess training: 
 test-gpu: install ## the CUDA tests (on a machine with a GPU)
 	$(PY) -m pytest -m gpu
 
-$(addprefix table-,$(SWEEPS)): table-%: install ## run a paper table's sweep and aggregate it: table-main table-ablation table-shared_layers table-alpha table-scaling
+$(addprefix table-,$(SWEEPS)): table-%: install ## run a paper table's sweep and aggregate it: table-main table-ablation table-shared_layers table-alpha table-scaling table-peers
 	$(PY) -m dfx.train --config-dir sweeps --config-name $* $(ARGS)
 	$(PY) -m dfx.aggregate outputs/sweeps/$*
 
@@ -43,6 +43,12 @@ table-latency: install ## the latency table: train on the dynamic task, re-evalu
 		$(PY) -m dfx.aggregate outputs/sweeps/latency --eval-file evals/latency_$$L.json \
 			--vs-eval-file evals/latency_none.json || exit 1; \
 	done
+
+table-peer_tuning: install ## the LeRobot peers' lr grid on mt10, then each peer without the task signal at its chosen lr (conf/model/lerobot_*.yaml)
+	$(PY) -m dfx.train --config-dir sweeps --config-name peer_tuning $(ARGS)
+	$(PY) -m dfx.train --config-dir sweeps --config-name peer_tuning model=lerobot_act model.lr=1e-4 model.task_signal=none $(ARGS)
+	$(PY) -m dfx.train --config-dir sweeps --config-name peer_tuning model=lerobot_diffusion model.lr=3e-4 model.task_signal=none $(ARGS)
+	$(PY) -m dfx.aggregate outputs/sweeps/peer_tuning
 
 bench: install ## CPU latency table: DF@2 vs baseline@10/4/2 at the CPU preset (outputs/bench/df_small)
 	$(PY) -m dfx.bench model=df_small $(ARGS)

@@ -11,6 +11,9 @@ eval:
   nfe: ${model.eval_nfe[0]}   # tuning reads one setting: Diffusion Policy at DDIM 10, ACT at its one pass
 table:
   title: "Peer tuning on mt10 (success rate, one seed)"
+  delta_vs:   # the task signal's effect: each peer without it against the same lr with it, paired episode by episode
+    model.lr=0.0001,model.task_signal=none,model=lerobot_act: model.lr=0.0001,model=lerobot_act@1
+    model.lr=0.0003,model.task_signal=none,model=lerobot_diffusion: model.lr=0.0003,model=lerobot_diffusion@10
 hydra:
   mode: MULTIRUN
   sweeper:

@@ -22,4 +22,27 @@ def test_every_sweep_config_has_a_table_target():
                 assert "dfx.reevaluate sweep=outputs/sweeps/latency latency=$L" in after and setting in after
             assert "dfx.aggregate outputs/sweeps/latency --eval-file evals/latency_$L.json" in after
             continue
+        if sweep == "peer_tuning":  # the lr grid, then each peer without the task signal at its chosen lr
+            assert_task_signal_runs_use_the_chosen_lr(lines[train + 1 : -1])
+            assert lines[-1] == ".venv/bin/python -m dfx.aggregate outputs/sweeps/peer_tuning"
+            continue
         assert lines[train + 1] == f".venv/bin/python -m dfx.aggregate outputs/sweeps/{sweep}"
+
+
+def assert_task_signal_runs_use_the_chosen_lr(lines):
+    """Each peer's run without the task signal takes the lr its preset holds (the tuned one), and the
+    tuning table pairs it with the grid's run at that lr."""
+    import yaml
+
+    table = yaml.safe_load((Path(PROJECT_DIR) / "sweeps" / "peer_tuning.yaml").read_text())["table"]
+    peers = {}
+    for line in lines:
+        overrides = dict(o.split("=", 1) for o in line.split() if "=" in o and not o.startswith("--"))
+        assert overrides["model.task_signal"] == "none", line
+        peers[overrides["model"]] = float(overrides["model.lr"])
+    assert set(peers) == {"lerobot_act", "lerobot_diffusion"}
+    for peer, lr in peers.items():
+        preset = yaml.safe_load((Path(PROJECT_DIR) / "conf" / "model" / f"{peer}.yaml").read_text())
+        assert lr == float(preset["lr"]), f"{peer}: the Makefile runs lr {lr}, the preset holds {preset['lr']}"
+        row = f"model.lr={lr!r},model.task_signal=none,model={peer}"
+        assert table["delta_vs"][row].startswith(f"model.lr={lr!r},model={peer}@")

@@ -14,7 +14,8 @@ def test_every_sweep_config_has_a_table_target():
             ["make", "-n", f"table-{sweep}", "ARGS=seed=0"], cwd=PROJECT_DIR, capture_output=True, text=True
         )
         assert proc.returncode == 0, proc.stderr
-        lines = proc.stdout.splitlines()
+        # under `make test`, the nested make also prints "make[1]: Entering/Leaving directory" lines
+        lines = [line for line in proc.stdout.splitlines() if not line.startswith("make[")]
         train = lines.index(f".venv/bin/python -m dfx.train --config-dir sweeps --config-name {sweep} seed=0")
         after = "\n".join(lines[train + 1 :])
         if sweep == "latency":  # re-evaluated under each latency setting, one table per setting

@@ -11,11 +11,12 @@ def test_every_sweep_config_has_a_table_target():
     assert {"main", "ablation", "shared_layers", "alpha", "scaling"} <= set(sweeps)
     for sweep in sweeps:
         proc = subprocess.run(
-            ["make", "-n", f"table-{sweep}", "ARGS=seed=0"], cwd=PROJECT_DIR, capture_output=True, text=True
+            # --no-print-directory: under `make test` a nested make would print "Entering directory" lines
+            ["make", "-n", "--no-print-directory", f"table-{sweep}", "ARGS=seed=0"],
+            cwd=PROJECT_DIR, capture_output=True, text=True,
         )
         assert proc.returncode == 0, proc.stderr
-        # under `make test`, the nested make also prints "make[1]: Entering/Leaving directory" lines
-        lines = [line for line in proc.stdout.splitlines() if not line.startswith("make[")]
+        lines = proc.stdout.splitlines()
         train = lines.index(f".venv/bin/python -m dfx.train --config-dir sweeps --config-name {sweep} seed=0")
         after = "\n".join(lines[train + 1 :])
         if sweep == "latency":  # re-evaluated under each latency setting, one table per setting

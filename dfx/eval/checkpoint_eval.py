@@ -108,7 +108,7 @@ def evaluate_checkpoint(
     Every argument is checked before any rollout; with ``overwrite=False`` an existing ``out`` is an error.
     """
     from dfx.config import ConfigError, checked_nfes
-    from dfx.eval.closed_loop import evaluate_policy, nfe_list
+    from dfx.eval.closed_loop import PROTOCOL, evaluate_policy, nfe_list
     from dfx.policies.checkpoint import check_compatible, load_policy
 
     for key, value in (("episodes_per_task", episodes_per_task), ("batch_size", batch_size), ("max_steps", max_steps)):
@@ -131,6 +131,7 @@ def evaluate_checkpoint(
     if out.exists() and not overwrite:
         raise ConfigError(f"{out} exists: pass overwrite=true to replace it, or out=<another file>")
     results = {
+        "protocol": PROTOCOL,
         "checkpoint": str(ckpt),
         "model": cfg.model.name,
         "method": cfg.model.method,

@@ -1,8 +1,10 @@
 """Closed-loop evaluation on Meta-World (SPEC §7): paired seeds, whole chunks, batched policy calls.
 
 Every checkpoint sees the same evaluation seeds (disjoint from demonstration seeds), so two
-variants are compared episode by episode. The policy predicts a chunk of H actions for all
-running episodes at once; all H are executed before replanning. An episode succeeds if the task
+variants are compared episode by episode, and each episode draws its sampling noise from its own
+generator keyed by (task, evaluation index, call index), so it gets the same noise whichever other
+episodes share its batch. The policy predicts a chunk of H actions for all running episodes at
+once; all H are executed before replanning. An episode succeeds if the task
 reports success at any step (it stops there), fails after ``max_steps``, and a simulator fault
 ends only that episode, recorded with its reason.
 """
@@ -20,6 +22,11 @@ from dfx.eval.stats import stratified_bootstrap_ci, wilson_interval
 
 log = logging.getLogger(__name__)
 
+# The evaluation protocol's version, recorded in every results file; tables never mix two.
+# 1: one noise generator per task, shared by the batch (before 2026-12-18).
+# 2: one generator per episode and policy call (episode_generator).
+PROTOCOL = 2
+
 
 @dataclass
 class EpisodeResult:
@@ -30,10 +37,21 @@ class EpisodeResult:
     done: bool = False
 
 
+def episode_generator(task: str, index: int, call: int) -> torch.Generator:
+    """The noise of evaluation episode ``index`` of ``task`` at its ``call``-th policy call."""
+    import zlib
+
+    key = np.random.SeedSequence([zlib.crc32(task.encode()), index, call]).generate_state(2, np.uint32)
+    return torch.Generator().manual_seed(int(key[0]) << 32 | int(key[1]))
+
+
 def rollout_batch(
-    policy, envs, seeds, instruction, nfe, max_steps, generator, call_times, progress=None, latency=None
+    policy, envs, seeds, instruction, nfe, max_steps, noise_keys, call_times, progress=None, latency=None
 ) -> list[EpisodeResult]:
     """Run ``len(seeds)`` episodes of one task together (one env per episode).
+
+    ``noise_keys``: one ``(task, evaluation index)`` per episode (its noise: :func:`episode_generator`),
+    or None for torch's global generator.
 
     ``latency`` (:class:`dfx.eval.latency.Latency`): the world moves on for ``k`` steps per call, each
     episode holding its last action (a robot's previous chunk is used up at replanning), and the new
@@ -45,10 +63,14 @@ def rollout_batch(
     obs = {i: reset(env, s) for i, (env, s) in enumerate(zip(envs, seeds))}
     running = list(obs)
     last: dict[int, np.ndarray] = {}  # each episode's last executed action (a robot at rest before its first)
+    calls = dict.fromkeys(obs, 0)  # policy calls so far, per episode
     while running:
         state = torch.from_numpy(np.stack([obs[i] for i in running]))
+        generators = None if noise_keys is None else [episode_generator(*noise_keys[i], calls[i]) for i in running]
+        for i in running:
+            calls[i] += 1
         start = time.perf_counter()
-        chunk = policy.predict_chunk(state, [instruction] * len(running), nfe=nfe, generator=generator).numpy()
+        chunk = policy.predict_chunk(state, [instruction] * len(running), nfe=nfe, generator=generators).numpy()
         call_times.append(time.perf_counter() - start)
         k = latency.delay_steps(call_times[-1]) if latency is not None else 0
         for row, i in enumerate(list(running)):
@@ -113,15 +135,14 @@ def evaluate_policy(
     for task in check_tasks(tasks):
         seeds = [episode_seed(task, "eval", i) for i in range(episodes_per_task)]
         envs = [make_env(task, env_options) for _ in range(min(batch_size, episodes_per_task))]
-        generator = torch.Generator().manual_seed(seeds[0])  # same noise policy for every checkpoint
         episodes = []
         # episodes done of this task (a terminal only: disable=None turns the bar off in logs and CI)
         bar = tqdm(total=len(seeds), desc=f"eval {task} NFE={nfe}", unit="ep", leave=False, disable=None)
         for b in range(0, len(seeds), len(envs)):
             batch = seeds[b : b + len(envs)]
+            keys = [(task, j) for j in range(b, b + len(batch))]
             episodes += rollout_batch(
-                policy, envs[: len(batch)], batch, INSTRUCTIONS[task], nfe, max_steps, generator, call_times, bar,
-                delay,
+                policy, envs[: len(batch)], batch, INSTRUCTIONS[task], nfe, max_steps, keys, call_times, bar, delay,
             )
         bar.close()
         for env in envs:
@@ -138,6 +159,7 @@ def evaluate_policy(
         log.info("%-28s success %.2f (%d/%d)", task, k / len(episodes), k, len(episodes))
     groups = [[e["success"] for e in t["episodes_detail"]] for t in per_task.values()]
     out = {
+        "protocol": PROTOCOL,
         "nfe": nfe_used,
         "success": float(np.mean([t["success"] for t in per_task.values()])),
         "success_ci95": stratified_bootstrap_ci(groups),

@@ -67,11 +67,10 @@ class ActionPolicy(nn.Module):
         raise NotImplementedError
 
     def noise(self, batch_size: int, device, generator: torch.Generator | None) -> torch.Tensor:
-        """ε for one call; a seeded ``generator`` makes evaluation deterministic (SPEC §5)."""
-        shape = (batch_size, self.horizon, self.action_dim)
-        if generator is None:
-            return torch.randn(shape, device=device)
-        return torch.randn(shape, generator=generator, device=generator.device).to(device)
+        """ε for one call; a seeded ``generator`` (or one per row) makes evaluation deterministic (SPEC §5)."""
+        from dfx.policies.noise import randn
+
+        return randn((batch_size, self.horizon, self.action_dim), generator, device)
 
     @torch.inference_mode()
     def predict_chunk(

@@ -175,12 +175,14 @@ class LeRobotPeerPolicy(nn.Module):
         from lerobot.processor import TransitionKey
         from lerobot.processor.converters import create_transition
 
+        from dfx.policies.noise import randn
+
         self.peer.reset()  # a whole chunk from the current observation, never a queued one
         batch = self._with_obs_steps(self._normalized(self.split(state, tasks)))
         if self.kind == "diffusion":
             self.peer.diffusion.num_inference_steps = int(nfe or self.default_nfe)
             shape = (len(state), self.horizon, self.action_dim)
-            noise = torch.randn(shape, generator=generator) if generator is not None else None
+            noise = randn(shape, generator) if generator is not None else None
             chunk = self.peer.predict_action_chunk(batch, noise=noise)
         else:
             if nfe not in (None, 1):

@@ -54,6 +54,36 @@ def test_evaluation_is_paired_and_deterministic(tiny_mw_checkpoint, tmp_path):
     assert da == db
 
 
+def test_an_episodes_noise_does_not_depend_on_its_batch(tiny_mw_checkpoint, tmp_path):
+    """Protocol 2: episode j draws its noise from (task, j, call), so batch size (which episodes share a
+    call) changes nothing, and the record says which protocol made it."""
+    from dfx.eval.closed_loop import PROTOCOL
+
+    runs = [
+        evaluate_checkpoint(tiny_mw_checkpoint, episodes_per_task=3, max_steps=24, batch_size=bs,
+                            out=tmp_path / f"bs{bs}.json", tensorboard=False)
+        for bs in (1, 3)
+    ]
+    one, three = (r["by_nfe"]["2"]["tasks"]["reach-v3"]["episodes_detail"] for r in runs)
+    assert one == three
+    assert runs[0]["protocol"] == runs[0]["by_nfe"]["2"]["protocol"] == PROTOCOL == 2
+
+
+def test_episode_generators_are_keyed_by_task_index_and_call():
+    from dfx.eval.closed_loop import episode_generator
+    from dfx.policies.noise import randn
+
+    draw = lambda *key: torch.randn(3, generator=episode_generator(*key))  # noqa: E731
+    assert torch.equal(draw("reach-v3", 4, 1), draw("reach-v3", 4, 1))
+    for other in (("push-v3", 4, 1), ("reach-v3", 5, 1), ("reach-v3", 4, 2)):
+        assert not torch.equal(draw("reach-v3", 4, 1), draw(*other))
+    gens = lambda: [episode_generator("reach-v3", j, 0) for j in range(3)]  # noqa: E731
+    rows = randn((3, 2, 4), gens())
+    assert torch.equal(rows[1], randn((1, 2, 4), gens()[1:2])[0])  # a row is its own generator's draw
+    with pytest.raises(ValueError, match="one per row"):
+        randn((2, 2, 4), gens())
+
+
 class NaNPolicy:
     """Stands in for a policy that breaks on the first episode of the batch (its first call only)."""
 

@@ -5,7 +5,7 @@ ARGS ?=
 
 SWEEPS := $(filter-out latency peer_tuning,$(basename $(notdir $(wildcard sweeps/*.yaml))))
 
-.PHONY: help install lock train test test-fast test-gpu lint clean-outputs table-latency table-peer_tuning $(addprefix table-,$(SWEEPS))
+.PHONY: help install lock train test test-fast test-gpu gpu-check lint clean-outputs table-latency table-peer_tuning $(addprefix table-,$(SWEEPS))
 
 help: ## show this help
 	@awk 'BEGIN {FS = ":.*## "} /^[$$(a-zA-Z_%-][^:]*:.*## / {sub(/^\$$\(addprefix table-.*/, "table-<sweep>", $$1); \
@@ -56,6 +56,9 @@ bench: install ## CPU latency table: DF@2 vs baseline@10/4/2 at the CPU preset (
 bench-gpu: install ## CUDA latency table at the paper's LIBERO scale (L=24, d=1024, H=8, D=7), bf16 ± CUDA graphs
 	timeout 300 $(PY) -m dfx.bench model=df_libero task.action_dim=7 context=random context_dim=2048 \
 		context_tokens=300 device=cuda bf16=true cuda_graphs=true calls=100 warmup=20 $(ARGS)
+
+gpu-check: install ## on a GPU machine: gpu tests, CUDA latency, one df_1b (and df_5b) optimizer step with peak memory; one report (outputs/gpu_check/report.md)
+	scripts/gpu_check.sh
 
 lint: install ## ruff
 	$(PY) -m ruff check dfx tests

@@ -10,3 +10,4 @@ max_steps: 500
 out: null                 # null = <run dir>/evals/<suite>-nfe<...>-<N>ep.json (the run's results.json is training's)
 overwrite: false          # replace an existing out file
 latency: none             # none | measured | <ms> | paper | {method: {nfe: ms}}: the world moves on while the policy computes
+unfinished: false         # evaluate a checkpoint of a run that is still training or was stopped (recorded as such)

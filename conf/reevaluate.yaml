@@ -6,3 +6,4 @@ nfe: null                 # null = each run's own eval.nfe; or a number / list, 
 episodes_per_task: 50
 batch_size: 50
 name: null                # results file <run>/evals/<name>.json; null = latency_<setting>
+overwrite: false          # redo runs whose results file was made with other settings (else: refused, naming both)

@@ -59,6 +59,11 @@ hydra:
       $CONFIG
 
       ${hydra.help.footer}
+  output_subdir: null        # dfx.train writes .hydra/ itself, once it holds the run's lock (dfx/train.py)
+  job_logging:
+    handlers:
+      file:
+        delay: true            # train.log is opened at its first line, not when Hydra starts the job
   callbacks:
     plan:                   # before a -m sweep: validate every run, count finished ones, estimate time
       _target_: dfx.sweep.SweepPlan

@@ -16,7 +16,9 @@ from dfx.config import PROJECT_DIR
 from dfx.errors import report_errors
 from dfx.report.cells import collect, paired_columns, paired_csv, pivot, reference_keys, row_key, same_row_columns
 from dfx.report.plots import nfe_plot, scaling_plot
-from dfx.report.runs import environment_notes, missing_includes, problems_of, sweep_runs, sweep_table_spec
+from dfx.report.runs import (
+    check_sweep_folder, environment_notes, missing_includes, problems_of, sweep_runs, sweep_table_spec,
+)
 from dfx.report.tables import to_latex, to_markdown, to_task_markdown
 
 
@@ -38,8 +40,7 @@ def aggregate(
     Δ of each row against the same row in that evaluation file (e.g. latency against none) instead of
     against the sweep's reference row."""
     sweep_dir = Path(sweep_dir)
-    if not sweep_dir.is_dir():
-        raise SystemExit(f"no sweep directory {sweep_dir} (run the sweep first, e.g. `make table-{sweep_dir.name}`)")
+    check_sweep_folder(sweep_dir, "dfx.aggregate")
     out_dir = Path(out_dir) if out_dir else default_tables_dir(sweep_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     spec = sweep_table_spec(sweep_dir)
@@ -53,7 +54,12 @@ def aggregate(
     name += f"-vs-{Path(vs_eval_file).stem}" if vs_eval_file else ""
     paths = {ext: out_dir / f"{name}.{ext}" for ext in ("md", "tex", "csv")}
     if frame.empty:
-        paths["md"].write_text(f"### {spec['title']}\n\nno finished runs yet\n" + "".join(f"- {p}\n" for p in problems))
+        from dfx.report.tables import training_metrics_markdown
+
+        offline = [r for r in runs if r.done and not r.metrics.get("eval")]
+        text = (training_metrics_markdown(offline, spec["title"]) if offline and not eval_file
+                else f"### {spec['title']}\n\nno finished runs yet\n")
+        paths["md"].write_text(text + "".join(f"- {p}\n" for p in problems))
         return {"md": paths["md"]}
     reference = None
     if vs_eval_file:

@@ -16,15 +16,37 @@ def compose_cli(config_name: str, argv: list[str] | None = None) -> DictConfig:
     ``--cfg job`` prints the composed config and exits, as it does for ``dfx.train``.
     """
     args = list(sys.argv[1:] if argv is None else argv)
+    if "--help" in args or "-h" in args:
+        print(help_text(config_name))
+        raise SystemExit(0)
     show = "--cfg" in args
     if show:
         i = args.index("--cfg")
         del args[i : i + 2]
     cfg = compose_config(config_name, args)
+    missing = sorted(OmegaConf.missing_keys(cfg))
+    if missing:
+        from dfx.errors import ConfigError
+
+        raise ConfigError(
+            f"{', '.join(missing)} {'is' if len(missing) == 1 else 'are'} required: python -m dfx.{config_name} "
+            + " ".join(f"{k}=..." for k in missing) + f" (python -m dfx.{config_name} --help lists every option)"
+        )
     if show:
         print(OmegaConf.to_yaml(cfg), end="")
         raise SystemExit(0)
     return cfg
+
+
+def help_text(config_name: str) -> str:
+    """The CLI's own docstring, then its options: ``conf/<config_name>.yaml``, whose comments explain each."""
+    from pathlib import Path
+
+    main = sys.modules.get("__main__")
+    doc = (getattr(main, "__doc__", None) or "").strip()
+    options = (Path(CONF_DIR) / f"{config_name}.yaml").read_text().strip()
+    return (f"{doc}\n\n== Options (key=value on the command line; conf/{config_name}.yaml) ==\n\n{options}\n\n"
+            "--cfg job prints the composed configuration; HYDRA_FULL_ERROR=1 shows tracebacks")
 
 
 def compose_config(config_name: str, overrides: list[str], config_dir: str = CONF_DIR) -> DictConfig:

@@ -147,6 +147,10 @@ def validate_train_config(cfg: DictConfig) -> None:
         return
     from dfx.policies.configuration import policy_config
 
+    if m.method == "df":
+        checked_number(cfg, "alpha")  # a number; its range [0, 1] is checked with the policy config
+        if not is_int(cfg.get("shared_layers")):  # its range (0..depth) is checked with the policy config
+            checked_number(cfg, "shared_layers", integer=True, low=0)
     policy_config(cfg)  # every DF / baseline setting, checked where it is defined
     validate_run_settings(cfg)
     if m.encoder.get("type") == "vlm":
@@ -155,15 +159,40 @@ def validate_train_config(cfg: DictConfig) -> None:
         check_vlm_config(m.encoder)
 
 
+def checked_number(cfg: DictConfig, key: str, integer: bool = False, low=None, high=None, low_open=False):
+    """The value at ``key`` if it is a number (an integer with ``integer``) within [low, high] (low
+    excluded with ``low_open``), else a ConfigError naming the key, the value and the range."""
+    value = OmegaConf.select(cfg, key, default=None)
+    kind = "an integer" if integer else "a number"
+    bounds = []
+    if low is not None:
+        bounds.append(f"{'>' if low_open else '>='} {low}")
+    if high is not None:
+        bounds.append(f"<= {high}")
+    wanted = f"{kind}{' ' + ' and '.join(bounds) if bounds else ''}"
+    ok = is_int(value) if integer else (isinstance(value, (int, float)) and not isinstance(value, bool))
+    if ok and low is not None:
+        ok = value > low if low_open else value >= low
+    if ok and high is not None:
+        ok = value <= high
+    require(ok, f"{key}={value!r} must be {wanted}")
+    return value
+
+
 def validate_run_settings(cfg: DictConfig) -> None:
     """Data, trainer, optimizer and evaluation keys every model shares."""
     m = cfg.model
-    require(isinstance(cfg.data.horizon, int) and cfg.data.horizon >= 1, "data.horizon must be an integer >= 1")
-    require(cfg.data.batch_size >= 1, f"data.batch_size={cfg.data.batch_size!r} must be >= 1")
-    require(0.0 <= cfg.data.val_fraction < 1.0, f"data.val_fraction={cfg.data.val_fraction!r} must be in [0, 1)")
-    require(cfg.trainer.max_steps >= 1, f"trainer.max_steps={cfg.trainer.max_steps!r} must be >= 1")
-    lr = cfg.optim.optimizer.lr
-    require(lr > 0, f"optim.optimizer.lr={lr!r} must be > 0 (the model preset sets it: model.lr)")
+    checked_number(cfg, "seed", integer=True, low=0, high=2**32 - 1)
+    checked_number(cfg, "data.horizon", integer=True, low=1)
+    checked_number(cfg, "data.batch_size", integer=True, low=1)
+    checked_number(cfg, "data.val_fraction", low=0.0)
+    require(cfg.data.val_fraction < 1.0, f"data.val_fraction={cfg.data.val_fraction!r} must be in [0, 1)")
+    checked_number(cfg, "trainer.max_steps", integer=True, low=1)
+    for key in ("model.lr", "optim.optimizer.lr"):
+        checked_number(cfg, key, low=0, low_open=True)
+    checked_number(cfg, "optim.min_lr", low=0)
+    checked_number(cfg, "optim.warmup_steps", integer=True, low=0)
+    checked_number(cfg, "optim.optimizer.weight_decay", low=0)
     fused = cfg.optim.get("fused", "auto")
     require(fused is True or fused is False or fused == "auto", f"optim.fused={fused!r} must be true, false or auto")
     ev = cfg.eval
@@ -179,3 +208,42 @@ def validate_run_settings(cfg: DictConfig) -> None:
 
     for n in nfes:  # eval.latency must be chargeable at every NFE evaluated
         parse(to_plain(ev.get("latency")), m.method, n)
+
+
+DF_ONLY = ("shared_layers", "alpha", "train_source", "order", "comm", "source", "variant")  # DF's table knobs
+
+
+def override_key(override: str) -> str:
+    return override.split("=", 1)[0].lstrip("~+")
+
+
+def check_overrides(cfg: DictConfig, overrides: list[str]) -> None:
+    """Every setting on the command line is read by something: a ``+key`` adds a key no part of dfx
+    reads, and DF's own knobs mean nothing to a baseline or a LeRobot peer (they would only rename its
+    run directory)."""
+    import difflib
+
+    leaves: dict[str, str] = {}
+    for path in flat_keys(OmegaConf.to_container(cfg, resolve=False)):
+        leaves.setdefault(path.rsplit(".", 1)[-1], path)
+    for override in overrides:
+        key = override_key(override)
+        if override.startswith("+") and not override.startswith("++"):
+            name = key.rsplit(".", 1)[-1]
+            close = difflib.get_close_matches(name, [k for k in leaves if leaves[k] != key], n=2, cutoff=0.6)
+            hint = f" (did you mean {' or '.join(leaves[c] for c in close)}?)" if close else ""
+            raise ConfigError(
+                f"{override}: no part of dfx reads {key!r}{hint}; `python -m dfx.train --help` lists every key"
+            )
+        top = key.split(".", 1)[0]
+        require(
+            cfg.model.method == "df" or top not in DF_ONLY,
+            f"{override} is a Discrete Forcing setting, but model={cfg.model.name} ({cfg.model.method}) does "
+            f"not read it: drop it, or train a DF preset (model=df_small)",
+        )
+
+
+def flat_keys(node, prefix: str = "") -> list[str]:
+    if isinstance(node, dict):
+        return [k for key, value in node.items() if key != "hydra" for k in flat_keys(value, f"{prefix}{key}.")]
+    return [prefix.rstrip(".")]

@@ -53,6 +53,11 @@ def report_errors(func):
     def wrapper(*args, **kwargs):
         try:
             return func(*args, **kwargs)
+        except KeyboardInterrupt:
+            # results files are written whole (dfx.atomic) and checkpoints by Lightning: nothing is half-written
+            print("interrupted: nothing partial was written; run the same command again to start over "
+                  "(training resumes from its last checkpoint)", file=sys.stderr, flush=True)
+            raise SystemExit(130) from None
         except Exception as err:
             if full_errors() or not is_user_error(err):
                 raise

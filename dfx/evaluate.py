@@ -38,6 +38,7 @@ def main(argv: list[str] | None = None) -> None:
         overwrite=bool(cfg.overwrite),
         reevaluation=True,  # never onto the training run's own results.json unless out= says so
         latency=to_plain(cfg.get("latency")),
+        unfinished=bool(cfg.unfinished),
     )
     print_results(results)
 

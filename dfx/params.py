@@ -56,6 +56,15 @@ def main(argv: list[str] | None = None) -> None:
     if cfg.format not in ("table", "json"):
         raise SystemExit(f"format={cfg.format!r} must be 'table' or 'json'")
     report = parameter_report(meta_policy(cfg))
+    memory = None
+    if cfg.model.method in ("df", "fm"):
+        from dfx.training.memory import available_bytes, estimate
+
+        est = estimate(cfg, report["total"])
+        avail, what = available_bytes(cfg)
+        memory = {"training_bytes_per_device": est.total_bytes, "state_bytes_per_device": est.state_bytes,
+                  "activation_bytes_per_device": est.activation_bytes, "devices": est.devices,
+                  "fits": est.total_bytes <= 0.9 * avail, "available": what}
     if cfg.format == "json":
         print(
             json.dumps(
@@ -65,11 +74,15 @@ def main(argv: list[str] | None = None) -> None:
                     "depth": cfg.model.get("depth"),
                     "shared_layers": cfg.shared_layers,
                     **report,
+                    "memory": memory,
                 }
             )
         )
     else:
         print(format_table(cfg.model.name, cfg, report))
+        if memory is not None:
+            print(f"training memory (estimate): {est.describe()}; "
+                  f"{'fits' if memory['fits'] else 'does not fit'} ({what})")
 
 
 if __name__ == "__main__":

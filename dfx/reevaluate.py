@@ -2,8 +2,9 @@
 
 Every finished run of the sweep, and of the sweeps its table includes (``table.include``), is rolled
 out again on its own suite and evaluation seeds, e.g. under an ``eval.latency`` setting, into
-``<run>/evals/<name>.json`` (never the training record). A run that already has that file is skipped,
-so an interrupted re-evaluation resumes. Then: ``python -m dfx.aggregate <sweep> --eval-file evals/<name>.json``.
+``<run>/evals/<name>.json`` (never the training record). A run whose file already holds this request's
+settings is skipped, so an interrupted re-evaluation resumes; one made with other settings is refused
+before any rollout (``overwrite=true`` redoes it). Then: ``python -m dfx.aggregate <sweep> --eval-file evals/<name>.json``.
 """
 
 from __future__ import annotations
@@ -29,11 +30,10 @@ def results_name(latency, name: str | None) -> str:
 
 def sweep_runs(sweep: Path) -> list:
     """Finished runs of ``sweep`` and of the sweeps its table includes."""
-    from dfx.report.runs import missing_includes, sweep_table_spec
+    from dfx.report.runs import check_sweep_folder, missing_includes, sweep_table_spec
     from dfx.report.runs import sweep_runs as all_runs
 
-    if not sweep.is_dir():
-        raise ConfigError(f"sweep={sweep} is not a folder: run the sweep first (python -m dfx.train --config-dir ...)")
+    check_sweep_folder(sweep, "dfx.reevaluate")
     spec = sweep_table_spec(sweep)
     for line in missing_includes(sweep, spec):  # those runs are not re-evaluated; the table names them too
         log.warning(line)
@@ -52,21 +52,49 @@ def own_nfes(nfe, method: str) -> list[int] | None:
 
 
 def reevaluate(sweep: Path, latency=None, nfe=None, episodes_per_task: int = 50, batch_size: int = 50,
-               name: str | None = None) -> list[Path]:
-    from dfx.eval.checkpoint_eval import evaluate_checkpoint
+               name: str | None = None, overwrite: bool = False) -> list[Path]:
+    """Every finished run of ``sweep`` into ``evals/<name>.json``. A run whose file already answers this
+    request (same settings) is skipped, so an interrupted re-evaluation resumes; a file made with other
+    settings is refused, naming both, before any rollout (``overwrite=True`` redoes it)."""
+    from dfx.eval.checkpoint_eval import describe_settings, evaluate_checkpoint, evaluation_settings
+    from dfx.eval.closed_loop import PROTOCOL, nfe_list
 
-    written = []
+    plan, conflicts = [], []
     for run in sweep_runs(Path(sweep)):
-        cfg = OmegaConf.load(RunDir(run.path).config_path)
-        nfes = own_nfes(nfe, cfg.model.method)
         record = RunDir(run.path)
+        cfg = OmegaConf.load(record.config_path)
+        nfes = own_nfes(nfe, cfg.model.method) or nfe_list(to_plain(cfg.eval.nfe), cfg.model.eval_nfe[0])
         out = record.eval_path(results_name(latency, name))
-        if out.is_file():
-            log.info("%s exists: skipped", out)
+        if out.is_file() and not overwrite:
+            import json
+
+            old = evaluation_settings(json.loads(out.read_text()))
+            wanted = {**old, "protocol": PROTOCOL, "suite": cfg.task.name, "episodes_per_task": episodes_per_task,
+                      "max_steps": cfg.task.max_episode_steps, "latency": latency if latency is not None else "none",
+                      "nfe": sorted(nfes)}
+            if "batch_size" in old or wanted["latency"] == "measured":
+                wanted["batch_size"] = batch_size
+            if old == wanted:
+                log.info("%s exists with these settings: skipped", out)
+                continue
+            differ = {k for k in wanted if wanted[k] != old.get(k)}
+            conflicts.append(
+                f"{out} holds {describe_settings({k: old.get(k) for k in sorted(differ)})}, this request "
+                f"{describe_settings({k: wanted[k] for k in sorted(differ)})}"
+            )
             continue
+        plan.append((record, cfg, nfes, out))
+    if conflicts:
+        raise ConfigError(
+            f"{len(conflicts)} results file(s) were made with other settings than this request:\n  "
+            + "\n  ".join(conflicts[:5]) + ("\n  ..." if len(conflicts) > 5 else "")
+            + "\npass overwrite=true to redo them, or name=<another file name> to keep both"
+        )
+    written = []
+    for record, cfg, nfes, out in plan:
         evaluate_checkpoint(
-            record.last_checkpoint, cfg.task, nfes or cfg.eval.nfe, episodes_per_task,
-            batch_size, cfg.task.max_episode_steps, out, tensorboard=False, overwrite=False, latency=latency,
+            record.last_checkpoint, cfg.task, nfes, episodes_per_task,
+            batch_size, cfg.task.max_episode_steps, out, tensorboard=False, overwrite=overwrite, latency=latency,
         )
         written.append(out)
     return written
@@ -77,7 +105,8 @@ def main(argv: list[str] | None = None) -> None:
     logging.basicConfig(level=logging.INFO, format="[%(name)s] %(message)s")
     cfg = compose_cli("reevaluate", argv)
     latency = to_plain(cfg.latency)
-    written = reevaluate(Path(cfg.sweep), latency, to_plain(cfg.nfe), cfg.episodes_per_task, cfg.batch_size, cfg.name)
+    written = reevaluate(Path(cfg.sweep), latency, to_plain(cfg.nfe), cfg.episodes_per_task, cfg.batch_size, cfg.name,
+                         bool(cfg.get("overwrite", False)))
     print(f"wrote {len(written)} results files; aggregate with: python -m dfx.aggregate {cfg.sweep} "
           f"--eval-file evals/{results_name(latency, cfg.name)}.json")
 

@@ -11,6 +11,7 @@ named by the run's overrides, not a timestamp, so relaunching the same command f
     results.json              that evaluation with every episode (paired Δ reads it)
     evals/<name>.json         later re-evaluations (dfx.evaluate, dfx.reevaluate); never results.json
     done                      written last: the run finished and its records can be trusted
+    .lock                     held (flock) by the process training the run
 
 A sweep directory holds run directories plus ``multirun.yaml`` (Hydra: the last launch) and
 ``launches.yaml`` (dfx: every launch's runs, so a sweep launched in parts knows what it expected).
@@ -35,6 +36,7 @@ OVERRIDES = ".hydra/overrides.yaml"
 LAST_CHECKPOINT = "checkpoints/last.ckpt"
 LAUNCHES = "launches.yaml"
 MULTIRUN = "multirun.yaml"
+LOCK = ".lock"
 
 
 @dataclass(frozen=True)
@@ -55,7 +57,33 @@ class RunDir:
         return (self.path / DONE).is_file()
 
     def mark_done(self) -> None:
-        (self.path / DONE).write_text(time.strftime("%Y-%m-%dT%H:%M:%S\n"))
+        from dfx.atomic import write_text
+
+        write_text(self.path / DONE, time.strftime("%Y-%m-%dT%H:%M:%S\n"))
+
+    def state(self) -> str | None:
+        """``finished``, ``training`` (another process holds its lock), ``stopped`` (unfinished, nobody
+        training it), or None for a folder that is not a dfx run directory (no config.yaml)."""
+        if self.done:
+            return "finished"
+        if not self.config_path.is_file():
+            return None
+        import fcntl
+
+        lock = self.path / LOCK
+        if not lock.is_file():
+            return "stopped"
+        with open(lock) as handle:
+            try:
+                fcntl.flock(handle, fcntl.LOCK_SH | fcntl.LOCK_NB)
+            except BlockingIOError:
+                return "training"
+            fcntl.flock(handle, fcntl.LOCK_UN)
+        return "stopped"
+
+    @property
+    def lock_path(self) -> Path:
+        return self.path / LOCK
 
     @property
     def metrics_path(self) -> Path:
@@ -65,7 +93,9 @@ class RunDir:
         return json.loads(self.metrics_path.read_text())
 
     def write_metrics(self, metrics: dict) -> None:
-        self.metrics_path.write_text(json.dumps(metrics, indent=2, default=str))
+        from dfx.atomic import write_json
+
+        write_json(self.metrics_path, metrics, default=str)
 
     @property
     def results_path(self) -> Path:

@@ -18,7 +18,7 @@ import hydra
 from hydra.core.hydra_config import HydraConfig
 from omegaconf import DictConfig
 
-from dfx.config import CONF_DIR, to_plain, validate_train_config
+from dfx.config import CONF_DIR, check_overrides, to_plain, validate_train_config
 from dfx.errors import BusyError, report_errors
 from dfx.rundir import RunDir
 
@@ -52,6 +52,41 @@ def remove_if_nothing_written(run_dir: Path) -> None:
             parent.rmdir()
 
 
+def write_hydra_files(cfg: DictConfig, run_dir: Path) -> None:
+    """``.hydra/{config,hydra,overrides}.yaml``, as Hydra would write them (conf/train.yaml sets
+    ``hydra.output_subdir: null`` so that Hydra writes nothing before the run's lock is held)."""
+    from omegaconf import OmegaConf
+
+    from dfx.atomic import write_text
+
+    hydra_cfg = HydraConfig.get()
+    folder = run_dir / ".hydra"
+    write_text(folder / "config.yaml", OmegaConf.to_yaml(cfg))
+    write_text(folder / "hydra.yaml", OmegaConf.to_yaml(OmegaConf.create({"hydra": hydra_cfg})))
+    write_text(folder / "overrides.yaml", OmegaConf.to_yaml(hydra_cfg.overrides.task))
+
+
+def unapplied_eval_settings(cfg: DictConfig, record: RunDir) -> list[str]:
+    """Lines naming the ``eval.*`` settings of this launch that the finished run's evaluation did not use,
+    and the command that evaluates with them (a relaunch never re-evaluates)."""
+    from omegaconf import OmegaConf
+
+    if not record.config_path.is_file():
+        return []
+    used = to_plain(OmegaConf.load(record.config_path).get("eval")) or {}
+    asked = to_plain(cfg.get("eval")) or {}
+    differ = [k for k in sorted(asked) if asked.get(k) != used.get(k)]
+    if not differ:
+        return []
+    shown = ", ".join(f"eval.{k}={asked[k]} (run used {used.get(k)})" for k in differ)
+    args = {"nfe": "nfe", "episodes_per_task": "episodes_per_task", "batch_size": "batch_size", "latency": "latency"}
+    cli = " ".join(f"{args[k]}={str(asked[k]).replace(' ', '')}" for k in differ if k in args)
+    return [
+        f"warning: not applied to this finished run: {shown}",
+        f"  to evaluate with them: python -m dfx.evaluate ckpt='{record.last_checkpoint}' {cli}",
+    ]
+
+
 def run(cfg: DictConfig, run_dir: Path) -> None:
     from dfx.training.run import train
 
@@ -59,7 +94,10 @@ def run(cfg: DictConfig, run_dir: Path) -> None:
     if record.done:
         metrics = record.read_metrics()
         print(f"already finished (delete {run_dir} to run it again):\n{summary_table(metrics)}")
+        for line in unapplied_eval_settings(cfg, record):
+            print(line)
         return
+    write_hydra_files(cfg, run_dir)  # only now, under the run's lock: a refused launch never rewrites them
     metrics = train(cfg, run_dir)
     if not metrics["is_global_zero"]:
         return  # under DDP only rank 0 evaluates and writes the run's records
@@ -75,6 +113,7 @@ def run(cfg: DictConfig, run_dir: Path) -> None:
             cfg.eval.batch_size,
             cfg.task.max_episode_steps,
             latency=to_plain(cfg.eval.get("latency")),
+            run_state="finished",  # training has just ended in this process, which holds the run's lock
         )
         metrics["eval"] = {nfe: without_episode_details(r) for nfe, r in results["by_nfe"].items()}
     record.write_metrics(metrics)
@@ -91,6 +130,10 @@ def main(cfg: DictConfig) -> None:
     run_dir = Path(HydraConfig.get().runtime.output_dir)
     try:
         validate_train_config(cfg)
+        check_overrides(cfg, list(HydraConfig.get().overrides.task))
+        from dfx.training.memory import check_fits
+
+        check_fits(cfg)  # before any data or model is built: a run that cannot fit says so now
         if launcher_rank() != 0:  # a DDP worker: rank 0 holds the run directory's lock
             return run(cfg, run_dir)
         with path_lock(run_dir / ".lock", f"run directory {run_dir}", wait=False):

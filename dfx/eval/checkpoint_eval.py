@@ -89,6 +89,40 @@ def latency_tag(latency) -> str:
     return str(latency) if latency in ("measured", "paper") else f"{float(latency):g}ms"
 
 
+def evaluation_settings(results: dict) -> dict:
+    """What decides a results file's numbers: two files with equal settings answer the same request."""
+    keys = ("protocol", "suite", "episodes_per_task", "max_steps", "latency", "global_step")
+    settings = {k: results.get(k) for k in keys}
+    settings["nfe"] = sorted(int(n) for n in results.get("by_nfe", {}))
+    if results.get("latency") == "measured":  # the charge depends on the batch's call time
+        settings["batch_size"] = results.get("batch_size")
+    return settings
+
+
+def describe_settings(settings: dict) -> str:
+    return ", ".join(f"{k}={v}" for k, v in settings.items() if v is not None)
+
+
+def check_model_matches_run(cfg, ckpt) -> None:
+    """A checkpoint in a run directory must be that run's: its model settings equal the run's config.yaml."""
+    from omegaconf import OmegaConf
+
+    from dfx.policies.checkpoint import CheckpointError
+
+    record = RunDir.of_checkpoint(ckpt)
+    if not record.config_path.is_file():
+        return
+    run_model = to_plain(OmegaConf.load(record.config_path).get("model")) or {}
+    ckpt_model = to_plain(cfg.get("model")) or {}
+    differ = sorted(k for k in set(run_model) | set(ckpt_model) if run_model.get(k) != ckpt_model.get(k))
+    if differ:
+        shown = "; ".join(f"model.{k}: checkpoint {ckpt_model.get(k)!r}, run {run_model.get(k)!r}" for k in differ[:4])
+        raise CheckpointError(
+            f"{ckpt} is not a checkpoint of the run it lies in ({record.config_path} differs: {shown}): "
+            "evaluate it where it was trained, or pass out=<file> outside that run directory"
+        )
+
+
 def evaluate_checkpoint(
     ckpt,
     task_cfg=None,
@@ -101,14 +135,22 @@ def evaluate_checkpoint(
     overwrite: bool = True,
     reevaluation: bool = False,
     latency=None,
+    unfinished: bool = False,
+    run_state: str | None = None,
 ) -> dict:
     """Roll out ``ckpt`` and write the results to ``out``; without ``out``, to the run's ``results.json``
     (the training record) or, with ``reevaluation``, to :func:`reevaluation_path` beside it.
 
     Every argument is checked before any rollout; with ``overwrite=False`` an existing ``out`` is an error.
+    The file is written whole or not at all (temporary name, then rename) under a lock that refuses a
+    second evaluation into the same file. A checkpoint of a run that is still training is evaluated only
+    with ``unfinished=True``; the file records the checkpoint's global step and the run's state
+    (``run_state`` when the caller knows it, e.g. dfx.train's own end-of-training evaluation).
     """
+    from dfx.atomic import check_writable, write_json
     from dfx.config import ConfigError, checked_nfes
     from dfx.eval.closed_loop import PROTOCOL, evaluate_policy, nfe_list
+    from dfx.locks import path_lock
     from dfx.policies.checkpoint import check_compatible, load_policy
 
     for key, value in (("episodes_per_task", episodes_per_task), ("batch_size", batch_size), ("max_steps", max_steps)):
@@ -117,43 +159,56 @@ def evaluate_checkpoint(
     policy, cfg = load_policy(ckpt)
     task_cfg = task_cfg if task_cfg is not None else cfg.task
     check_compatible(cfg, task_cfg)
+    check_model_matches_run(cfg, ckpt)
     nfes = nfe_list(checked_nfes(nfe, cfg.model.method, key="nfe"), policy.default_nfe)
     from dfx.eval.latency import parse
 
     for n in nfes:  # a latency setting that cannot be charged fails before any rollout
         parse(latency, cfg.model.method, n)
+    record = RunDir.of_checkpoint(ckpt)
+    state = run_state or record.state()
+    step = getattr(policy, "global_step", None)
+    if state == "training" and not unfinished:
+        raise ConfigError(
+            f"{ckpt} belongs to a run that is still training (checkpoint at step {step}): its numbers would "
+            "not be the run's. Wait for the run to finish, or pass unfinished=true to evaluate this "
+            "mid-training checkpoint (its file then records the step and the state)"
+        )
     if out:
         out = Path(out)
     elif reevaluation:
-        out = reevaluation_path(RunDir.of_checkpoint(ckpt).path, task_cfg.name, nfes, episodes_per_task, latency)
+        out = reevaluation_path(record.path, task_cfg.name, nfes, episodes_per_task, latency)
     else:
-        out = RunDir.of_checkpoint(ckpt).results_path
-    if out.exists() and not overwrite:
-        raise ConfigError(f"{out} exists: pass overwrite=true to replace it, or out=<another file>")
-    results = {
-        "protocol": PROTOCOL,
-        "checkpoint": str(ckpt),
-        "model": cfg.model.name,
-        "method": cfg.model.method,
-        "suite": task_cfg.name,
-        "episodes_per_task": episodes_per_task,
-        "max_steps": max_steps,
-        "latency": latency if latency is not None else "none",
-        "by_nfe": {},
-    }
-    for n in nfes:
-        log.info(
-            "evaluating %s at NFE=%d on %s (%d episodes per task)", cfg.model.name, n, task_cfg.name, episodes_per_task
-        )
-        results["by_nfe"][str(n)] = evaluate_policy(
-            policy, list(task_cfg.tasks), episodes_per_task, n, batch_size, max_steps, latency,
-            to_plain(task_cfg.get("env_options")),
-        )
-    run_dir = RunDir.of_checkpoint(ckpt).path
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(json.dumps(results, indent=2))
+        out = record.results_path
+    check_writable(out.parent, f"out={out}")
+    with path_lock(out.parent / f".{out.name}.lock", f"results file {out}", wait=False):
+        if out.exists() and not overwrite:
+            raise ConfigError(f"{out} exists: pass overwrite=true to replace it, or out=<another file>")
+        results = {
+            "protocol": PROTOCOL,
+            "checkpoint": str(ckpt),
+            "global_step": step,
+            "run_state": state,
+            "model": cfg.model.name,
+            "method": cfg.model.method,
+            "suite": task_cfg.name,
+            "episodes_per_task": episodes_per_task,
+            "max_steps": max_steps,
+            "batch_size": batch_size,
+            "latency": latency if latency is not None else "none",
+            "by_nfe": {},
+        }
+        for n in nfes:
+            log.info(
+                "evaluating %s at NFE=%d on %s (%d episodes per task)", cfg.model.name, n, task_cfg.name,
+                episodes_per_task,
+            )
+            results["by_nfe"][str(n)] = evaluate_policy(
+                policy, list(task_cfg.tasks), episodes_per_task, n, batch_size, max_steps, latency,
+                to_plain(task_cfg.get("env_options")),
+            )
+        write_json(out, results)
     log.info("wrote %s", out)
     if tensorboard and Path(ckpt).is_file():  # a LeRobot checkpoint folder has no dfx TensorBoard run
-        step = int(torch.load(ckpt, map_location="cpu", weights_only=False).get("global_step", 0))
-        log_to_tensorboard(run_dir / "tensorboard", results, step, chunk_figure(policy, cfg, nfes))
+        log_to_tensorboard(record.path / "tensorboard", results, step or 0, chunk_figure(policy, cfg, nfes))
     return results

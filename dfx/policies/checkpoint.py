@@ -16,8 +16,9 @@ class CheckpointError(DfxError, RuntimeError):
 
 
 def load_policy(path: str | Path, map_location: str = "cpu"):
-    """``(policy, cfg)`` of a checkpoint written by ``dfx.train`` (weights, normalizers and config), or of
-    a ``pretrained_model`` folder that ``lerobot-train`` wrote for a dfx policy type."""
+    """``(policy, cfg)`` of a checkpoint written by ``dfx.train`` (weights, normalizers and config; the
+    policy's ``global_step`` is the checkpoint's), or of a ``pretrained_model`` folder that
+    ``lerobot-train`` wrote for a dfx policy type."""
     path = Path(path)
     from dfx.policies.lerobot_checkpoint import is_lerobot_checkpoint, load_lerobot_checkpoint
 
@@ -46,6 +47,7 @@ def load_policy(path: str | Path, map_location: str = "cpu"):
             f"checkpoint {path}: its weights do not fit the policy its config builds (model={cfg.model.name}): {detail}"
         ) from err
     policy.eval()
+    policy.global_step = int(ckpt.get("global_step", 0))  # recorded by evaluations (which step was rolled out)
     return policy, cfg
 
 

@@ -54,7 +54,7 @@ def identity_free_keys(sweep_dir: Path) -> tuple[str, ...]:
     return tuple(k for k in keys if k != "seed")
 
 
-REQUIRED_METRICS = ("model", "method", "params", "eval")
+REQUIRED_METRICS = ("model", "method", "params")  # and "eval", unless the suite has no simulator
 
 
 def read_metrics(path: Path) -> tuple[dict | None, str | None]:
@@ -63,10 +63,37 @@ def read_metrics(path: Path) -> tuple[dict | None, str | None]:
         metrics = json.loads(path.read_text())
     except (OSError, ValueError) as err:
         return None, f"{path} cannot be read ({type(err).__name__}: {err})"
-    missing = [k for k in REQUIRED_METRICS if not isinstance(metrics, dict) or k not in metrics]
+    required = list(REQUIRED_METRICS)
+    if isinstance(metrics, dict) and not without_closed_loop(path.parent):
+        required.append("eval")
+    missing = [k for k in required if not isinstance(metrics, dict) or k not in metrics]
     if missing:
         return None, f"{path} lacks {', '.join(missing)}"
     return metrics, None
+
+
+def without_closed_loop(run_dir: Path) -> bool:
+    """A run whose suite has no simulator (``task.env: null``, e.g. synthetic) or that was trained with
+    ``eval.episodes_per_task=0``: its record has losses and validation metrics, no success rates."""
+    path = RunDir(run_dir).config_path
+    if not path.is_file():
+        return False
+    cfg = yaml.safe_load(path.read_text()) or {}
+    return (cfg.get("task") or {}).get("env") is None or (cfg.get("eval") or {}).get("episodes_per_task") == 0
+
+
+def check_sweep_folder(folder: Path, command: str) -> None:
+    """Refuse a folder that holds no sweep (``multirun.yaml``) and no run (``.hydra/overrides.yaml``)."""
+    from dfx.errors import ConfigError
+
+    folder = Path(folder)
+    if not folder.is_dir():
+        raise ConfigError(f"{folder} is not a folder: run the sweep first (e.g. `make table-{folder.name}`)")
+    if not (folder / MULTIRUN).is_file() and not any(folder.rglob(".hydra/overrides.yaml")):
+        raise ConfigError(
+            f"{folder} holds no sweep or run (no multirun.yaml, no run directory with .hydra/overrides.yaml): "
+            f"{command} reads a sweep folder such as outputs/sweeps/main or results/main"
+        )
 
 
 def find_runs(sweep_dir: Path) -> list[Run]:

@@ -163,3 +163,19 @@ def to_task_markdown(cells: dict, suites: list[str], title: str) -> str:
         lines += [f"#### {suite}", "", markdown_table(header, rows, bold), ""]
     lines.append("Success rate in % per task, mean over the row's seeds (each column's best in bold, ties included).")
     return "\n".join(lines) + "\n"
+
+
+def training_metrics_markdown(runs: list, title: str) -> str:
+    """Runs without closed-loop evaluation (a suite with no simulator): each row's final training and
+    validation metrics, mean over seeds."""
+    by_row: dict[tuple[str, str], list[dict]] = {}
+    for run in runs:
+        by_row.setdefault((run.row, run.suite), []).append(run.metrics.get("final") or {})
+    keys = sorted({k for finals in by_row.values() for f in finals for k in f})
+    header = ["run", "suite", "seeds", *keys]
+    rows = [[row, suite, str(len(finals)),
+             *[f"{np.mean([f[k] for f in finals if k in f]):.4f}" if any(k in f for f in finals) else "—"
+               for k in keys]]
+            for (row, suite), finals in sorted(by_row.items())]
+    return (f"### {title}\n\nThis suite has no closed-loop evaluation (no simulator): final training and "
+            "validation metrics, mean over seeds.\n\n" + markdown_table(header, rows) + "\n")

@@ -22,3 +22,12 @@ def test_reevaluate_a_sweep_with_latency_and_aggregate_it(tmp_path):
     assert "wrote 0 results files" in again  # resumable: finished files are kept
     table = run_main("dfx.aggregate", str(sweep), "--eval-file", "evals/latency_25ms.json").stdout
     assert "reach-v3" in table and "(n=2)" in table
+    # a request with other settings never passes for the old file: refused before any rollout, naming both
+    other = run_main("dfx.reevaluate", f"sweep={sweep}", "latency=25", "episodes_per_task=2", check=False)
+    assert other.returncode == 1 and "episodes_per_task=1" in other.stderr and "episodes_per_task=2" in other.stderr
+    assert json.loads(files[0].read_text())["episodes_per_task"] == 1
+    redo = run_main("dfx.reevaluate", f"sweep={sweep}", "latency=25", "episodes_per_task=2", "overwrite=true").stdout
+    assert "wrote 2 results files" in redo and json.loads(files[0].read_text())["episodes_per_task"] == 2
+    # and the records say which checkpoint step, run state and protocol made them
+    result = json.loads(files[0].read_text())
+    assert result["run_state"] == "finished" and result["global_step"] > 0 and result["protocol"] == 2

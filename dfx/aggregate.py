@@ -70,6 +70,9 @@ def aggregate(
         paired = paired_columns(cells, refs)
     table = pivot(frame, suites, paired, refs)
     verdicts = None
+    from dfx.report.verdict import holm_line
+
+    family = holm_line(paired, list(paired)) if paired else None
     if spec.get("paper") and paired and not vs_eval_file:
         from dfx.report.verdict import verdict_lines
 
@@ -77,7 +80,7 @@ def aggregate(
                                  spec.get("paper_source", ""))
     paired_csv(frame, paired).to_csv(paths["csv"], index=False)
     paths["md"].write_text(to_markdown(table, suites, spec["title"], problems, paired, refs, verdicts, reference,
-                                         environment_notes(runs)))
+                                         environment_notes(runs), family))
     paths["tex"].write_text(to_latex(table, suites, spec["title"]))
     paths["tasks"] = out_dir / f"{name}-tasks.md"
     paths["tasks"].write_text(to_task_markdown(cells, suites, spec["title"]))

@@ -125,7 +125,7 @@ def test_per_row_references_and_the_paper_verdict_table(tmp_path):
     assert "model=df_a → model=fm_a at NFE 10" in md and "model=df_b → model=fm_b at NFE 10" in md
     verdicts = md.split("#### Paper vs dfx")[1]
     assert "| model=df_a@2 | better | +6.0 [" in verdicts and "| agrees |" in verdicts
-    assert "| model=df_b@2 | -1.0 | +0.0 [+0.0, +0.0] | not separated at this power |" in verdicts
+    assert "| model=df_b@2 | -1.0 | +0.0 [+0.0, +0.0] | not separated; paper's value excluded |" in verdicts
     assert "| model=df_c@2 | better | — | not measured |" in verdicts
 
 

@@ -4,14 +4,21 @@ The evaluator gives every checkpoint the same evaluation seeds, so two rows trai
 seed indices are compared episode by episode: episode (task, evaluation seed) of training seed s
 in the row is paired with the same episode of seed s in the reference.
 
-- ``delta``: mean over seeds of the mean over tasks of the mean paired difference (row − ref).
-- ``ci``: 95% percentile interval of a two-stage paired bootstrap: training seeds resampled with
-  replacement, and within each drawn seed the episodes of every task, pairs kept together.
+- ``delta``: mean over seeds of the per-seed Δ_s, the mean over tasks of the mean paired difference
+  (row − ref) of seed s.
+- ``ci``: 95% Student-t interval over the per-seed Δ_s (n − 1 degrees of freedom). Training seeds are
+  the unit that is replicated: each Δ_s already averages its seed's paired episodes, so its spread
+  across seeds carries both episode noise and how much the two methods' seeds disagree. The two-stage
+  bootstrap used before (seeds, then episodes) covered 75-90% where seeds disagree: at 3 seeds its seed
+  stage cannot reach beyond the three values. ``python -m dfx.bench mode=coverage`` measures both.
+  One seed: no seed-to-seed spread, so the interval is the episode bootstrap of that seed alone
+  (``episodes_only``), which tables mark as provisional.
+- ``p_value``: two-sided one-sample t-test of Δ_s = 0 (for Holm's family-wise correction per table).
 - ``p_improvement``: rliable's probability of improvement, P(row > ref): per task, the share of
   (row seed, ref seed) pairs whose success rates are ordered row > ref (ties count 1/2), averaged
   over tasks.
-- ``mde80``: the smallest |Δ| a two-sided 5% test detects with 80% power at this size,
-  (z₀.₉₇₅ + z₀.₈) × the bootstrap standard error of Δ (measured variance, not assumed).
+- ``mde80``: the smallest |Δ| a two-sided 5% t-test detects with 80% power at this size and spread,
+  (t₀.₉₇₅ + t₀.₈) × SE, SE = sd(Δ_s)/√n.
 
 Inputs map seed → task → {evaluation seed: success (0/1)}.
 """
@@ -36,6 +43,9 @@ class Paired:
     mde80: float
     seeds: int
     episodes: int  # pairs per seed, summed over tasks (of the first seed)
+    p_value: float = math.nan
+    per_seed: tuple[float, ...] = ()
+    episodes_only: bool = False  # one seed: the interval holds that seed's episode noise only
 
 
 def _pairs(row: Episodes, ref: Episodes) -> list[list[tuple[np.ndarray, np.ndarray]]]:
@@ -70,13 +80,30 @@ def rates(episodes: Episodes) -> dict[str, dict[str, float]]:
     return {s: {t: float(np.mean(list(e.values()))) for t, e in tasks.items() if e} for s, tasks in episodes.items()}
 
 
-def paired_delta(row: Episodes, ref: Episodes, n_resamples: int = 4000, seed: int = 0, level: float = 0.95) -> Paired:
-    pairs = _pairs(row, ref)
-    if not pairs:
-        nan = math.nan
-        return Paired(nan, (nan, nan), nan, nan, nan, 0, 0)
-    diffs = [[x - y for x, y in tasks] for tasks in pairs]
-    delta = float(np.mean([np.mean([d.mean() for d in tasks]) for tasks in diffs]))
+def t_interval(values, level: float = 0.95) -> tuple[float, tuple[float, float], float, float, float]:
+    """(mean, interval, SE, two-sided p of mean = 0, detectable Δ at 80% power) of per-seed values, t with
+    n − 1 degrees of freedom; NaN where n < 2."""
+    from scipy import stats
+
+    x = np.asarray(values, dtype=float)
+    n = x.size
+    mean = float(x.mean()) if n else math.nan
+    if n < 2:
+        return mean, (math.nan, math.nan), math.nan, math.nan, math.nan
+    se = float(x.std(ddof=1) / math.sqrt(n))
+    t = stats.t.ppf((1 + level) / 2, n - 1)
+    if se == 0:
+        p = 1.0 if mean == 0 else 0.0
+    else:
+        p = float(2 * stats.t.sf(abs(mean) / se, n - 1))
+    return mean, (mean - t * se, mean + t * se), se, p, float((t + stats.t.ppf(0.8, n - 1)) * se)
+
+
+def bootstrap_interval(diffs: list[list[np.ndarray]], n_resamples: int = 4000, seed: int = 0,
+                       level: float = 0.95) -> tuple[tuple[float, float], float]:
+    """(interval, SE) of the two-stage paired bootstrap: training seeds resampled with replacement, and
+    within each drawn seed the episodes of every task, pairs kept together. Kept for one-seed cells and
+    for ``dfx.bench mode=coverage``, which shows why it is not the tables' interval at 2+ seeds."""
     rng = np.random.default_rng(seed)
     n_seeds = len(diffs)
     # Stage 2 first: for each draw slot j and each seed s, a task-stratified resample of s's episodes.
@@ -88,13 +115,40 @@ def paired_delta(row: Episodes, ref: Episodes, n_resamples: int = 4000, seed: in
     drawn = rng.integers(0, n_seeds, (n_resamples, n_seeds))
     boot = slot_means[np.arange(n_seeds)[None, :], drawn, np.arange(n_resamples)[:, None]].mean(1)
     lo, hi = np.quantile(boot, [(1 - level) / 2, (1 + level) / 2])
-    se = float(np.std(boot, ddof=1))
+    return (float(lo), float(hi)), float(np.std(boot, ddof=1))
+
+
+def paired_delta(row: Episodes, ref: Episodes, n_resamples: int = 4000, seed: int = 0, level: float = 0.95) -> Paired:
+    pairs = _pairs(row, ref)
+    if not pairs:
+        nan = math.nan
+        return Paired(nan, (nan, nan), nan, nan, nan, 0, 0)
+    diffs = [[x - y for x, y in tasks] for tasks in pairs]
+    per_seed = [float(np.mean([d.mean() for d in tasks])) for tasks in diffs]
+    delta, ci, se, p, mde = t_interval(per_seed, level)
+    only_episodes = len(per_seed) == 1
+    if only_episodes:
+        ci, se = bootstrap_interval(diffs, n_resamples, seed, level)
+        mde = (Z_975 + Z_80) * se
     return Paired(
         delta=delta,
-        ci=(float(lo), float(hi)),
+        ci=ci,
         se=se,
         p_improvement=probability_of_improvement(rates(row), rates(ref)),
-        mde80=(Z_975 + Z_80) * se,
-        seeds=n_seeds,
+        mde80=mde,
+        seeds=len(per_seed),
         episodes=sum(x.size for x, _ in pairs[0]),
+        p_value=p,
+        per_seed=tuple(per_seed),
+        episodes_only=only_episodes,
     )
+
+
+def holm(p_values: dict) -> dict:
+    """Holm's step-down adjusted p-values (family-wise error over the given comparisons); NaN stays NaN."""
+    items = sorted(((p, k) for k, p in p_values.items() if not math.isnan(p)))
+    m, running, out = len(items), 0.0, {k: math.nan for k in p_values}
+    for i, (p, k) in enumerate(items):
+        running = max(running, min(1.0, (m - i) * p))
+        out[k] = running
+    return out

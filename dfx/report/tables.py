@@ -9,7 +9,7 @@ import pandas as pd
 
 from dfx.report.render import latex_table, markdown_table
 
-FULL_SEEDS = 3  # a table cell is a mean over 3 seeds; fewer are marked (n=k) and verdicts "provisional"
+FULL_SEEDS = 3  # a table cell is a mean over 3 seeds; other counts are marked (n=k), verdicts on fewer "provisional"
 
 
 def fmt_cell(cell) -> str:
@@ -18,7 +18,7 @@ def fmt_cell(cell) -> str:
     mean, lo, hi, n = cell
     half = (hi - lo) / 2 * 100 if not math.isnan(lo) else math.nan
     text = f"{100 * mean:.1f}" + (f" ± {half:.1f}" if not math.isnan(half) else "")
-    return text + ("" if n >= FULL_SEEDS else f" (n={int(n)})")
+    return text + ("" if n == FULL_SEEDS else f" (n={int(n)})")  # 5 seeds where a verdict hinges: marked too
 
 
 def best_index(table: pd.DataFrame, column: str) -> int | None:
@@ -108,31 +108,38 @@ def text_rows(table, suites) -> tuple[list[str], list[list[str]], set[tuple[int,
 
 
 def to_markdown(table, suites, title, problems, paired=None, refs=None, verdicts=None, reference=None,
-                notes=None) -> str:
+                notes=None, family=None) -> str:
     """``reference``: what Δ is taken against, when it is not a reference row (``refs``); ``notes``: lines
     about the runs in the table (e.g. trained in different package environments)."""
     lines = [f"### {title}", "", markdown_table(*text_rows(table, suites))]
     lines += [
         "",
         "Success rate in %, mean over seeds ± half-width of the 95% Student-t interval across seeds; "
-        f"(n=k) marks cells with fewer than {FULL_SEEDS} seeds (one seed: no interval). Policy call: ms per batched "
+        f"(n=k) marks cells with other than {FULL_SEEDS} seeds (one seed: no interval). Policy call: ms per batched "
         "call during evaluation (median over the row's runs of each run's mean).",
     ]
     if paired:
         lines += [
             "",
-            f"Δ: paired difference to {reference or reference_text(refs)} of the same suite, in points, with the 95% "
-            "interval of a paired bootstrap over training seeds and, within each seed, evaluation episodes "
-            "(same seed index, same evaluation seeds). P(>ref): rliable's probability of improvement over "
-            "per-seed task success rates. Smallest Δ detectable with 80% power (2.80 × the bootstrap "
-            "standard error of Δ):",
+            f"Δ: paired difference to {reference or reference_text(refs)} of the same suite, in points (same seed "
+            "index, same evaluation seeds, episode by episode), with the 95% Student-t interval over the per-seed "
+            "paired Δ (its coverage measured by `python -m dfx.coverage`; one seed: the episode bootstrap of that "
+            "seed, provisional). P(>ref): rliable's probability of improvement over per-seed task success rates. "
+            "Smallest Δ detectable with 80% power ((t₀.₉₇₅ + t₀.₈) × the standard error of the per-seed Δ):",
             *power_lines(paired),
         ]
     if verdicts:
+        from dfx.report.verdict import EQUIVALENCE_MARGIN, NO_EFFECT
+
         lines += ["", "#### Paper vs dfx", "", *verdicts, "",
                   "Verdict: agrees / disagrees where dfx's 95% interval excludes 0 on the paper's side / the other "
-                  "side; not separated where it contains 0 (the smallest detectable Δ above says how large an "
-                  "effect this table could see). A paper Δ under 0.5 points is read as a claim of no effect."]
+                  "side, not separated where it contains 0; then whether the paper's number lies inside the interval "
+                  "(same size) or outside it (larger / smaller here, or for not separated: paper's value excluded). "
+                  f"A paper Δ under {NO_EFFECT:g} points is a claim of no effect: it agrees only when the whole "
+                  f"interval lies within ±{EQUIVALENCE_MARGIN:g} points, and is inconclusive when the interval is "
+                  "wider and contains 0."]
+    if family:
+        lines += ["", family]
     if problems:
         lines += ["", "**Not in the table** (missing or unfinished runs):", *[f"- {p}" for p in problems]]
     if notes:

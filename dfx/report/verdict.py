@@ -1,8 +1,20 @@
-"""The paper's direction next to dfx's measured paired Δ: agrees, disagrees, or not separated.
+"""The paper's number next to dfx's measured paired Δ: direction, size, and a family-wise line.
 
 A sweep's ``table.paper`` maps a row (``"variant=d2d"``, ``"model=df_small@2"``) to what the paper
 reports for it against the same reference: a Δ in points (``-1.6``) or only a direction (``"+"``,
 ``"-"``, e.g. read off a figure). A claimed |Δ| below ``NO_EFFECT`` points is a claim of no effect.
+
+The rule (``verdict``), on dfx's 95% interval [lo, hi] of Δ:
+- a directional claim **agrees** only when the interval excludes 0 on the paper's side, **disagrees**
+  when it excludes 0 on the other side, else it is **not separated**; "agrees" says too whether the
+  paper's number lies inside the interval (**same size**), or the whole interval beyond it, away from
+  0 (**larger here**), or between it and 0 (**smaller here**); a "not separated" says whether the
+  interval excludes the paper's number;
+- a claim of no effect **agrees** only when the whole interval lies within ±``EQUIVALENCE_MARGIN``
+  points (equivalence, not the mere absence of separation), **disagrees** when the interval excludes 0,
+  and is **inconclusive** otherwise;
+- per table, Holm's step-down correction over its rows' t-test p-values says which separations hold
+  at a family-wise 5% (``holm_line``).
 """
 
 from __future__ import annotations
@@ -13,30 +25,76 @@ from dfx.report.render import markdown_table
 from dfx.report.tables import FULL_SEEDS
 
 NO_EFFECT = 0.5  # points: the paper's +0.1 for the predicted source is "no difference", not "better"
+EQUIVALENCE_MARGIN = 3.0  # points: "no effect" is confirmed when the whole 95% interval lies within ±3
 
 
 def claimed_sign(claim) -> int:
     """+1, -1, or 0 (no effect) for a number of points or a "+"/"-" string."""
+    value = claimed_value(claim)
+    if value is None:
+        return 1 if str(claim).strip() == "+" else -1
+    return 0 if abs(value) < NO_EFFECT else (1 if value > 0 else -1)
+
+
+def claimed_value(claim) -> float | None:
+    """The paper's Δ in points, None for a direction only ("+" / "-")."""
     if isinstance(claim, str):
         text = claim.strip().replace("−", "-")
         if text in ("+", "-"):
-            return 1 if text == "+" else -1
-        claim = float(text)
-    return 0 if abs(float(claim)) < NO_EFFECT else (1 if claim > 0 else -1)
+            return None
+        return float(text)
+    return float(claim)
+
+
+def size_word(value: float | None, lo: float, hi: float) -> str:
+    """Where the paper's number (points) lies against dfx's interval (fractions), read along the paper's
+    direction: "larger here" when the whole interval lies beyond the paper's number, away from 0."""
+    if value is None:
+        return ""
+    if 100 * lo <= value <= 100 * hi:
+        return "same size"
+    beyond = 100 * lo > value if value >= 0 else 100 * hi < value
+    return "larger here" if beyond else "smaller here"
 
 
 def verdict(claim, paired) -> str:
     """``paired``: a :class:`dfx.eval.paired.Paired` (fractions); None when dfx has no Δ for the row."""
-    if paired is None or math.isnan(paired.delta):
+    if paired is None or math.isnan(paired.delta) or math.isnan(paired.ci[0]):
         return "not measured"
     lo, hi = paired.ci
     separated = 1 if lo > 0 else -1 if hi < 0 else 0
     sign = claimed_sign(claim)
     if sign == 0:
-        return "agrees (no effect)" if separated == 0 else "disagrees (dfx separates it)"
+        if separated:
+            return "disagrees (dfx separates it)"
+        inside = -EQUIVALENCE_MARGIN <= 100 * lo and 100 * hi <= EQUIVALENCE_MARGIN
+        return f"agrees (no effect, within ±{EQUIVALENCE_MARGIN:g})" if inside else (
+            f"inconclusive (wider than ±{EQUIVALENCE_MARGIN:g})")
+    size = size_word(claimed_value(claim), lo, hi)
     if separated == 0:
-        return "not separated at this power"
-    return "agrees" if separated == sign else "disagrees"
+        if size and size != "same size":
+            return "not separated; paper's value excluded"
+        return "not separated" + ("; paper's value inside" if size else "")
+    if separated != sign:
+        return "disagrees"  # the interval lies on the other side of 0, so the paper's number is outside it
+    return f"agrees, {size}" if size else "agrees"
+
+
+def holm_line(paired: dict, keys: list, alpha: float = 0.05) -> str:
+    """One line: which of the table's compared rows stay separated under Holm's correction."""
+    from dfx.eval.paired import holm
+
+    pvals = {k: paired[k].p_value for k in keys if k in paired and not math.isnan(paired[k].p_value)}
+    if not pvals:
+        return ""
+    adjusted = holm(pvals)
+    raw = sorted(k for k, p in pvals.items() if p < alpha)
+    kept = sorted(k for k, p in adjusted.items() if p < alpha)
+    name = lambda k: f"{k[0]}@{k[1]} {k[2]}"  # noqa: E731
+    lost = [name(k) for k in raw if k not in kept]
+    return (f"Family-wise (Holm over the {len(pvals)} comparisons of this table, 5%): {len(kept)} of the "
+            f"{len(raw)} separated at 5% each stay separated"
+            + (f"; no longer separated: {', '.join(lost)}" if lost else "") + ".")
 
 
 def show_claim(claim) -> str:

@@ -48,15 +48,15 @@ def test_probability_of_improvement_against_a_hand_count():
 
 
 def test_paired_interval_excludes_zero_where_unpaired_intervals_overlap():
-    """Seeds differ a lot (60/75/90%), the row fixes the same 4 failed episodes of 100 on every seed."""
+    """Seeds differ a lot (60/75/90%), the row fixes 4, 3 and 5 failed episodes of 100 on the three seeds."""
     from scipy import stats
 
     rng = np.random.default_rng(0)
     ref, row = {}, {}
-    for seed, rate in zip("012", (0.60, 0.75, 0.90)):
+    for seed, rate, fixed in zip("012", (0.60, 0.75, 0.90), (4, 3, 5)):
         base = (rng.random(100) < rate).astype(float)
         better = base.copy()
-        better[np.flatnonzero(base == 0)[:4]] = 1.0
+        better[np.flatnonzero(base == 0)[:fixed]] = 1.0
         ref[seed], row[seed] = {"t": dict(enumerate(base))}, {"t": dict(enumerate(better))}
 
     def t_interval(runs):
@@ -76,3 +76,16 @@ def test_paired_interval_excludes_zero_where_unpaired_intervals_overlap():
     assert p.ci[0] > 0  # the paired interval excludes 0
     assert p.p_improvement > 0.5
     assert 0 < p.mde80 < 0.04
+
+
+def test_the_interval_is_student_t_over_the_per_seed_deltas():
+    """Per-seed Δ of +0.25, 0 and +0.5 (one task, 4 paired episodes each): mean 0.25, sd 0.25,
+    half-width t(0.975, 2) · 0.25 / √3 = 4.303 · 0.1443 = 0.621; t = 0.25 / 0.1443 = 1.732, p = 0.225."""
+    row = episodes({"0": {"a": [1, 1, 0, 0]}, "1": {"a": [1, 0, 0, 0]}, "2": {"a": [1, 1, 1, 0]}})
+    ref = episodes({"0": {"a": [1, 0, 0, 0]}, "1": {"a": [1, 0, 0, 0]}, "2": {"a": [1, 0, 0, 0]}})
+    p = paired_delta(row, ref)
+    assert p.per_seed == (0.25, 0.0, 0.5) and p.delta == pytest.approx(0.25)
+    assert p.ci == pytest.approx((0.25 - 0.6211, 0.25 + 0.6211), abs=1e-4)
+    assert p.p_value == pytest.approx(0.2254, abs=1e-3) and not p.episodes_only
+    one = paired_delta({"0": row["0"]}, {"0": ref["0"]})
+    assert one.episodes_only and one.seeds == 1 and not math.isnan(one.ci[0])  # one seed: episode bootstrap

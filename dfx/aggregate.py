@@ -17,7 +17,12 @@ from dfx.errors import report_errors
 from dfx.report.cells import collect, paired_columns, paired_csv, pivot, reference_keys, row_key, same_row_columns
 from dfx.report.plots import nfe_plot, scaling_plot
 from dfx.report.runs import (
-    check_sweep_folder, environment_notes, missing_includes, problems_of, sweep_runs, sweep_table_spec,
+    check_sweep_folder,
+    environment_notes,
+    missing_includes,
+    problems_of,
+    sweep_runs,
+    sweep_table_spec,
 )
 from dfx.report.tables import to_latex, to_markdown, to_task_markdown
 

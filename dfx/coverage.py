@@ -38,7 +38,8 @@ def simulate_cell(rng, seeds: int, method_sd: float, episodes: int = 50, seed_sd
             p_row, p_ref = (np.clip(p + rng.normal(0, method_sd), 0.02, 0.98) for _ in range(2))
             layout = rng.normal(size=episodes)  # the same evaluation seed for both checkpoints
             luck = rng.normal(size=(2, episodes))
-            row, ref = (norm.ppf(q) > rho * layout + np.sqrt(1 - rho**2) * e for q, e in ((p_row, luck[0]), (p_ref, luck[1])))
+            shared = rho * layout
+            row, ref = (norm.ppf(q) > shared + np.sqrt(1 - rho**2) * e for q, e in ((p_row, luck[0]), (p_ref, luck[1])))
             tasks.append(row.astype(float) - ref.astype(float))
         diffs.append(tasks)
     return diffs

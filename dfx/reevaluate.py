@@ -4,7 +4,8 @@ Every finished run of the sweep, and of the sweeps its table includes (``table.i
 out again on its own suite and evaluation seeds, e.g. under an ``eval.latency`` setting, into
 ``<run>/evals/<name>.json`` (never the training record). A run whose file already holds this request's
 settings is skipped, so an interrupted re-evaluation resumes; one made with other settings is refused
-before any rollout (``overwrite=true`` redoes it). Then: ``python -m dfx.aggregate <sweep> --eval-file evals/<name>.json``.
+before any rollout (``overwrite=true`` redoes it).
+Then: ``python -m dfx.aggregate <sweep> --eval-file evals/<name>.json``.
 """
 
 from __future__ import annotations

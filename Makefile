@@ -5,7 +5,7 @@ ARGS ?=
 
 SWEEPS := $(filter-out latency peer_tuning,$(basename $(notdir $(wildcard sweeps/*.yaml))))
 
-.PHONY: help install lock train test test-fast test-gpu gpu-check lint clean-outputs table-latency table-peer_tuning $(addprefix table-,$(SWEEPS))
+.PHONY: help install lock train test test-fast test-gpu gpu-check record results lint clean-outputs table-latency table-peer_tuning $(addprefix table-,$(SWEEPS))
 
 help: ## show this help
 	@awk 'BEGIN {FS = ":.*## "} /^[$$(a-zA-Z_%-][^:]*:.*## / {sub(/^\$$\(addprefix table-.*/, "table-<sweep>", $$1); \
@@ -49,6 +49,10 @@ table-peer_tuning: install ## the LeRobot peers' lr grid on mt10, then each peer
 	$(PY) -m dfx.train --config-dir sweeps --config-name peer_tuning model=lerobot_act model.lr=1e-4 model.task_signal=none $(ARGS)
 	$(PY) -m dfx.train --config-dir sweeps --config-name peer_tuning model=lerobot_diffusion model.lr=3e-4 model.task_signal=none $(ARGS)
 	$(PY) -m dfx.aggregate outputs/sweeps/peer_tuning
+
+record: install ## copy a finished sweep's compact records into results/ to commit (make record SWEEP=main)
+	@test -n "$(SWEEP)" || { echo "usage: make record SWEEP=<sweep name under outputs/sweeps>"; exit 1; }
+	$(PY) -m dfx.record outputs/sweeps/$(SWEEP)
 
 bench: install ## CPU latency table: DF@2 vs baseline@10/4/2 at the CPU preset (outputs/bench/df_small)
 	$(PY) -m dfx.bench model=df_small $(ARGS)

@@ -25,6 +25,7 @@ from dfx.report.runs import (
     sweep_table_spec,
 )
 from dfx.report.tables import to_latex, to_markdown, to_task_markdown
+from dfx.rundir import has_json
 
 
 def default_tables_dir(sweep_dir: Path) -> Path:
@@ -54,7 +55,7 @@ def aggregate(
     problems = [p for p in problems_of(sweep_dir, runs) if all(o in p for o in only or [])]
     problems += missing_includes(sweep_dir, spec)
     for file in filter(None, (eval_file, vs_eval_file)):  # a done run without a file it is read from
-        problems += [f"no {file}: {r.path}" for r in runs if r.done and not (r.path / file).is_file()]
+        problems += [f"no {file}: {r.path}" for r in runs if r.done and not has_json(r.path / file)]
     name = sweep_dir.name + "".join(f"-{o}" for o in only or []) + (f"-{Path(eval_file).stem}" if eval_file else "")
     name += f"-vs-{Path(vs_eval_file).stem}" if vs_eval_file else ""
     paths = {ext: out_dir / f"{name}.{ext}" for ext in ("md", "tex", "csv")}

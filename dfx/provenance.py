@@ -32,6 +32,28 @@ def environment_lines() -> list[str]:
     return head + [f"{name}=={version}" for name, version in sorted(packages.items())]
 
 
+def git_commit(folder: str | Path) -> str | None:
+    """The commit ``folder``'s checkout is at (``<sha>-dirty`` with uncommitted changes), None outside git."""
+    import subprocess
+
+    try:
+        sha = subprocess.run(["git", "-C", str(folder), "rev-parse", "HEAD"], capture_output=True, text=True,
+                             check=True, timeout=10).stdout.strip()
+        dirty = subprocess.run(["git", "-C", str(folder), "status", "--porcelain", "--untracked-files=no"],
+                               capture_output=True, text=True, check=True, timeout=10).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        return None
+    return f"{sha}-dirty" if dirty else sha
+
+
+def record_commit(path: Path, folder: str | Path) -> None:
+    """``<run>/commit.txt``: the commit the run first trained at (kept on a resume)."""
+    path = Path(path)
+    commit = git_commit(folder)
+    if commit and not path.is_file():
+        path.write_text(commit + "\n")
+
+
 def parse(text: str) -> dict[str, str]:
     """``name==version`` lines (an environment.txt, a ``pip freeze``) → {canonical name: version}."""
     pairs = (line.split("==", 1) for line in text.splitlines() if "==" in line and not line.startswith("#"))

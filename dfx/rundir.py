@@ -6,6 +6,7 @@ named by the run's overrides, not a timestamp, so relaunching the same command f
     .hydra/overrides.yaml     the run's identity (Hydra writes it)
     config.yaml               the resolved config the run trained with
     environment.txt           Python, platform and every package's version at its first start (dfx.provenance)
+    commit.txt                the dfx commit it first trained at
     checkpoints/last.ckpt     where a relaunch resumes (ckpt_path=last)
     metrics.json              training record + the end-of-training evaluation (no per-episode detail)
     results.json              that evaluation with every episode (paired Δ reads it)
@@ -37,6 +38,7 @@ LAST_CHECKPOINT = "checkpoints/last.ckpt"
 LAUNCHES = "launches.yaml"
 MULTIRUN = "multirun.yaml"
 LOCK = ".lock"
+COMMIT = "commit.txt"
 
 
 @dataclass(frozen=True)
@@ -127,6 +129,21 @@ class RunDir:
         if not path.is_file():
             return None
         return [o for o in yaml.safe_load(path.read_text()) or [] if not o.startswith("hydra")]
+
+
+def read_json(path: Path):
+    """A JSON record, or its gzipped copy (``<path>.gz``, as ``results/`` keeps per-episode files)."""
+    import gzip
+
+    path = Path(path)
+    if path.is_file():
+        return json.loads(path.read_text())
+    return json.loads(gzip.decompress(path.with_name(path.name + ".gz").read_bytes()))
+
+
+def has_json(path: Path) -> bool:
+    path = Path(path)
+    return path.is_file() or path.with_name(path.name + ".gz").is_file()
 
 
 def multirun_config(sweep_dir: Path) -> dict:

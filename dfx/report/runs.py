@@ -14,7 +14,7 @@ from pathlib import Path
 import yaml
 
 from dfx.config import PROJECT_DIR
-from dfx.rundir import MULTIRUN, RunDir, multirun_config, read_launches
+from dfx.rundir import MULTIRUN, RunDir, has_json, multirun_config, read_json, read_launches
 
 NOT_IDENTITY = ("seed", "task")  # the seed is averaged over; the task (suite) is a column
 
@@ -238,16 +238,16 @@ def evaluations(run: Run, eval_file: str | None) -> dict:
     if eval_file is None:
         return run.metrics.get("eval") or {}
     path = run.path / eval_file
-    return json.loads(path.read_text())["by_nfe"] if path.is_file() else {}
+    return read_json(path)["by_nfe"] if has_json(path) else {}
 
 
 def episode_records(run: Run, eval_file: str | None) -> dict[str, dict[str, dict[int, float]]]:
     """NFE → task → evaluation seed → success, from the run's results file (empty if it has none)."""
     path = run.path / eval_file if eval_file else RunDir(run.path).results_path
-    if not path.is_file():
+    if not has_json(path):
         return {}
     try:
-        by_nfe = json.loads(path.read_text())["by_nfe"]
+        by_nfe = read_json(path)["by_nfe"]
     except (OSError, ValueError, KeyError):
         return {}
     return {

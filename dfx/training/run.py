@@ -195,7 +195,9 @@ def train(cfg: DictConfig, run_dir: Path) -> dict:
     """Train (or resume) the run in ``run_dir`` and return its metrics (also written to metrics.json)."""
     from lightning.pytorch.utilities import rank_zero_only
 
-    from dfx.provenance import record_environment
+    from dfx.config import PROJECT_DIR
+    from dfx.provenance import record_commit, record_environment
+    from dfx.rundir import COMMIT
     from dfx.threads import choose_threads
 
     run_dir = Path(run_dir)
@@ -210,6 +212,7 @@ def train(cfg: DictConfig, run_dir: Path) -> dict:
     if rank_zero_only.rank == 0:
         RunDir(run_dir).config_path.write_text(OmegaConf.to_yaml(cfg, resolve=True))
         record_environment(RunDir(run_dir).environment_path)
+        record_commit(RunDir(run_dir).path / COMMIT, PROJECT_DIR)
     data = make_datamodule(cfg, root)
     module = make_module(cfg, data)
     if resumed_from is not None:

@@ -1,0 +1,106 @@
+"""``python -m dfx.record outputs/sweeps/<sweep> [--to results]``: a finished sweep's compact records into git.
+
+Checkpoints and datasets stay behind; what every table is computed from comes along, per finished
+run, under ``results/<sweep>/<run>/seed=<s>/`` (the same layout, so ``dfx.aggregate results/<sweep>``
+reads it as it reads ``outputs/``):
+
+    .hydra/overrides.yaml   the run's identity       config.yaml      the resolved config
+    metrics.json            training + evaluation    environment.txt  every package's version
+    results.json.gz         every evaluation episode (task, evaluation seed, success, steps, NFE, latency)
+    evals/<name>.json.gz    later re-evaluations     commit.txt       the dfx commit it trained at
+    done
+
+plus the sweep's ``multirun.yaml`` and ``launches.yaml``. Copying again replaces a run's record only
+when its source changed; runs that are not finished are listed and left out.
+"""
+
+from __future__ import annotations
+
+import argparse
+import gzip
+import shutil
+from pathlib import Path
+
+from dfx.config import PROJECT_DIR
+from dfx.errors import ConfigError, report_errors
+from dfx.rundir import COMMIT, CONFIG, DONE, ENVIRONMENT, LAUNCHES, METRICS, MULTIRUN, OVERRIDES, RESULTS, RunDir
+
+PLAIN = (OVERRIDES, CONFIG, METRICS, ENVIRONMENT, DONE)
+
+
+def commit_of(run: RunDir) -> str | None:
+    """The run's commit.txt, else the commit its project folder is at now (runs trained before commit.txt)."""
+    import yaml
+
+    from dfx.provenance import git_commit
+
+    if (run.path / COMMIT).is_file():
+        return (run.path / COMMIT).read_text().strip()
+    if not run.config_path.is_file():
+        return None
+    project = ((yaml.safe_load(run.config_path.read_text()) or {}).get("paths") or {}).get("project_dir")
+    commit = git_commit(project) if project and Path(project).is_dir() else None
+    return f"{commit} (the project folder's commit when recorded; the run predates commit.txt)" if commit else None
+
+
+def write_gz(source: Path, target: Path) -> None:
+    from dfx.atomic import write_bytes
+
+    # mtime=0: the same source gives the same bytes, so an unchanged record is no change in git
+    write_bytes(target, gzip.compress(source.read_bytes(), mtime=0))
+
+
+def record_run(run: RunDir, target: Path) -> None:
+    from dfx.atomic import write_text
+
+    for name in PLAIN:
+        if (run.path / name).is_file():
+            (target / name).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copyfile(run.path / name, target / name)
+    if run.results_path.is_file():
+        write_gz(run.results_path, target / f"{RESULTS}.gz")
+    for ev in sorted((run.path / "evals").glob("*.json")):
+        write_gz(ev, target / "evals" / f"{ev.name}.gz")
+    commit = commit_of(run)
+    if commit:
+        write_text(target / COMMIT, commit + "\n")
+
+
+def record_sweep(sweep: Path, to: Path) -> tuple[list[Path], list[Path]]:
+    """(recorded run folders, left out: unfinished) for the sweep folder ``sweep``."""
+    sweep = Path(sweep)
+    if not (sweep / MULTIRUN).is_file():
+        raise ConfigError(f"{sweep} is not a sweep folder (no {MULTIRUN}): record e.g. outputs/sweeps/main")
+    target_sweep = Path(to) / sweep.name
+    target_sweep.mkdir(parents=True, exist_ok=True)
+    for name in (MULTIRUN, LAUNCHES):
+        if (sweep / name).is_file():
+            shutil.copyfile(sweep / name, target_sweep / name)
+    recorded, left = [], []
+    for overrides in sorted(sweep.rglob(OVERRIDES)):
+        run = RunDir(overrides.parent.parent)
+        if not run.done:
+            left.append(run.path)
+            continue
+        target = target_sweep / run.path.relative_to(sweep)
+        record_run(run, target)
+        recorded.append(target)
+    return recorded, left
+
+
+@report_errors
+def main(argv: list[str] | None = None) -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("sweep_dir", type=Path, help="a sweep folder, e.g. outputs/sweeps/main")
+    parser.add_argument("--to", type=Path, default=Path(PROJECT_DIR) / "results", help="default: results/")
+    args = parser.parse_args(argv)
+    recorded, left = record_sweep(args.sweep_dir, args.to)
+    size = sum(f.stat().st_size for r in recorded for f in r.rglob("*") if f.is_file())
+    print(f"recorded {len(recorded)} finished runs of {args.sweep_dir} into {args.to / args.sweep_dir.name} "
+          f"({size / 1e6:.2f} MB)")
+    for path in left:
+        print(f"  not finished, left out: {path}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,40 @@
+"""A sweep's compact records in results/: what tables are made of, nothing else, and the same tables."""
+
+import gzip
+import json
+
+from dfx.aggregate import aggregate
+from dfx.record import record_sweep
+from tests.test_aggregate_paired import write_sweep
+
+
+def test_recorded_sweep_gives_the_same_table_and_holds_no_checkpoint(tmp_path):
+    (tmp_path / "outputs").mkdir()
+    sweep = write_sweep(tmp_path / "outputs")  # 2 rows × 3 seeds, per-episode results.json
+    run = next(sweep.glob("variant=new/seed=0"))
+    (run / "checkpoints").mkdir()
+    (run / "checkpoints" / "last.ckpt").write_bytes(b"weights" * 1000)
+    (run / "evals").mkdir()
+    (run / "evals" / "latency_none.json").write_text((run / "results.json").read_text())
+    (run / "config.yaml").write_text("paths:\n  project_dir: /nonexistent\n")
+    unfinished = sweep / "variant=new" / "seed=7"
+    (unfinished / ".hydra").mkdir(parents=True)
+    (unfinished / ".hydra" / "overrides.yaml").write_text("- variant=new\n- seed=7\n")
+
+    recorded, left = record_sweep(sweep, tmp_path / "results")
+    assert len(recorded) == 6 and left == [unfinished]
+    copy = tmp_path / "results" / "toy"
+    files = {p.relative_to(copy).as_posix() for p in copy.rglob("*") if p.is_file()}
+    assert "variant=new/seed=0/results.json.gz" in files and "variant=new/seed=0/evals/latency_none.json.gz" in files
+    assert not any("ckpt" in f or f.endswith("results.json") for f in files) and "multirun.yaml" in files
+    episodes = json.loads(gzip.decompress((copy / "variant=new/seed=0/results.json.gz").read_bytes()))
+    assert episodes == json.loads((run / "results.json").read_text())
+    before = {f: (copy / f).read_bytes() for f in files}
+    record_sweep(sweep, tmp_path / "results")  # again: byte for byte the same (no spurious git change)
+    assert {f: (copy / f).read_bytes() for f in files} == before
+
+    ours = aggregate(sweep, tmp_path / "t1")["md"].read_text()
+    theirs = aggregate(copy, tmp_path / "t2")["md"].read_text()
+    rows = lambda md: [line for line in md.splitlines() if line.startswith("|")]  # noqa: E731
+    assert rows(ours) == rows(theirs) and "variant=new" in theirs and "unfinished" in ours
+    assert aggregate(copy, tmp_path / "t3", eval_file="evals/latency_none.json")["md"].read_text().count("variant=new")

@@ -54,6 +54,9 @@ record: install ## copy a finished sweep's compact records into results/ to comm
 	@test -n "$(SWEEP)" || { echo "usage: make record SWEEP=<sweep name under outputs/sweeps>"; exit 1; }
 	$(PY) -m dfx.record outputs/sweeps/$(SWEEP)
 
+results: install ## write RESULTS.md from the records in results/ (a test fails if the page differs)
+	$(PY) -m dfx.results
+
 bench: install ## CPU latency table: DF@2 vs baseline@10/4/2 at the CPU preset (outputs/bench/df_small)
 	$(PY) -m dfx.bench model=df_small $(ARGS)
 

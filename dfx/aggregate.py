@@ -39,12 +39,13 @@ def default_tables_dir(sweep_dir: Path) -> Path:
 
 def aggregate(
     sweep_dir: Path, out_dir: Path | None = None, eval_file: str | None = None, only: list[str] | None = None,
-    vs_eval_file: str | None = None,
+    vs_eval_file: str | None = None, details: dict | None = None,
 ) -> dict[str, Path]:
     """``eval_file``: read each run's evaluation from that file (a later ``dfx.evaluate out=``) instead
     of metrics.json; ``only``: keep runs whose overrides include each ``key=value``; ``vs_eval_file``:
     Δ of each row against the same row in that evaluation file (e.g. latency against none) instead of
-    against the sweep's reference row."""
+    against the sweep's reference row. ``details``, if given, receives what the tables were made of
+    (spec, frame, suites, paired; ``dfx.results`` builds its at-a-glance table from them)."""
     sweep_dir = Path(sweep_dir)
     check_sweep_folder(sweep_dir, "dfx.aggregate")
     out_dir = Path(out_dir) if out_dir else default_tables_dir(sweep_dir)
@@ -84,6 +85,8 @@ def aggregate(
 
         verdicts = verdict_lines(spec["paper"], paired, suites, lambda name: row_key(name, frame),
                                  spec.get("paper_source", ""))
+    if details is not None:
+        details.update(spec=spec, frame=frame, suites=suites, paired=paired)
     paired_csv(frame, paired).to_csv(paths["csv"], index=False)
     paths["md"].write_text(to_markdown(table, suites, spec["title"], problems, paired, refs, verdicts, reference,
                                          environment_notes(runs), family))

@@ -1,0 +1,131 @@
+"""``python -m dfx.results`` (``make results``): RESULTS.md, written from the records under ``results/``.
+
+Nothing on that page is typed by hand: each table is ``dfx.aggregate`` over a recorded sweep
+(``python -m dfx.record``), the at-a-glance table collects every verdict against the paper, and
+``results/coverage.md`` (``python -m dfx.coverage``) is the interval's measured coverage.
+``tests/test_results_page.py`` regenerates the page and fails on any difference. Sweeps in
+``sweeps/`` without records are listed at the end; their earlier hand-written figures are in git.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import tempfile
+from pathlib import Path
+
+from dfx.config import PROJECT_DIR
+from dfx.errors import report_errors
+from dfx.rundir import COMMIT, MULTIRUN
+
+ORDER = ("main", "ablation", "shared_layers", "alpha", "scaling", "peers", "peer_tuning", "latency")
+HEADER = """# dfx — measured results
+
+<!-- Written by `make results` (python -m dfx.results) from the records in results/. Do not edit:
+tests/test_results_page.py regenerates this page and fails on any difference. -->
+
+Every figure on this page is computed from the compact run records committed under `results/`
+(per-episode outcomes of every evaluation, metrics, resolved config, package environment and the
+commit each run trained at; `python -m dfx.record outputs/sweeps/<sweep>` copies them in), by the
+command shown with each table. Success rates are closed-loop Meta-World v3 rollouts on evaluation
+seeds disjoint from the demonstration seeds, the same for every checkpoint, 50 per task, whole
+chunks replanned every 8 actions (evaluation protocol 2: each episode draws its sampling noise from
+its own generator, so paired episodes share noise whatever else runs beside them). Training ran on
+this project's CI machine (2 CPU cores, no GPU), two single-thread runs side by side.
+"""
+
+
+def recorded_sweeps(root: Path) -> list[Path]:
+    found = [p.parent for p in root.glob(f"*/{MULTIRUN}")]
+    rank = {name: i for i, name in enumerate(ORDER)}
+    return sorted(found, key=lambda p: (rank.get(p.name, len(ORDER)), p.name))
+
+
+def pct(x: float) -> str:
+    return f"{100 * x:+.1f}"
+
+
+def glance_rows(name: str, details: dict) -> list[list[str]]:
+    """One line per (paper claim, suite) of a sweep: the paper's Δ, dfx's, its seeds and the verdict."""
+    from dfx.report.cells import row_key
+    from dfx.report.verdict import show_claim, verdict
+
+    rows = []
+    for claim_name, claim in (details["spec"].get("paper") or {}).items():
+        key = row_key(claim_name, details["frame"])
+        for suite in details["suites"]:
+            p = details["paired"].get((*key, suite)) if key else None
+            if p is None or math.isnan(p.delta):
+                continue
+            lo, hi = p.ci
+            rows.append([name, claim_name, suite, show_claim(claim), f"{pct(p.delta)} [{pct(lo)}, {pct(hi)}]",
+                         str(p.seeds), verdict(claim, p) + (" (provisional)" if p.seeds < 3 else "")])
+    return rows
+
+
+def sweep_section(sweep: Path, tmp: Path) -> tuple[str, list[list[str]]]:
+    from dfx.aggregate import aggregate
+
+    details: dict = {}
+    md = aggregate(sweep, tmp / sweep.name, details=details)["md"].read_text()
+    commits = sorted({path.read_text().split()[0][:10] for path in sweep.rglob(COMMIT)})
+    runs = len(list(sweep.rglob("done")))
+    head = (f"## `{sweep.name}`: {details.get('spec', {}).get('title', sweep.name)}\n\n"
+            f"Records: `{sweep.as_posix()}` ({runs} finished runs; trained at commit{'s' if len(commits) > 1 else ''} "
+            f"{', '.join(commits) or 'unknown'}). Regenerate: `python -m dfx.aggregate {sweep.as_posix()}`; "
+            f"rerun: `make table-{sweep.name}` then `make record SWEEP={sweep.name}`.\n\n")
+    body = md.split("\n", 1)[1].lstrip("\n") if md.startswith("### ") else md  # the title is in the heading
+    return head + body, glance_rows(sweep.name, details) if details else []
+
+
+def render_page(root: Path) -> str:
+    from dfx.report.render import markdown_table
+
+    root = Path(root)
+    sections, glance = [], []
+    with tempfile.TemporaryDirectory() as tmp:
+        for sweep in recorded_sweeps(root):
+            text, rows = sweep_section(sweep, Path(tmp))
+            sections.append(text)
+            glance += rows
+    parts = [HEADER]
+    parts.append("## At a glance\n\nEach row of a table that the paper also reports, against the paper's Δ "
+                 "(verdict rule under the table it comes from; seeds: training seeds paired).\n\n"
+                 + (markdown_table(["table", "row", "suite", "paper Δ", "dfx Δ [95% CI]", "seeds", "verdict"], glance)
+                    if glance else "No recorded table has a paper claim yet.") + "\n")
+    coverage = root / "coverage.md"
+    parts.append(
+        "## Statistics\n\nA row's Δ is paired with its reference row by training seed and evaluation episode; "
+        "its 95% interval is Student-t over the per-seed paired Δ (training seeds are what is replicated). "
+        "Its coverage at a true Δ of 0, simulated by `python -m dfx.coverage` for 3 and 5 seeds and a "
+        "seed × method effect from none to extreme, next to the two-stage bootstrap the tables used before:\n\n"
+        + (coverage.read_text().strip() if coverage.is_file() else "(not recorded yet: `python -m dfx.coverage > "
+           "results/coverage.md`)") + "\n")
+    parts += sections
+    recorded = {s.name for s in recorded_sweeps(root)}
+    waiting = sorted(p.stem for p in (Path(PROJECT_DIR) / "sweeps").glob("*.yaml") if p.stem not in recorded)
+    if waiting:
+        parts.append("## Tables without records yet\n\nThese sweeps' per-episode records were lost with the machines "
+                     "that ran them, so their tables are not on this page until they are run again "
+                     "(`make table-<sweep>`, then `make record SWEEP=<sweep>`); the earlier hand-written figures "
+                     "are in git history (RESULTS.md before the page was generated):\n\n"
+                     + "".join(f"- `{name}` (`sweeps/{name}.yaml`)\n" for name in waiting))
+    return "\n".join(p.rstrip("\n") + "\n" for p in parts)
+
+
+@report_errors
+def main(argv: list[str] | None = None) -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--results", type=Path, default=Path("results"), help="records folder (default results/)")
+    parser.add_argument("--out", type=Path, default=Path("RESULTS.md"))
+    args = parser.parse_args(argv)
+    os.chdir(PROJECT_DIR)  # paths on the page are relative to the project, whoever runs it
+    from dfx.atomic import write_text
+
+    write_text(args.out, render_page(args.results))
+    print(f"wrote {args.out} from {args.results}/")
+
+
+if __name__ == "__main__":
+    main()

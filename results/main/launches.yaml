@@ -1,0 +1,20 @@
+- time: '2026-12-18T07:41:48'
+  runs:
+  - - seed=0
+    - task=hard_mixed
+    - model=df_small
+- time: '2026-12-18T07:42:00'
+  runs:
+  - - seed=0
+    - task=hard_mixed
+    - model=fm_small
+- time: '2026-12-18T08:08:55'
+  runs:
+  - - seed=1
+    - task=hard_mixed
+    - model=df_small
+- time: '2026-12-18T08:17:22'
+  runs:
+  - - seed=1
+    - task=hard_mixed
+    - model=fm_small

@@ -1,0 +1,3 @@
+- seed=0
+- task=hard_mixed
+- model=fm_small

@@ -1,0 +1,34 @@
+"""RESULTS.md is generated from results/: regenerating it changes nothing, and its tables are the records'."""
+
+from pathlib import Path
+
+import numpy as np
+
+from dfx.config import PROJECT_DIR
+from dfx.results import render_page
+from tests.test_aggregate_paired import write_multirun, write_run
+
+
+def test_results_md_is_what_the_records_give():
+    page = render_page(Path(PROJECT_DIR) / "results")
+    committed = (Path(PROJECT_DIR) / "RESULTS.md").read_text()
+    assert page == committed, "RESULTS.md differs from the records in results/: run `make results` and commit it"
+
+
+def test_a_recorded_sweep_becomes_a_section_and_its_claims_rows_at_a_glance(tmp_path):
+    root = tmp_path / "results"
+    root.mkdir()
+    sweep = root / "toy"
+    write_multirun(sweep, "toy", {"delta_vs": "variant=ref", "title": "toy table", "paper": {"variant=new": 2.0}})
+    rng = np.random.default_rng(0)
+    for seed in range(3):
+        base = (rng.random(100) < 0.7).astype(int)
+        better = base.copy()
+        better[np.flatnonzero(base == 0)[: 3 + seed]] = 1  # +3, +4, +5 points
+        write_run(sweep, "variant=ref", seed, {"a": base.tolist()})
+        write_run(sweep, "variant=new", seed, {"a": better.tolist()})
+    page = render_page(root)
+    assert "## `toy`: toy table" in page and "python -m dfx.aggregate" in page
+    glance = page.split("## At a glance")[1].split("## Statistics")[0]
+    assert "| toy | variant=new | toy | +2.0 | +4.0 [+1.5, +6.5] | 3 | agrees, same size |" in glance
+    assert "## Tables without records yet" in page and "`main`" in page

@@ -80,9 +80,18 @@ def sweep_section(sweep: Path, tmp: Path) -> tuple[str, list[list[str]]]:
 
 
 def render_page(root: Path) -> str:
+    """The page for the records under ``root``; paths on it are relative to the project folder."""
+    cwd = os.getcwd()
+    os.chdir(PROJECT_DIR)
+    try:
+        return _render(Path(os.path.relpath(Path(cwd, root).resolve(), PROJECT_DIR)))
+    finally:
+        os.chdir(cwd)
+
+
+def _render(root: Path) -> str:
     from dfx.report.render import markdown_table
 
-    root = Path(root)
     sections, glance = [], []
     with tempfile.TemporaryDirectory() as tmp:
         for sweep in recorded_sweeps(root):
@@ -109,7 +118,7 @@ def render_page(root: Path) -> str:
         parts.append("## Tables without records yet\n\nThese sweeps' per-episode records were lost with the machines "
                      "that ran them, so their tables are not on this page until they are run again "
                      "(`make table-<sweep>`, then `make record SWEEP=<sweep>`); the earlier hand-written figures "
-                     "are in git history (RESULTS.md before the page was generated):\n\n"
+                     "are in git history (RESULTS.md at commit e04e03d, before the page was generated):\n\n"
                      + "".join(f"- `{name}` (`sweeps/{name}.yaml`)\n" for name in waiting))
     return "\n".join(p.rstrip("\n") + "\n" for p in parts)
 
@@ -120,7 +129,6 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--results", type=Path, default=Path("results"), help="records folder (default results/)")
     parser.add_argument("--out", type=Path, default=Path("RESULTS.md"))
     args = parser.parse_args(argv)
-    os.chdir(PROJECT_DIR)  # paths on the page are relative to the project, whoever runs it
     from dfx.atomic import write_text
 
     write_text(args.out, render_page(args.results))

@@ -49,3 +49,16 @@ def check_writable(folder: str | Path, what: str) -> None:
         raise ConfigError(
             f"{what} cannot be written ({folder}: {err.strerror or err}): make it writable, or choose another place"
         ) from None
+
+
+def check_creatable(path: str | Path, what: str) -> None:
+    """Fail before any work when ``path`` (a folder dfx will create or write into) cannot be: its nearest
+    existing ancestor must be a writable folder."""
+    from dfx.errors import ConfigError
+
+    probe = Path(path).absolute()
+    while not probe.exists() and probe != probe.parent:
+        probe = probe.parent
+    if not probe.is_dir() or not os.access(probe, os.W_OK | os.X_OK):
+        why = "is not a folder" if not probe.is_dir() else "is not writable"
+        raise ConfigError(f"{what}={path} cannot be created: {probe} {why}; choose a writable folder")

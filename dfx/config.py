@@ -193,6 +193,11 @@ def validate_run_settings(cfg: DictConfig) -> None:
     checked_number(cfg, "optim.min_lr", low=0)
     checked_number(cfg, "optim.warmup_steps", integer=True, low=0)
     checked_number(cfg, "optim.optimizer.weight_decay", low=0)
+    from dfx.atomic import check_creatable
+
+    for key in ("paths.data_dir", "paths.output_dir"):
+        if OmegaConf.select(cfg, key, default=None):
+            check_creatable(OmegaConf.select(cfg, key), key)
     fused = cfg.optim.get("fused", "auto")
     require(fused is True or fused is False or fused == "auto", f"optim.fused={fused!r} must be true, false or auto")
     ev = cfg.eval

@@ -18,52 +18,48 @@ import argparse
 
 import numpy as np
 
-from dfx.eval.paired import bootstrap_interval, t_interval
+from dfx.eval.paired import bootstrap_interval
 
 SCENARIOS = {"episode noise only": 0.0, "small": 0.02, "moderate": 0.04, "large": 0.08, "very large": 0.16,
              "extreme": 0.30}
 TASK_RATES = (0.60, 0.70, 0.80, 0.85, 0.90)
 
 
-def simulate_cell(rng, seeds: int, method_sd: float, episodes: int = 50, seed_sd: float = 0.05, rho: float = 0.6):
-    """Per seed, per task: the paired differences (row − ref) of ``episodes`` episodes. An outcome is a
-    success when the policy's level beats ρ·(the layout's difficulty, shared) + √(1−ρ²)·(its own luck)."""
+def simulate(rng, reps: int, seeds: int, method_sd: float, episodes: int = 50, seed_sd: float = 0.05,
+             rho: float = 0.6) -> np.ndarray:
+    """Paired differences (row − ref), shape (reps, seeds, tasks, episodes). An outcome is a success
+    when the policy's level beats ρ·(the layout's difficulty, shared by both) + √(1−ρ²)·(its own luck)."""
     from scipy.stats import norm
 
-    diffs = []
-    for _ in range(seeds):
-        tasks = []
-        for base in TASK_RATES:
-            p = base + rng.normal(0, seed_sd)  # this seed's level on the task, shared by both methods
-            p_row, p_ref = (np.clip(p + rng.normal(0, method_sd), 0.02, 0.98) for _ in range(2))
-            layout = rng.normal(size=episodes)  # the same evaluation seed for both checkpoints
-            luck = rng.normal(size=(2, episodes))
-            shared = rho * layout
-            row, ref = (norm.ppf(q) > shared + np.sqrt(1 - rho**2) * e for q, e in ((p_row, luck[0]), (p_ref, luck[1])))
-            tasks.append(row.astype(float) - ref.astype(float))
-        diffs.append(tasks)
-    return diffs
+    shape = (reps, seeds, len(TASK_RATES))
+    level = np.asarray(TASK_RATES) + rng.normal(0, seed_sd, shape)  # this seed's level, shared by both
+    p_row, p_ref = (np.clip(level + rng.normal(0, method_sd, shape), 0.02, 0.98) for _ in range(2))
+    layout = rho * rng.normal(size=(*shape, episodes))  # the same evaluation seed for both checkpoints
+    luck = np.sqrt(1 - rho**2) * rng.normal(size=(2, *shape, episodes))
+    row = norm.ppf(p_row)[..., None] > layout + luck[0]
+    ref = norm.ppf(p_ref)[..., None] > layout + luck[1]
+    return row.astype(float) - ref.astype(float)
 
 
 def coverage(seeds: int, method_sd: float, reps: int, boot_reps: int, rng) -> dict:
-    hits = {"t": 0, "bootstrap": 0}
-    spread = []
-    for r in range(reps):
-        diffs = simulate_cell(rng, seeds, method_sd)
-        per_seed = [np.mean([d.mean() for d in tasks]) for tasks in diffs]
-        spread.append(np.std(per_seed, ddof=1))
-        _, (lo, hi), *_ = t_interval(per_seed)
-        hits["t"] += lo <= 0 <= hi
-        if r < boot_reps:
-            (lo, hi), _ = bootstrap_interval(diffs, n_resamples=1000, seed=r)
-            hits["bootstrap"] += lo <= 0 <= hi
-    return {"spread": float(np.mean(spread)), "t": hits["t"] / reps, "bootstrap": hits["bootstrap"] / boot_reps,
-            "reps": reps, "boot_reps": boot_reps}
+    from scipy import stats
+
+    diffs = simulate(rng, reps, seeds, method_sd)
+    per_seed = diffs.mean(axis=(2, 3))  # (reps, seeds): mean over tasks of the mean paired difference
+    mean, se = per_seed.mean(1), per_seed.std(1, ddof=1) / np.sqrt(seeds)
+    half = stats.t.ppf(0.975, seeds - 1) * se  # the tables' interval (dfx.eval.paired.t_interval)
+    t_hits = np.abs(mean) <= half
+    boot_hits = 0
+    for r in range(boot_reps):
+        (lo, hi), _ = bootstrap_interval([list(d) for d in diffs[r]], n_resamples=1000, seed=r)
+        boot_hits += lo <= 0 <= hi
+    return {"spread": float(per_seed.std(1, ddof=1).mean()), "t": float(t_hits.mean()),
+            "bootstrap": boot_hits / boot_reps if boot_reps else float("nan")}
 
 
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--reps", type=int, default=2000, help="replications per scenario for the t-interval")
+    parser.add_argument("--reps", type=int, default=4000, help="replications per scenario for the t-interval")
     parser.add_argument("--boot-reps", type=int, default=200, help="replications for the (slower) bootstrap")
     parser.add_argument("--seed", type=int, default=0)
     args = parser.parse_args(argv)

@@ -83,8 +83,11 @@ class SweepPlan(Callback):
         from dfx.config import ConfigError, validate_train_config
         from dfx.errors import full_errors
 
+        from dfx.atomic import check_creatable
+
         try:
             validate_train_config(config)
+            check_creatable(config.hydra.run.dir, "hydra.run.dir")
         except ConfigError as err:
             if full_errors():
                 raise
@@ -96,8 +99,14 @@ class SweepPlan(Callback):
         from dfx.config import validate_train_config
         from dfx.rundir import RunDir, record_launch
 
+        from dfx.atomic import check_creatable
+
         name = config.hydra.job.config_name
         sweep_dir = Path(config.hydra.sweep.dir)
+        try:
+            check_creatable(sweep_dir, "hydra.sweep.dir")
+        except Exception as err:  # noqa: BLE001
+            raise SystemExit(f"error: {err}") from None
         combos = expand_overrides(sweep_overrides(config))
         cfgs = []
         for combo in combos:

@@ -198,3 +198,36 @@ def test_the_estimate_shards_over_fsdp_devices():
     eight = estimate(make_cfg("model=df_5b", "trainer=fsdp", "trainer.devices=8"), 5_000_000_000)
     assert one.state_bytes == 5e9 * 16 and eight.state_bytes == pytest.approx(one.state_bytes / 8)
     assert eight.activation_bytes == pytest.approx(one.activation_bytes / 8)
+
+
+@pytest.mark.parametrize("key", ["paths.data_dir", "paths.output_dir"])
+def test_a_folder_that_cannot_be_created_is_one_line_before_work(key, tmp_path):
+    blocker = tmp_path / "a-file"
+    blocker.write_text("")
+    with pytest.raises(ConfigError, match=f"{key}=.*cannot be created: .*a-file is not a folder"):
+        validate_train_config(make_cfg(f"{key}={blocker / 'x'}"))
+
+
+def test_ctrl_c_during_an_evaluation_is_one_line_and_leaves_no_file(finished_run, tmp_path):
+    import os
+    import signal
+    import subprocess
+    import sys
+
+    from dfx.config import PROJECT_DIR
+
+    out = tmp_path / "r.json"
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "dfx.evaluate", f"ckpt={finished_run / 'checkpoints/last.ckpt'}",
+         "episodes_per_task=50", "batch_size=5", f"out={out}"],
+        cwd=PROJECT_DIR, stderr=subprocess.PIPE, stdout=subprocess.DEVNULL, text=True,
+        env={**os.environ, "HYDRA_FULL_ERROR": "0"},
+    )
+    for line in proc.stderr:  # wait for the rollouts to start
+        if "evaluating" in line:
+            break
+    proc.send_signal(signal.SIGINT)
+    rest = proc.stderr.read()
+    assert proc.wait(timeout=60) == 130
+    assert "interrupted: nothing partial was written" in rest and "Traceback" not in rest
+    assert not out.exists() and not list(tmp_path.glob(".r.json.*.tmp"))

@@ -89,3 +89,22 @@ def test_the_interval_is_student_t_over_the_per_seed_deltas():
     assert p.p_value == pytest.approx(0.2254, abs=1e-3) and not p.episodes_only
     one = paired_delta({"0": row["0"]}, {"0": ref["0"]})
     assert one.episodes_only and one.seeds == 1 and not math.isnan(one.ci[0])  # one seed: episode bootstrap
+
+
+def test_the_coverage_simulation_uses_the_tables_interval_and_keeps_95_percent():
+    """dfx.coverage's vectorized interval is t_interval's, and at a true Δ of 0 it covers ~95% (400
+    replications: 95% ± 2.2 points is within 2 standard errors)."""
+    from scipy import stats
+
+    from dfx.coverage import coverage, simulate
+    from dfx.eval.paired import t_interval
+
+    rng = np.random.default_rng(0)
+    diffs = simulate(rng, reps=5, seeds=3, method_sd=0.08)
+    for r in range(5):
+        per_seed = diffs[r].mean(axis=(1, 2))
+        _, (lo, hi), *_ = t_interval(per_seed)
+        half = stats.t.ppf(0.975, 2) * per_seed.std(ddof=1) / math.sqrt(3)
+        assert (lo, hi) == pytest.approx((per_seed.mean() - half, per_seed.mean() + half))
+    c = coverage(3, 0.16, reps=400, boot_reps=0, rng=np.random.default_rng(1))
+    assert 0.928 <= c["t"] <= 0.972 and c["spread"] > 0.05

@@ -80,10 +80,9 @@ def eval_seconds(cfg: DictConfig) -> float:
 class SweepPlan(Callback):
     def on_run_start(self, config: DictConfig, **kwargs) -> None:
         """A single run is validated before Hydra creates its directory: a bad value leaves nothing behind."""
+        from dfx.atomic import check_creatable
         from dfx.config import ConfigError, validate_train_config
         from dfx.errors import full_errors
-
-        from dfx.atomic import check_creatable
 
         try:
             validate_train_config(config)
@@ -96,10 +95,9 @@ class SweepPlan(Callback):
     def on_multirun_start(self, config: DictConfig, **kwargs) -> None:
         from hydra import compose
 
+        from dfx.atomic import check_creatable
         from dfx.config import validate_train_config
         from dfx.rundir import RunDir, record_launch
-
-        from dfx.atomic import check_creatable
 
         name = config.hydra.job.config_name
         sweep_dir = Path(config.hydra.sweep.dir)

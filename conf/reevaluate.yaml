@@ -1,7 +1,9 @@
 # `python -m dfx.reevaluate sweep=outputs/sweeps/<name> latency=...`: every finished run of a sweep
 # (and of the sweeps its table includes) evaluated again, e.g. under a latency setting.
 sweep: ???                # a sweep folder (outputs/sweeps/<name>)
-latency: none             # none | measured | <ms> | paper | {method: {nfe: ms}} (dfx/eval/latency.py)
+latency: none             # none | measured | <ms> | paper_action (paper) | paper_e2e | {ms_per_nfe: a, fixed_ms: b} | {method: {nfe: ms}}
+latency_mode: sync        # sync | async (dfx/eval/closed_loop.py)
+control_hz: null          # null: the task's own control rate
 nfe: null                 # null = each run's own eval.nfe; or a number / list, e.g. [10,4,2] (DF keeps [2])
 episodes_per_task: 50
 batch_size: 50

@@ -39,7 +39,9 @@ eval:                       # closed-loop evaluation after training (skipped for
   episodes_per_task: 50     # the paper's protocol: 50 rollouts per task, replanning every H = 8 actions
   nfe: ${model.eval_nfe}    # NFE settings to evaluate (DF: [2]; baseline: [10, 4, 2, 1])
   batch_size: 50            # environments stepped together, so the policy runs at batch > 1
-  latency: none             # none | measured | <ms> | paper | {method: {nfe: ms}} (dfx/eval/latency.py)
+  latency: none             # none | measured | <ms> | paper_action (paper) | paper_e2e | {ms_per_nfe, fixed_ms} | {method: {nfe: ms}}
+  latency_mode: sync        # sync: hold still during a call | async: keep running the queued actions (dfx/eval/closed_loop.py)
+  control_hz: null          # the control rate latency is charged at (null: the task's own)
 
 ckpt_path: last             # resume from <run dir>/checkpoints/last.ckpt when it exists; null = fresh
 
@@ -75,7 +77,8 @@ hydra:
         # settings (every eval.* key) are not identity: re-evaluating a run never means retraining it.
         exclude_keys: [seed, ckpt_path, launcher, paths.output_dir, paths.data_dir, data.num_workers,
                        trainer.enable_progress_bar, trainer.log_every_n_steps, callbacks.checkpoint.every_n_train_steps,
-                       trainer.val_check_interval, eval.episodes_per_task, eval.nfe, eval.batch_size, eval.latency]
+                       trainer.val_check_interval, eval.episodes_per_task, eval.nfe, eval.batch_size, eval.latency,
+                       eval.latency_mode, eval.control_hz]
   run:
     dir: ${paths.output_dir}/runs/${dfx_run_name:${hydra.job.override_dirname}}/seed=${seed}
   sweep:

@@ -209,8 +209,9 @@ def validate_run_settings(cfg: DictConfig) -> None:
         is_int(ev.batch_size) and ev.batch_size >= 1, f"eval.batch_size={ev.batch_size!r} must be an integer >= 1"
     )
     nfes = checked_nfes(ev.nfe, m.method) or []
-    from dfx.eval.latency import parse
+    from dfx.eval.latency import check_mode, parse
 
+    check_mode(ev.get("latency_mode", "sync"), ev.get("control_hz"))
     for n in nfes:  # eval.latency must be chargeable at every NFE evaluated
         parse(to_plain(ev.get("latency")), m.method, n)
 

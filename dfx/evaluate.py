@@ -39,6 +39,8 @@ def main(argv: list[str] | None = None) -> None:
         reevaluation=True,  # never onto the training run's own results.json unless out= says so
         latency=to_plain(cfg.get("latency")),
         unfinished=bool(cfg.unfinished),
+        latency_mode=cfg.latency_mode,
+        control_hz=cfg.control_hz,
     )
     print_results(results)
 

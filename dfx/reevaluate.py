@@ -23,10 +23,12 @@ from dfx.rundir import RunDir
 log = logging.getLogger("dfx.reevaluate")
 
 
-def results_name(latency, name: str | None) -> str:
+def results_name(latency, name: str | None, latency_mode: str = "sync", control_hz=None) -> str:
     from dfx.eval.checkpoint_eval import latency_tag
 
-    return name or ("latency_none" if latency in (None, "none") else f"latency_{latency_tag(latency)}")
+    if name:
+        return name
+    return "latency_none" if latency in (None, "none") else f"latency_{latency_tag(latency, latency_mode, control_hz)}"
 
 
 def sweep_runs(sweep: Path) -> list:
@@ -53,7 +55,8 @@ def own_nfes(nfe, method: str) -> list[int] | None:
 
 
 def reevaluate(sweep: Path, latency=None, nfe=None, episodes_per_task: int = 50, batch_size: int = 50,
-               name: str | None = None, overwrite: bool = False) -> list[Path]:
+               name: str | None = None, overwrite: bool = False, latency_mode: str = "sync",
+               control_hz=None) -> list[Path]:
     """Every finished run of ``sweep`` into ``evals/<name>.json``. A run whose file already answers this
     request (same settings) is skipped, so an interrupted re-evaluation resumes; a file made with other
     settings is refused, naming both, before any rollout (``overwrite=True`` redoes it)."""
@@ -65,7 +68,7 @@ def reevaluate(sweep: Path, latency=None, nfe=None, episodes_per_task: int = 50,
         record = RunDir(run.path)
         cfg = OmegaConf.load(record.config_path)
         nfes = own_nfes(nfe, cfg.model.method) or nfe_list(to_plain(cfg.eval.nfe), cfg.model.eval_nfe[0])
-        out = record.eval_path(results_name(latency, name))
+        out = record.eval_path(results_name(latency, name, latency_mode, control_hz))
         if out.is_file() and not overwrite:
             import json
 
@@ -75,6 +78,8 @@ def reevaluate(sweep: Path, latency=None, nfe=None, episodes_per_task: int = 50,
                       "nfe": sorted(nfes)}
             if "batch_size" in old or wanted["latency"] == "measured":
                 wanted["batch_size"] = batch_size
+            if wanted["latency"] != "none":
+                wanted |= {"latency_mode": latency_mode, "control_hz": control_hz}
             if old == wanted:
                 log.info("%s exists with these settings: skipped", out)
                 continue
@@ -96,6 +101,7 @@ def reevaluate(sweep: Path, latency=None, nfe=None, episodes_per_task: int = 50,
         evaluate_checkpoint(
             record.last_checkpoint, cfg.task, nfes, episodes_per_task,
             batch_size, cfg.task.max_episode_steps, out, tensorboard=False, overwrite=overwrite, latency=latency,
+            latency_mode=latency_mode, control_hz=control_hz,
         )
         written.append(out)
     return written
@@ -107,9 +113,9 @@ def main(argv: list[str] | None = None) -> None:
     cfg = compose_cli("reevaluate", argv)
     latency = to_plain(cfg.latency)
     written = reevaluate(Path(cfg.sweep), latency, to_plain(cfg.nfe), cfg.episodes_per_task, cfg.batch_size, cfg.name,
-                         bool(cfg.get("overwrite", False)))
+                         bool(cfg.get("overwrite", False)), cfg.latency_mode, cfg.control_hz)
     print(f"wrote {len(written)} results files; aggregate with: python -m dfx.aggregate {cfg.sweep} "
-          f"--eval-file evals/{results_name(latency, cfg.name)}.json")
+          f"--eval-file evals/{results_name(latency, cfg.name, cfg.latency_mode, cfg.control_hz)}.json")
 
 
 if __name__ == "__main__":

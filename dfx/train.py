@@ -113,6 +113,8 @@ def run(cfg: DictConfig, run_dir: Path) -> None:
             cfg.eval.batch_size,
             cfg.task.max_episode_steps,
             latency=to_plain(cfg.eval.get("latency")),
+            latency_mode=cfg.eval.get("latency_mode", "sync"),
+            control_hz=cfg.eval.get("control_hz"),
             run_state="finished",  # training has just ended in this process, which holds the run's lock
         )
         metrics["eval"] = {nfe: without_episode_details(r) for nfe, r in results["by_nfe"].items()}

@@ -19,10 +19,11 @@ def test_every_sweep_config_has_a_table_target():
         lines = proc.stdout.splitlines()
         train = lines.index(f".venv/bin/python -m dfx.train --config-dir sweeps --config-name {sweep} seed=0")
         after = "\n".join(lines[train + 1 :])
-        if sweep == "latency":  # re-evaluated under each latency setting, one table per setting
-            for setting in ("none", "measured", "paper"):
-                assert "dfx.reevaluate sweep=outputs/sweeps/latency latency=$L" in after and setting in after
-            assert "dfx.aggregate outputs/sweeps/latency --eval-file evals/latency_$L.json" in after
+        if sweep == "latency":  # re-evaluated under each latency setting and mode, one table per setting
+            assert "dfx.reevaluate sweep=outputs/sweeps/latency latency=none" in after
+            assert "dfx.reevaluate sweep=outputs/sweeps/latency latency=$L latency_mode=$M" in after
+            assert "for M in sync async; do for L in measured paper" in after
+            assert "dfx.aggregate outputs/sweeps/latency --eval-file evals/latency_$T.json" in after
             continue
         if sweep == "peer_tuning":  # the lr grid, then each peer without the task signal at its chosen lr
             assert_task_signal_runs_use_the_chosen_lr(lines[train + 1 : -1])

@@ -5,8 +5,10 @@ circle through that point (radius ``goal_radius`` metres, one turn per ``goal_pe
 seeded phase and direction). Success is reach-v3's own: the hand within 5 cm of the goal *now*. The goal's motion is
 in the state: its position where goal-observable Meta-World puts it (the last 3 entries) and its
 velocity in metres per second in the slots reach-v3 leaves unused (entries 11-13, the second
-object's position; the previous frame, entries 18-36, carries the previous velocity). A policy that
-reacts late aims where the goal was: with ``eval.latency`` the world moves on while it computes.
+object's position). The previous frame (entries 18-35) is Meta-World's own previous observation, which
+this wrapper does not see: its copy of those slots stays 0, so the state carries the goal's velocity
+now, not its past. A policy that reacts late aims where the goal was: with ``eval.latency`` the
+world moves on while it computes.
 """
 
 from __future__ import annotations

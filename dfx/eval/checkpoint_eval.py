@@ -74,24 +74,31 @@ def log_to_tensorboard(log_dir: Path, results: dict, step: int, figure=None) -> 
     writer.close()
 
 
-def reevaluation_path(run_dir: Path, suite: str, nfes: list[int], episodes_per_task: int, latency=None) -> Path:
+def reevaluation_path(run_dir: Path, suite: str, nfes: list[int], episodes_per_task: int, latency=None,
+                      latency_mode: str = "sync", control_hz=None) -> Path:
     """Where ``dfx.evaluate`` writes by default: beside the training record, named by its settings."""
-    tag = "" if latency in (None, "none") else f"-latency_{latency_tag(latency)}"
+    tag = "" if latency in (None, "none") else f"-latency_{latency_tag(latency, latency_mode, control_hz)}"
     return RunDir(run_dir).eval_path(f"{suite}-nfe{'_'.join(map(str, nfes))}-{episodes_per_task}ep{tag}")
 
 
-def latency_tag(latency) -> str:
-    """``measured``, ``25ms``, ``paper``, or a short hash of a latency mapping (file names)."""
+def latency_tag(latency, latency_mode: str = "sync", control_hz=None) -> str:
+    """``measured``, ``25ms``, ``paper``, or a short hash of a latency mapping (file names); ``-async`` and
+    ``-<hz>hz`` when not the defaults (sync at the task's own rate)."""
     if isinstance(latency, dict):
         import hashlib
 
-        return "model" + hashlib.sha1(json.dumps(latency, sort_keys=True).encode()).hexdigest()[:6]
-    return str(latency) if latency in ("measured", "paper") else f"{float(latency):g}ms"
+        tag = "model" + hashlib.sha1(json.dumps(latency, sort_keys=True).encode()).hexdigest()[:6]
+    elif latency in ("measured", "paper", "paper_action", "paper_e2e"):
+        tag = str(latency)
+    else:
+        tag = f"{float(latency):g}ms"
+    return tag + ("-async" if latency_mode == "async" else "") + (f"-{control_hz:g}hz" if control_hz else "")
 
 
 def evaluation_settings(results: dict) -> dict:
     """What decides a results file's numbers: two files with equal settings answer the same request."""
-    keys = ("protocol", "suite", "episodes_per_task", "max_steps", "latency", "global_step")
+    keys = ("protocol", "suite", "episodes_per_task", "max_steps", "latency", "latency_mode", "control_hz",
+            "global_step")
     settings = {k: results.get(k) for k in keys}
     settings["nfe"] = sorted(int(n) for n in results.get("by_nfe", {}))
     if results.get("latency") == "measured":  # the charge depends on the batch's call time
@@ -137,6 +144,8 @@ def evaluate_checkpoint(
     latency=None,
     unfinished: bool = False,
     run_state: str | None = None,
+    latency_mode: str = "sync",
+    control_hz: float | None = None,
 ) -> dict:
     """Roll out ``ckpt`` and write the results to ``out``; without ``out``, to the run's ``results.json``
     (the training record) or, with ``reevaluation``, to :func:`reevaluation_path` beside it.
@@ -161,8 +170,9 @@ def evaluate_checkpoint(
     check_compatible(cfg, task_cfg)
     check_model_matches_run(cfg, ckpt)
     nfes = nfe_list(checked_nfes(nfe, cfg.model.method, key="nfe"), policy.default_nfe)
-    from dfx.eval.latency import parse
+    from dfx.eval.latency import check_mode, parse
 
+    check_mode(latency_mode, control_hz)
     for n in nfes:  # a latency setting that cannot be charged fails before any rollout
         parse(latency, cfg.model.method, n)
     record = RunDir.of_checkpoint(ckpt)
@@ -177,7 +187,7 @@ def evaluate_checkpoint(
     if out:
         out = Path(out)
     elif reevaluation:
-        out = reevaluation_path(record.path, task_cfg.name, nfes, episodes_per_task, latency)
+        out = reevaluation_path(record.path, task_cfg.name, nfes, episodes_per_task, latency, latency_mode, control_hz)
     else:
         out = record.results_path
     check_writable(out.parent, f"out={out}")
@@ -196,6 +206,7 @@ def evaluate_checkpoint(
             "max_steps": max_steps,
             "batch_size": batch_size,
             "latency": latency if latency is not None else "none",
+            **({"latency_mode": latency_mode, "control_hz": control_hz} if latency not in (None, "none") else {}),
             "by_nfe": {},
         }
         for n in nfes:
@@ -205,7 +216,7 @@ def evaluate_checkpoint(
             )
             results["by_nfe"][str(n)] = evaluate_policy(
                 policy, list(task_cfg.tasks), episodes_per_task, n, batch_size, max_steps, latency,
-                to_plain(task_cfg.get("env_options")),
+                to_plain(task_cfg.get("env_options")), latency_mode, control_hz,
             )
         write_json(out, results)
     log.info("wrote %s", out)

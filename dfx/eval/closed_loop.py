@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import logging
 import time
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, field
 
 import numpy as np
 import torch
@@ -35,6 +35,21 @@ class EpisodeResult:
     steps: int
     fault: str | None = None
     done: bool = False
+    held_steps: int = 0  # steps the robot held still waiting for a chunk (latency)
+    chunk_steps: list[int] = field(default_factory=list)  # how many actions of each chunk ran (latency)
+
+
+ASYNC_MARGIN = 1  # async: ask for the next chunk when the queue holds (expected delay + 1) actions
+
+
+def hold_action(last: np.ndarray | None, dim: int) -> np.ndarray:
+    """What the robot does while it has no action to run: no motion (Meta-World's actions are position
+    deltas, so zero), the gripper keeping its last command (0 before the first) so it does not drop
+    what it holds. [dfx] choice; see README, latency."""
+    hold = np.zeros(dim, dtype=np.float32)
+    if last is not None:
+        hold[-1] = last[-1]
+    return hold
 
 
 def episode_generator(task: str, index: int, call: int) -> torch.Generator:
@@ -45,58 +60,107 @@ def episode_generator(task: str, index: int, call: int) -> torch.Generator:
     return torch.Generator().manual_seed(int(key[0]) << 32 | int(key[1]))
 
 
+class Episode:
+    """One running episode: its env, last observation, result, and (async) the actions it has queued."""
+
+    def __init__(self, env, seed: int, max_steps: int):
+        from dfx.envs.metaworld_env import reset
+
+        self.env, self.max_steps = env, max_steps
+        self.obs = reset(env, seed)
+        self.result = EpisodeResult(int(seed), False, 0)
+        self.queue: list[np.ndarray] = []
+        self.last: np.ndarray | None = None
+        self.calls = 0
+
+    def run(self, actions, held: bool = False) -> int:
+        """Execute ``actions`` until the episode ends; returns how many ran."""
+        r = self.result
+        ran = 0
+        for action in actions:
+            if r.done:
+                break
+            try:
+                if not np.isfinite(action).all():
+                    raise FloatingPointError("policy produced a non-finite action")
+                self.obs, _, _, truncated, info = self.env.step(action)
+                if not held:
+                    self.last = action
+                if getattr(self.env, "_did_see_sim_exception", False):
+                    raise RuntimeError("MuJoCo became unstable (simulator exception)")
+            except Exception as err:  # noqa: BLE001 - any fault ends this episode only
+                r.fault, r.done = f"{type(err).__name__}: {err}", True
+                break
+            r.steps += 1
+            ran += 1
+            r.held_steps += held
+            r.success = bool(info["success"])
+            if r.success or truncated or r.steps >= self.max_steps:
+                r.done = True
+        return ran
+
+    def hold(self, steps: int, dim: int) -> None:
+        self.run([hold_action(self.last, dim)] * steps, held=True)
+
+
 def rollout_batch(
-    policy, envs, seeds, instruction, nfe, max_steps, noise_keys, call_times, progress=None, latency=None
+    policy, envs, seeds, instruction, nfe, max_steps, noise_keys, call_times, progress=None, latency=None,
+    mode: str = "sync",
 ) -> list[EpisodeResult]:
     """Run ``len(seeds)`` episodes of one task together (one env per episode).
 
     ``noise_keys``: one ``(task, evaluation index)`` per episode (its noise: :func:`episode_generator`),
-    or None for torch's global generator.
+    or None for torch's global generator. ``latency`` (:class:`dfx.eval.latency.Latency`) charges each
+    call ``k`` control steps; ``mode`` says what the robot does meanwhile:
 
-    ``latency`` (:class:`dfx.eval.latency.Latency`): the world moves on for ``k`` steps per call, each
-    episode holding its last action (a robot's previous chunk is used up at replanning), and the new
-    chunk starts at index ``k``. None or ``none``: the world waits (k = 0).
+    - ``sync``: it holds still for ``k`` steps (:func:`hold_action`), then runs the new chunk from its
+      first action;
+    - ``async``: it keeps running the actions it has queued (holding still if the queue runs dry, those
+      steps counted); the new chunk replaces the queue from the index of the first action not yet
+      covered (the actions run during the call), and the next call starts when the queue is down to
+      the expected delay (a fixed latency's, else the last call's) + ``ASYNC_MARGIN`` actions (0
+      without delay).
+
+    Without latency (or at 0 steps) both modes run every chunk whole, as an evaluation without latency.
     """
-    from dfx.envs.metaworld_env import reset
-
-    results = [EpisodeResult(int(s), False, 0) for s in seeds]
-    obs = {i: reset(env, s) for i, (env, s) in enumerate(zip(envs, seeds))}
-    running = list(obs)
-    last: dict[int, np.ndarray] = {}  # each episode's last executed action (a robot at rest before its first)
-    calls = dict.fromkeys(obs, 0)  # policy calls so far, per episode
+    episodes = [Episode(env, s, max_steps) for env, s in zip(envs, seeds)]
+    running = list(range(len(episodes)))
+    # async: the delay the next call is expected to cost (steps): a fixed latency's, else the last call's
+    expected = (latency.fixed_steps or 0) if latency is not None else 0
     while running:
-        state = torch.from_numpy(np.stack([obs[i] for i in running]))
-        generators = None if noise_keys is None else [episode_generator(*noise_keys[i], calls[i]) for i in running]
+        state = torch.from_numpy(np.stack([episodes[i].obs for i in running]))
+        generators = None
+        if noise_keys is not None:
+            generators = [episode_generator(*noise_keys[i], episodes[i].calls) for i in running]
         for i in running:
-            calls[i] += 1
+            episodes[i].calls += 1
         start = time.perf_counter()
         chunk = policy.predict_chunk(state, [instruction] * len(running), nfe=nfe, generator=generators).numpy()
         call_times.append(time.perf_counter() - start)
         k = latency.delay_steps(call_times[-1]) if latency is not None else 0
+        dim = chunk.shape[-1]
         for row, i in enumerate(list(running)):
-            r = results[i]
-            held = last.get(i, np.zeros_like(chunk[row][0]))
-            for action in [held] * k + list(chunk[row][k:]):  # k = 0: the whole chunk, as without latency
-                try:
-                    if not np.isfinite(action).all():
-                        raise FloatingPointError("policy produced a non-finite action")
-                    obs[i], _, _, truncated, info = envs[i].step(action)
-                    last[i] = action
-                    if getattr(envs[i], "_did_see_sim_exception", False):
-                        raise RuntimeError("MuJoCo became unstable (simulator exception)")
-                except Exception as err:  # noqa: BLE001 - any fault ends this episode only
-                    r.fault, r.done = f"{type(err).__name__}: {err}", True
-                    break
-                r.steps += 1
-                r.success = bool(info["success"])
-                if r.success or truncated or r.steps >= max_steps:
-                    r.done = True
-                    break
-            if r.done:
+            ep = episodes[i]
+            if mode == "async":
+                covered = ep.run(ep.queue[:k])  # the call runs while the robot works through its queue
+                if ep.result.chunk_steps:
+                    ep.result.chunk_steps[-1] += covered
+                ep.hold(k - covered, dim)
+                new = list(chunk[row][covered:])
+                keep = expected + ASYNC_MARGIN if max(expected, k) > 0 else 0
+                ran = ep.run(new[: max(0, len(new) - keep)])
+                ep.queue = new[max(0, len(new) - keep):]
+            else:
+                ep.hold(k, dim)
+                ran = ep.run(list(chunk[row]))
+            if latency is not None:
+                ep.result.chunk_steps.append(ran)
+            if ep.result.done:
                 running.remove(i)
                 if progress is not None:
                     progress.update(1)
-    return results
+        expected = k
+    return [ep.result for ep in episodes]
 
 
 def evaluate_policy(
@@ -108,28 +172,28 @@ def evaluate_policy(
     max_steps: int = 500,
     latency=None,
     env_options: dict | None = None,
+    latency_mode: str = "sync",
+    control_hz: float | None = None,
 ) -> dict:
     """Success per task (Wilson 95%) and the suite mean (stratified bootstrap 95%).
 
-    ``latency``: an ``eval.latency`` setting (``dfx.eval.latency``); None = the world waits."""
+    ``latency``: an ``eval.latency`` setting (``dfx.eval.latency``); None = the world waits.
+    ``latency_mode``: ``sync`` or ``async`` (:func:`rollout_batch`); ``control_hz``: the control rate the
+    latency is converted to steps at (None: the simulator's own, Meta-World's 80 Hz)."""
     from dfx.envs.metaworld_env import FPS
-    from dfx.eval.latency import Latency
+    from dfx.eval.latency import Latency, check_mode
 
+    check_mode(latency_mode, control_hz)
     nfe_used = nfe if nfe is not None else policy.default_nfe
-    delay = Latency(latency, policy.method, nfe_used, FPS)
-    horizon = getattr(policy, "horizon", None)
-    if delay.fixed_steps is not None and horizon is not None and delay.fixed_steps >= horizon:
-        log.warning(
-            "eval.latency %s for %s@%d is at least the chunk length H=%d: each chunk arrives after its last "
-            "action's time, so none of its actions run and the robot keeps holding its last action",
-            delay.describe(), policy.method, nfe_used, horizon,
-        )
+    delay = Latency(latency, policy.method, nfe_used, control_hz or FPS)
     from tqdm import tqdm
 
     from dfx.envs.metaworld_env import make_env
     from dfx.envs.metaworld_tasks import INSTRUCTIONS, check_tasks, episode_seed
 
     policy.eval()
+    # without latency nothing is ever held: records stay as they were before latency modes
+    hidden = {"done"} | ({"held_steps", "chunk_steps"} if delay.kind == "none" else set())
     call_times: list[float] = []
     per_task = {}
     for task in check_tasks(tasks):
@@ -142,7 +206,8 @@ def evaluate_policy(
             batch = seeds[b : b + len(envs)]
             keys = [(task, j) for j in range(b, b + len(batch))]
             episodes += rollout_batch(
-                policy, envs[: len(batch)], batch, INSTRUCTIONS[task], nfe, max_steps, keys, call_times, bar, delay,
+                policy, envs[: len(batch)], batch, INSTRUCTIONS[task], nfe, max_steps, keys, call_times, bar,
+                delay if delay.kind != "none" else None, latency_mode,
             )
         bar.close()
         for env in envs:
@@ -154,7 +219,7 @@ def evaluate_policy(
             "episodes": len(episodes),
             "ci95": wilson_interval(k, len(episodes)),
             "faults": [e.fault for e in episodes if e.fault],
-            "episodes_detail": [{k: v for k, v in asdict(e).items() if k != "done"} for e in episodes],
+            "episodes_detail": [{k: v for k, v in asdict(e).items() if k not in hidden} for e in episodes],
         }
         log.info("%-28s success %.2f (%d/%d)", task, k / len(episodes), k, len(episodes))
     groups = [[e["success"] for e in t["episodes_detail"]] for t in per_task.values()]
@@ -170,6 +235,12 @@ def evaluate_policy(
     }
     if delay.kind != "none":  # recorded only when charged, so records without latency stay as they were
         out["latency"] = delay.describe()
+        out["latency_mode"] = latency_mode
+        out["control_hz"] = control_hz or FPS
+        details = [e for t in per_task.values() for e in t["episodes_detail"]]
+        out["held_steps_mean"] = float(np.mean([e["held_steps"] for e in details]))
+        out["held_share"] = sum(e["held_steps"] for e in details) / max(1, sum(e["steps"] for e in details))
+        out["chunk_steps_mean"] = float(np.mean([c for e in details for c in e["chunk_steps"]] or [0]))
         # control steps charged per call (varies with the machine's load under `measured`)
         out["latency_steps_mean"] = float(np.mean([delay.delay_steps(t) for t in call_times])) if call_times else 0.0
     return out

@@ -1,20 +1,24 @@
 """Latency in the loop: how many control steps the world moves on while the policy computes a chunk.
 
-``eval.latency`` (and ``dfx.evaluate latency=``):
+``eval.latency`` (and ``dfx.evaluate latency=``) names what a call is charged:
 
 - ``none`` — the world waits for the policy (the default; results identical to an evaluation
   without latency).
 - ``measured`` — each call's own wall time on this machine (a batched call charges every episode in
-  it the time of that call).
+  it the time of that call; batch 1 is one robot's).
 - a number — that many milliseconds per call, e.g. ``25``.
-- ``{method: {nfe: ms}}`` — a latency model per method and NFE, e.g. measured at paper scale by
-  ``make bench-gpu``; ``paper`` is the paper's own (Table 5: DF@2 24.91 ms, StarVLA@10/4/2
-  145.46 / 58.05 / 29.20 ms).
+- ``paper_action`` (alias ``paper``) — the paper's action latency (Table 5, expert only, P50: DF@2
+  24.91 ms, StarVLA@10/4/2 145.46 / 58.05 / 29.20 ms); ``paper_e2e`` — its end-to-end latency (VLM +
+  expert: 78.95 and 200.43 / 119.86 / 93.29 ms). Both were measured for a 1.5B model on LIBERO's GPU.
+- ``{ms_per_nfe: a, fixed_ms: b}`` — a per-NFE model, ``b + a · NFE`` ms (e.g. fitted to
+  ``dfx.bench`` at batch 1).
+- ``{method: {nfe: ms}}`` — a table per method and NFE, e.g. from ``make bench-gpu``.
 
-A delay of ``round(latency / control period)`` steps is charged per call: during it the robot
-executes what is left of the previous chunk, then holds its last action; the new chunk starts at the
-index matching the elapsed time (real-time chunking's inference delay), so its first ``k`` actions
-are skipped.
+A call costs ``round(latency / control period)`` steps at ``eval.control_hz`` (default: the task's
+own rate, Meta-World's 80 Hz; a slower robot makes the same latency cheaper in steps). What the robot
+does meanwhile is ``eval.latency_mode`` (``dfx.eval.closed_loop.rollout_batch``): ``sync`` holds still
+and then runs the new chunk from its start; ``async`` keeps running its queue and asks for the next
+chunk early (LeRobot's async inference, real-time chunking).
 """
 
 from __future__ import annotations
@@ -24,6 +28,17 @@ from collections.abc import Mapping
 from dfx.errors import ConfigError
 
 PAPER = {"df": {2: 24.91}, "fm": {10: 145.46, 4: 58.05, 2: 29.20}}  # Table 5, action latency P50 (ms)
+PAPER_E2E = {"df": {2: 78.95}, "fm": {10: 200.43, 4: 119.86, 2: 93.29}}  # Table 5, end-to-end latency P50 (ms)
+MODES = ("sync", "async")
+
+
+def check_mode(mode, control_hz) -> None:
+    """``eval.latency_mode`` and ``eval.control_hz``, or a ConfigError naming the key and what is allowed."""
+    if mode not in MODES:
+        raise ConfigError(f"eval.latency_mode={mode!r} must be one of {', '.join(MODES)}")
+    if control_hz is not None and (isinstance(control_hz, bool) or not isinstance(control_hz, (int, float))
+                                   or control_hz <= 0):
+        raise ConfigError(f"eval.control_hz={control_hz!r} must be a rate in Hz > 0 (null: the task's own)")
 
 
 class Latency:
@@ -54,13 +69,26 @@ class Latency:
 
 def parse(setting, method: str, nfe: int) -> tuple[str, float | None]:
     """("none" | "measured" | "fixed", ms), or a ConfigError that says what is allowed."""
-    allowed = "none, measured, a number of milliseconds, paper, or a mapping {method: {nfe: ms}}"
+    allowed = ("none, measured, a number of milliseconds, paper_action (paper), paper_e2e, "
+               "{ms_per_nfe: a, fixed_ms: b} or a mapping {method: {nfe: ms}}")
     if setting is None or setting == "none":
         return "none", None
     if setting == "measured":
         return "measured", None
-    if setting == "paper":
+    if setting in ("paper", "paper_action"):
         setting = PAPER
+    elif setting == "paper_e2e":
+        setting = PAPER_E2E
+    if isinstance(setting, Mapping) and "ms_per_nfe" in setting:
+        unknown = set(setting) - {"ms_per_nfe", "fixed_ms"}
+        if unknown:
+            raise ConfigError(
+                f"eval.latency per-NFE model has unknown keys {sorted(unknown)}: give ms_per_nfe, fixed_ms"
+            )
+        try:
+            setting = float(setting.get("fixed_ms", 0.0)) + float(setting["ms_per_nfe"]) * int(nfe)
+        except (TypeError, ValueError):
+            raise ConfigError(f"eval.latency={dict(setting)!r}: ms_per_nfe and fixed_ms must be numbers") from None
     if isinstance(setting, Mapping):
         by_nfe = setting.get(method)
         ms = None if by_nfe is None else {int(k): v for k, v in by_nfe.items()}.get(int(nfe))

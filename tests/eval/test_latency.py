@@ -40,30 +40,63 @@ class RecordingEnv:
         return np.zeros(39, np.float32), 0.0, False, False, {"success": False}
 
 
-def executed(latency_steps: int, max_steps: int = 24) -> list[list[float]]:
+def rollout(latency_steps: int, max_steps: int = 24, mode: str = "sync"):
     envs = [RecordingEnv(), RecordingEnv()]
-    latency = Latency(latency_steps * PERIOD_MS, "fm", 10, 80) if latency_steps else None
-    rollout_batch(RecordingPolicy(), envs, [1, 2], "reach", 10, max_steps, None, [], latency=latency)
-    return [env.executed for env in envs]
+    latency = Latency(latency_steps * PERIOD_MS, "fm", 10, 80) if latency_steps is not None else None
+    results = rollout_batch(RecordingPolicy(), envs, [1, 2], "reach", 10, max_steps, None, [], latency=latency,
+                            mode=mode)
+    return [env.executed for env in envs], results
+
+
+def executed(latency_steps, max_steps: int = 24, mode: str = "sync") -> list[list[float]]:
+    return rollout(latency_steps, max_steps, mode)[0]
 
 
 def test_without_latency_every_chunk_runs_whole():
-    first, second = executed(0)
+    first, second = executed(None)
     assert first == [100 * j + t for j in range(3) for t in range(8)]
     assert second == [100 * j + 10 + t for j in range(3) for t in range(8)]
 
 
-def test_a_latency_of_k_steps_holds_the_last_action_and_skips_the_first_k_of_each_chunk():
-    first, second = executed(3, max_steps=20)
-    # call 0: 3 steps at rest (zeros), then actions 3..7; call 1: 3 steps holding 7, then 103..107; ...
-    assert first == [0, 0, 0, 3, 4, 5, 6, 7, 7, 7, 7, 103, 104, 105, 106, 107, 107, 107, 107, 203]
-    assert second[:8] == [0, 0, 0, 13, 14, 15, 16, 17]
-    assert len(first) == 20  # held steps count towards max_steps
+@pytest.mark.parametrize("mode", ["sync", "async"])
+def test_a_latency_of_zero_is_no_latency_in_both_modes(mode):
+    assert executed(0, mode=mode) == executed(None)
 
 
-def test_a_latency_longer_than_a_chunk_leaves_the_robot_holding():
-    first, _ = executed(9, max_steps=18)
-    assert first == [0] * 18  # every chunk arrives too late to execute any of its actions
+def test_sync_holds_still_during_each_call_then_runs_the_new_chunk_from_its_start():
+    (first, second), results = rollout(3, max_steps=22)
+    # held steps are a zero motion (the gripper keeps its last command; action[0] is a motion component)
+    assert first == [0, 0, 0, *range(8), 0, 0, 0, *range(100, 108)]
+    assert second[:11] == [0, 0, 0, *range(10, 18)]
+    assert results[0].held_steps == 6 and results[0].chunk_steps == [8, 8] and results[0].steps == 22
+
+
+def test_sync_with_a_delay_longer_than_a_chunk_still_acts():
+    first, _ = executed(9, max_steps=17)
+    assert first == [0] * 9 + list(range(8))  # no method sits at 0 because of the execution model alone
+
+
+def test_the_hold_action_keeps_the_gripper_and_stops_the_motion():
+    from dfx.eval.closed_loop import hold_action
+
+    assert hold_action(None, 4).tolist() == [0, 0, 0, 0]
+    assert hold_action(np.array([0.3, -0.2, 0.1, 1.0]), 4).tolist() == [0, 0, 0, 1.0]
+
+
+def test_async_runs_its_queue_during_the_call_and_switches_at_the_elapsed_index():
+    (first, _), results = rollout(3, max_steps=22, mode="async")
+    # call 0: nothing queued, 3 held steps, then 0..3 run and 4..7 are kept (delay 3 + margin 1);
+    # call 1 runs while 4, 5, 6 execute, its chunk starts at index 3: 103 runs, 104..107 are kept; ...
+    assert first == [0, 0, 0, 0, 1, 2, 3, 4, 5, 6, 103, 104, 105, 106, 203, 204, 205, 206, 303, 304, 305, 306]
+    assert results[0].held_steps == 3  # only before the first chunk
+    assert results[0].chunk_steps[:3] == [7, 4, 4]  # chunk 0: 0..6; chunk 1: 103..106; chunk 2: 203..206
+
+
+def test_async_with_a_delay_longer_than_a_chunk_holds_when_the_queue_runs_dry():
+    (first, _), results = rollout(9, max_steps=18, mode="async")
+    # chunk 0 runs whole during call 1, whose chunk is stale on arrival (index 8 of 8): one held step
+    assert first == [0] * 9 + list(range(8)) + [0]
+    assert results[0].held_steps == 10
 
 
 def test_latency_settings_parse_or_say_what_is_allowed():
@@ -101,14 +134,36 @@ class SteadyPolicy:
         return torch.full((len(state), 8, 4), 0.3)
 
 
-def test_a_latency_of_a_whole_chunk_is_named_in_the_log_and_recorded(caplog):
+@pytest.mark.parametrize("mode", ["sync", "async"])
+def test_an_evaluation_under_latency_records_its_mode_rate_and_held_steps(mode):
     from dfx.eval.closed_loop import evaluate_policy
 
     policy = SteadyPolicy()
     policy.horizon, policy.eval = 8, lambda: None
-    with caplog.at_level("WARNING", logger="dfx.eval.closed_loop"):
-        out = evaluate_policy(policy, ["reach-v3"], episodes_per_task=1, nfe=10, max_steps=24, latency="paper")
-    assert "at least the chunk length H=8" in caplog.text  # FM@10 in the paper: 145.46 ms = 12 steps at 80 Hz
+    out = evaluate_policy(policy, ["reach-v3"], episodes_per_task=1, nfe=10, max_steps=24, latency="paper",
+                          latency_mode=mode)
+    # FM@10 in the paper: 145.46 ms = 12 steps at 80 Hz, longer than a chunk of 8: the robot still acts
     assert out["latency"] == "145.46 ms (12 steps)" and out["latency_steps_mean"] == 12.0
+    assert out["latency_mode"] == mode and out["control_hz"] == 80 and 0 < out["held_share"] < 1
+    episode = out["tasks"]["reach-v3"]["episodes_detail"][0]
+    assert episode["held_steps"] >= 12 and episode["chunk_steps"]
+    slow_robot = evaluate_policy(policy, ["reach-v3"], episodes_per_task=1, nfe=10, max_steps=24, latency="paper",
+                                 latency_mode=mode, control_hz=20)
+    assert slow_robot["latency_steps_mean"] == 3.0  # 145.46 ms at 20 Hz
     quick = evaluate_policy(policy, ["reach-v3"], episodes_per_task=1, nfe=10, max_steps=24, latency=25)
     assert quick["latency_steps_mean"] == 2.0
+    plain = evaluate_policy(policy, ["reach-v3"], episodes_per_task=1, nfe=10, max_steps=24)
+    assert "held_steps" not in plain["tasks"]["reach-v3"]["episodes_detail"][0]  # records without latency unchanged
+
+
+def test_latency_settings_name_what_they_charge():
+    from dfx.eval.latency import check_mode
+
+    assert parse("paper_action", "df", 2) == ("fixed", 24.91) and parse("paper_e2e", "fm", 4) == ("fixed", 119.86)
+    assert parse({"ms_per_nfe": 2.5, "fixed_ms": 4}, "fm", 10) == ("fixed", 29.0)
+    with pytest.raises(ConfigError, match="unknown keys"):
+        parse({"ms_per_nfe": 2.5, "fixed": 4}, "fm", 10)
+    for mode, hz, words in (("later", None, "latency_mode='later' must be one of sync, async"),
+                            ("sync", 0, "control_hz=0 must be a rate"), ("async", -5, "control_hz=-5")):
+        with pytest.raises(ConfigError, match=words):
+            check_mode(mode, hz)

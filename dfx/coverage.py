@@ -66,14 +66,17 @@ def main(argv: list[str] | None = None) -> None:
     rng = np.random.default_rng(args.seed)
     print(f"### Coverage of the 95% interval of a paired Δ at a true Δ of 0 (5 tasks × 50 paired episodes; "
           f"t: {args.reps} replications, bootstrap: {args.boot_reps})\n")
+    print(f"`python -m dfx.coverage --reps {args.reps} --boot-reps {args.boot_reps} --seed {args.seed}`\n")
     print("| seed × method effect (sd) | seeds | spread of per-seed Δ (pt) | t coverage | t false separated "
           "| bootstrap coverage | bootstrap false separated |")
     print("|---|---|---|---|---|---|---|")
     for name, sd in SCENARIOS.items():
         for seeds in (3, 5):
             c = coverage(seeds, sd, args.reps, args.boot_reps, rng)
+            boot = (f"{100 * c['bootstrap']:.1f}% | {100 * (1 - c['bootstrap']):.1f}%" if args.boot_reps
+                    else "— | —")
             print(f"| {name} ({100 * sd:.0f} pt) | {seeds} | {100 * c['spread']:.1f} | {100 * c['t']:.1f}% | "
-                  f"{100 * (1 - c['t']):.1f}% | {100 * c['bootstrap']:.1f}% | {100 * (1 - c['bootstrap']):.1f}% |")
+                  f"{100 * (1 - c['t']):.1f}% | {boot} |")
 
 
 if __name__ == "__main__":

@@ -8,7 +8,7 @@ from pathlib import Path
 from omegaconf import DictConfig, OmegaConf
 
 from dfx.errors import ConfigError, is_int, require
-from dfx.policies.lerobot_peer import PEERS
+from dfx.methods import METHODS, PEERS, method
 
 PROJECT_DIR = str(Path(__file__).resolve().parent.parent)
 CONF_DIR = str(Path(PROJECT_DIR) / "conf")
@@ -96,30 +96,26 @@ def _choice(cfg, group: str) -> str:
     return choice
 
 
-FIXED_NFES = {"df": (1, 2), "act": (1,)}  # methods whose NFE is not a free number of steps
+FIXED_NFES = {name: m.fixed_nfes for name, m in METHODS.items() if m.fixed_nfes}  # NFE not a free step count
 
 
-def checked_nfes(nfe, method: str, key: str = "eval.nfe") -> list[int] | None:
+def checked_nfes(nfe, method_name: str, key: str = "eval.nfe") -> list[int] | None:
     """The NFE settings ``nfe`` asks for (None = the method's default), or a ConfigError naming ``key``.
 
-    DF runs 2 function evaluations (1 = its coarse pass alone); the baseline any number of Euler steps >= 1.
-    """
+    What an NFE may be is the method's (``dfx.methods``): DF 1 or 2, the baseline any number of Euler steps."""
     if nfe is None:
         return None
     values = [nfe] if is_int(nfe) else list(nfe) if not isinstance(nfe, (str, float, bool)) else None
-    allowed = {
-        "df": "1 or 2 (DF: 2 = discrete pass + refinement, 1 = the coarse pass alone)",
-        "act": "1 (ACT predicts a chunk in one pass)",
-        "diffusion": "integers >= 1 (DDIM denoising steps of Diffusion Policy)",
-    }.get(method, "integers >= 1 (Euler steps of the flow-matching baseline)")
-    one_of = FIXED_NFES.get(method)
+    entry = METHODS.get(method_name)
+    allowed = entry.nfe_text if entry else "integers >= 1"
+    one_of = entry.fixed_nfes if entry else None
     require(
         values is not None and all(is_int(v) for v in values),
         f"{key}={nfe!r} must be a number or a list of numbers: {allowed}",
     )
     require(len(values) > 0, f"{key}=[] is empty: give at least one NFE setting, {allowed}")
     bad = [v for v in values if (v not in one_of if one_of else v < 1)]
-    require(not bad, f"{key}={list(values)} has {bad}: method {method} allows {allowed}")
+    require(not bad, f"{key}={list(values)} has {bad}: method {method_name} allows {allowed}")
     return [int(v) for v in values]
 
 
@@ -132,11 +128,8 @@ def validate_train_config(cfg: DictConfig) -> None:
         f"model={_choice(cfg, 'model')} is not a model preset (files starting with '_' are shared parts of "
         "presets): choose one of the model options `python -m dfx.train --help` lists, e.g. model=df_small",
     )
-    require(
-        m.method in ("df", "fm", *PEERS),
-        f"model.method={m.method!r} must be 'df', 'fm' or a LeRobot peer ({', '.join(PEERS)})",
-    )
-    if m.method in PEERS:
+    entry = method(m.method)
+    if entry.peer:
         require(m.task_signal in ("onehot", "none"), f"model.task_signal={m.task_signal!r} must be onehot or none")
         require(
             cfg.task.get("agent_state_dim") is not None and 0 < cfg.task.agent_state_dim < cfg.task.state_dim,
@@ -147,7 +140,7 @@ def validate_train_config(cfg: DictConfig) -> None:
         return
     from dfx.policies.configuration import policy_config
 
-    if m.method == "df":
+    if entry.df_knobs:
         checked_number(cfg, "alpha")  # a number; its range [0, 1] is checked with the policy config
         if not is_int(cfg.get("shared_layers")):  # its range (0..depth) is checked with the policy config
             checked_number(cfg, "shared_layers", integer=True, low=0)
@@ -243,7 +236,7 @@ def check_overrides(cfg: DictConfig, overrides: list[str]) -> None:
             )
         top = key.split(".", 1)[0]
         require(
-            cfg.model.method == "df" or top not in DF_ONLY,
+            method(cfg.model.method).df_knobs or top not in DF_ONLY,
             f"{override} is a Discrete Forcing setting, but model={cfg.model.name} ({cfg.model.method}) does "
             f"not read it: drop it, or train a DF preset (model=df_small)",
         )

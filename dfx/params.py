@@ -57,7 +57,9 @@ def main(argv: list[str] | None = None) -> None:
         raise SystemExit(f"format={cfg.format!r} must be 'table' or 'json'")
     report = parameter_report(meta_policy(cfg))
     memory = None
-    if cfg.model.method in ("df", "fm"):
+    from dfx.methods import method
+
+    if not method(cfg.model.method).peer:  # LeRobot peers are CPU-scale and count themselves
         from dfx.training.memory import available_bytes, estimate
 
         est = estimate(cfg, report["total"])

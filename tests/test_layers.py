@@ -6,7 +6,8 @@ from pathlib import Path
 from dfx.config import PROJECT_DIR
 
 DFX = Path(PROJECT_DIR) / "dfx"
-CLI = {"train", "evaluate", "generate", "params", "structure", "bench", "aggregate", "reevaluate"}
+CLI = {"train", "evaluate", "generate", "params", "structure", "bench", "aggregate", "reevaluate", "record", "results",
+       "coverage"}
 
 
 def imports_of(path: Path) -> set[str]:

@@ -113,8 +113,10 @@ class DiscreteForcingConfig(ExpertConfig):
 
 def policy_config(cfg) -> DiscreteForcingConfig | FlowMatchingConfig:
     """The policy config a composed run config describes (``model.method`` df or fm); checks every value."""
+    from dfx.methods import method
+
     m = cfg.model
-    kind = {"df": DiscreteForcingConfig, "fm": FlowMatchingConfig}[m.method]
+    kind = method(m.method).config_class()
     top = {  # the paper's table knobs live at the top of the run config, not under model
         "shared_layers": cfg.get("shared_layers"), "alpha": cfg.get("alpha"), "order": cfg.order.name,
         "source": cfg.source.name, "train_source": cfg.get("train_source"), "branch_comm": cfg.comm.branch_comm,

@@ -79,20 +79,30 @@ def task_instructions(task_cfg: DictConfig) -> list[str]:
 
 
 def build_policy(cfg: DictConfig) -> ActionPolicy:
-    """``cfg`` is the composed train config (``model``, ``task``, ``data`` and the top-level knobs)."""
-    m = cfg.model
-    if m.method in ("diffusion", "act"):
-        return build_peer(cfg)
+    """``cfg`` is the composed train config (``model``, ``task``, ``data`` and the top-level knobs); the
+    method's registry entry (``dfx.methods``) builds it."""
+    from dfx.methods import method
+
+    return method(cfg.model.method).build(cfg)
+
+
+def _expert_parts(cfg: DictConfig):
     config = policy_config(cfg)
     encoder = build_encoder(cfg)
     dims = dict(state_dim=cfg.task.state_dim, action_dim=cfg.task.action_dim, horizon=cfg.data.horizon)
     arch = dict(**config.network(), context_dim=encoder.context_dim, horizon=cfg.data.horizon,
                 action_dim=cfg.task.action_dim)
-    if m.method == "df":
-        model = DualBranchDiT(
-            **arch, shared_layers=config.shared_layers, num_bins=config.num_bins, branch_comm=config.branch_comm
-        )
-        return DiscreteForcingPolicy(encoder, model, **dims, config=config)
-    if m.method == "fm":
-        return FlowMatchingPolicy(encoder, FlowMatchingDiT(**arch), **dims, config=config)
-    raise ValueError(f"model.method={m.method!r} is not one of ('df', 'fm', 'diffusion', 'act')")
+    return config, encoder, dims, arch
+
+
+def build_discrete_forcing(cfg: DictConfig) -> DiscreteForcingPolicy:
+    config, encoder, dims, arch = _expert_parts(cfg)
+    model = DualBranchDiT(
+        **arch, shared_layers=config.shared_layers, num_bins=config.num_bins, branch_comm=config.branch_comm
+    )
+    return DiscreteForcingPolicy(encoder, model, **dims, config=config)
+
+
+def build_flow_matching(cfg: DictConfig) -> FlowMatchingPolicy:
+    config, encoder, dims, arch = _expert_parts(cfg)
+    return FlowMatchingPolicy(encoder, FlowMatchingDiT(**arch), **dims, config=config)

@@ -20,7 +20,7 @@ from __future__ import annotations
 import torch
 from torch import nn
 
-PEERS = ("diffusion", "act")
+from dfx.methods import PEERS  # noqa: F401 - re-exported: the peers are the registry's LeRobot entries
 
 
 def peer_classes(kind: str):

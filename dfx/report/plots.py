@@ -7,6 +7,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from dfx.methods import METHODS
+
 
 def scaling_plot(table: pd.DataFrame, suites: list[str], path: Path) -> None:
     import matplotlib
@@ -65,8 +67,10 @@ def nfe_plot(frame: pd.DataFrame, suites: list[str], path: Path) -> None:
             # intervals drawn within [0, 1] (a t-interval over few seeds can leave it; the table keeps it)
             mean, low, high = (group[k].to_numpy(dtype=float) for k in ("success", "ci_low", "ci_high"))
             err = [mean - low.clip(0, 1), high.clip(0, 1) - mean]
-            style = dict(fmt="-o", capsize=3) if method == "fm" else dict(fmt="*", ms=12, capsize=3)
-            label = ("baseline " if method == "fm" else "DF ") + row
+            entry = METHODS.get(method)
+            many = len(group) > 1  # a method swept over its NFE is a line, one fixed NFE a marker
+            style = dict(fmt="-o", capsize=3) if many else dict(fmt="*", ms=12, capsize=3)
+            label = f"{entry.label if entry else method}: {row}"
             ax.errorbar(group["nfe"].to_numpy(), 100 * mean, yerr=[100 * e for e in err], label=label, **style)
         ax.set_xscale("log", base=2)
         ax.set_xticks([1, 2, 4, 10], ["1", "2", "4", "10"])

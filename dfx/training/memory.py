@@ -49,9 +49,12 @@ def layer_tokens(cfg) -> list[tuple[int, int, int]]:
     """(layers, tokens per sample, hidden width) of each stack the backward pass keeps activations of."""
     m = cfg.model
     horizon, action_dim = cfg.data.horizon, cfg.task.action_dim
+    from dfx.methods import method
+
     repeats = int(m.get("repeats", 1) or 1)
-    paths = 2 if m.method == "df" else 1
-    expert_tokens = (horizon * action_dim + horizon) if m.method == "df" else horizon
+    paths = method(m.method).paths
+    # a second path (DF's discrete one) reads one token per scalar (H·D) besides the H continuous ones
+    expert_tokens = (horizon * action_dim + horizon) if paths == 2 else horizon
     stacks = [(int(m.depth) * paths, expert_tokens * repeats, int(m.dim))]
     enc = m.get("encoder") or {}
     if enc.get("type") == "vlm":
@@ -101,10 +104,10 @@ def check_fits(cfg) -> MemoryEstimate | None:
     """Refuse, in one line, a run whose estimate exceeds the machine or device (None for LeRobot peers,
     which are CPU-scale and count themselves)."""
     from dfx.errors import ConfigError
-    from dfx.policies.lerobot_peer import PEERS
+    from dfx.methods import method
     from dfx.policies.parameters import meta_policy, parameter_report
 
-    if cfg.model.method in PEERS:
+    if method(cfg.model.method).peer:
         return None
     est = estimate(cfg, parameter_report(meta_policy(cfg))["total"])
     avail, what = available_bytes(cfg)

@@ -216,7 +216,7 @@ def evaluate_checkpoint(
             )
             results["by_nfe"][str(n)] = evaluate_policy(
                 policy, list(task_cfg.tasks), episodes_per_task, n, batch_size, max_steps, latency,
-                to_plain(task_cfg.get("env_options")), latency_mode, control_hz,
+                to_plain(task_cfg.get("env_options")), latency_mode, control_hz, task_cfg.env,
             )
         write_json(out, results)
     log.info("wrote %s", out)

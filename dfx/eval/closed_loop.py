@@ -43,13 +43,10 @@ ASYNC_MARGIN = 1  # async: ask for the next chunk when the queue holds (expected
 
 
 def hold_action(last: np.ndarray | None, dim: int) -> np.ndarray:
-    """What the robot does while it has no action to run: no motion (Meta-World's actions are position
-    deltas, so zero), the gripper keeping its last command (0 before the first) so it does not drop
-    what it holds. [dfx] choice; see README, latency."""
-    hold = np.zeros(dim, dtype=np.float32)
-    if last is not None:
-        hold[-1] = last[-1]
-    return hold
+    """Meta-World's hold action (``dfx.envs.adapter.MetaWorldAdapter.hold_action``)."""
+    from dfx.envs.adapter import MetaWorldAdapter
+
+    return MetaWorldAdapter().hold_action(last, dim)
 
 
 def episode_generator(task: str, index: int, call: int) -> torch.Generator:
@@ -63,11 +60,9 @@ def episode_generator(task: str, index: int, call: int) -> torch.Generator:
 class Episode:
     """One running episode: its env, last observation, result, and (async) the actions it has queued."""
 
-    def __init__(self, env, seed: int, max_steps: int):
-        from dfx.envs.metaworld_env import reset
-
-        self.env, self.max_steps = env, max_steps
-        self.obs = reset(env, seed)
+    def __init__(self, env, seed: int, max_steps: int, sim):
+        self.env, self.max_steps, self.sim = env, max_steps, sim
+        self.obs = sim.reset(env, seed)
         self.result = EpisodeResult(int(seed), False, 0)
         self.queue: list[np.ndarray] = []
         self.last: np.ndarray | None = None
@@ -100,12 +95,12 @@ class Episode:
         return ran
 
     def hold(self, steps: int, dim: int) -> None:
-        self.run([hold_action(self.last, dim)] * steps, held=True)
+        self.run([self.sim.hold_action(self.last, dim)] * steps, held=True)
 
 
 def rollout_batch(
     policy, envs, seeds, instruction, nfe, max_steps, noise_keys, call_times, progress=None, latency=None,
-    mode: str = "sync",
+    mode: str = "sync", sim=None,
 ) -> list[EpisodeResult]:
     """Run ``len(seeds)`` episodes of one task together (one env per episode).
 
@@ -122,8 +117,12 @@ def rollout_batch(
       without delay).
 
     Without latency (or at 0 steps) both modes run every chunk whole, as an evaluation without latency.
+    ``sim``: the simulator's adapter (``dfx.envs.adapter``; default Meta-World's).
     """
-    episodes = [Episode(env, s, max_steps) for env, s in zip(envs, seeds)]
+    from dfx.envs.adapter import MetaWorldAdapter
+
+    sim = sim or MetaWorldAdapter()
+    episodes = [Episode(env, s, max_steps, sim) for env, s in zip(envs, seeds)]
     running = list(range(len(episodes)))
     # async: the delay the next call is expected to cost (steps): a fixed latency's, else the last call's
     expected = (latency.fixed_steps or 0) if latency is not None else 0
@@ -174,31 +173,30 @@ def evaluate_policy(
     env_options: dict | None = None,
     latency_mode: str = "sync",
     control_hz: float | None = None,
+    env: str = "metaworld",
 ) -> dict:
     """Success per task (Wilson 95%) and the suite mean (stratified bootstrap 95%).
 
     ``latency``: an ``eval.latency`` setting (``dfx.eval.latency``); None = the world waits.
     ``latency_mode``: ``sync`` or ``async`` (:func:`rollout_batch`); ``control_hz``: the control rate the
     latency is converted to steps at (None: the simulator's own, Meta-World's 80 Hz)."""
-    from dfx.envs.metaworld_env import FPS
+    from dfx.envs.adapter import adapter
     from dfx.eval.latency import Latency, check_mode
 
+    sim = adapter(env)
     check_mode(latency_mode, control_hz)
     nfe_used = nfe if nfe is not None else policy.default_nfe
-    delay = Latency(latency, policy.method, nfe_used, control_hz or FPS)
+    delay = Latency(latency, policy.method, nfe_used, control_hz or sim.fps)
     from tqdm import tqdm
-
-    from dfx.envs.metaworld_env import make_env
-    from dfx.envs.metaworld_tasks import INSTRUCTIONS, check_tasks, episode_seed
 
     policy.eval()
     # without latency nothing is ever held: records stay as they were before latency modes
     hidden = {"done"} | ({"held_steps", "chunk_steps"} if delay.kind == "none" else set())
     call_times: list[float] = []
     per_task = {}
-    for task in check_tasks(tasks):
-        seeds = [episode_seed(task, "eval", i) for i in range(episodes_per_task)]
-        envs = [make_env(task, env_options) for _ in range(min(batch_size, episodes_per_task))]
+    for task in sim.check_tasks(tasks):
+        seeds = [sim.episode_seed(task, "eval", i) for i in range(episodes_per_task)]
+        envs = [sim.make(task, env_options) for _ in range(min(batch_size, episodes_per_task))]
         episodes = []
         # episodes done of this task (a terminal only: disable=None turns the bar off in logs and CI)
         bar = tqdm(total=len(seeds), desc=f"eval {task} NFE={nfe}", unit="ep", leave=False, disable=None)
@@ -206,8 +204,8 @@ def evaluate_policy(
             batch = seeds[b : b + len(envs)]
             keys = [(task, j) for j in range(b, b + len(batch))]
             episodes += rollout_batch(
-                policy, envs[: len(batch)], batch, INSTRUCTIONS[task], nfe, max_steps, keys, call_times, bar,
-                delay if delay.kind != "none" else None, latency_mode,
+                policy, envs[: len(batch)], batch, sim.instruction(task), nfe, max_steps, keys, call_times, bar,
+                delay if delay.kind != "none" else None, latency_mode, sim,
             )
         bar.close()
         for env in envs:
@@ -236,7 +234,7 @@ def evaluate_policy(
     if delay.kind != "none":  # recorded only when charged, so records without latency stay as they were
         out["latency"] = delay.describe()
         out["latency_mode"] = latency_mode
-        out["control_hz"] = control_hz or FPS
+        out["control_hz"] = control_hz or sim.fps
         details = [e for t in per_task.values() for e in t["episodes_detail"]]
         out["held_steps_mean"] = float(np.mean([e["held_steps"] for e in details]))
         out["held_share"] = sum(e["held_steps"] for e in details) / max(1, sum(e["steps"] for e in details))

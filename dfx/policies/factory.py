@@ -71,10 +71,11 @@ def build_peer(cfg: DictConfig):
 
 def task_instructions(task_cfg: DictConfig) -> list[str]:
     """The suite's instructions in its own order (Meta-World task names map to their instruction)."""
-    if task_cfg.env == "metaworld":
-        from dfx.envs.metaworld_tasks import INSTRUCTIONS, check_tasks
+    if task_cfg.env is not None:
+        from dfx.envs.adapter import adapter
 
-        return [INSTRUCTIONS[name] for name in check_tasks(task_cfg.tasks)]
+        sim = adapter(task_cfg.env)
+        return [sim.instruction(name) for name in sim.check_tasks(task_cfg.tasks)]
     return list(task_cfg.tasks)
 
 

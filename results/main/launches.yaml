@@ -18,3 +18,13 @@
   - - seed=1
     - task=hard_mixed
     - model=fm_small
+- time: '2026-12-18T08:44:48'
+  runs:
+  - - seed=2
+    - task=hard_mixed
+    - model=df_small
+- time: '2026-12-18T08:45:14'
+  runs:
+  - - seed=2
+    - task=hard_mixed
+    - model=fm_small

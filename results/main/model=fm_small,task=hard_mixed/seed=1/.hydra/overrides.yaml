@@ -1,0 +1,3 @@
+- seed=1
+- task=hard_mixed
+- model=fm_small

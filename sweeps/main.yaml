@@ -17,6 +17,6 @@ hydra:
   mode: MULTIRUN
   sweeper:
     params:
-      seed: 0,1,2           # listed first so that early runs already cover every row
+      seed: 0,1,2,3,4       # listed first so that early runs already cover every row; 5 seeds: verdicts hinge here
       task: mt10,hard_mixed
       model: df_small,fm_small

@@ -86,6 +86,16 @@ def power_lines(paired: dict) -> list[str]:
     return lines
 
 
+def per_seed_lines(paired: dict) -> list[str]:
+    """Each row's per-seed paired Δ (what its interval is made of), per suite, seeds in order."""
+    lines = []
+    for (row, nfe, suite), p in sorted(paired.items(), key=lambda kv: (kv[0][2], kv[0][0], -kv[0][1])):
+        if len(p.per_seed) > 1:
+            values = " / ".join(f"{100 * d:+.1f}" for d in p.per_seed)
+            lines.append(f"- {suite}, {row}@{nfe}: {values}")
+    return lines
+
+
 def reference_text(refs: dict) -> str:
     """"the reference row (X at NFE n)", or each row's own reference when they differ."""
     named = lambda key: f"{key[0]} at NFE {key[1]}"  # noqa: E731
@@ -128,6 +138,9 @@ def to_markdown(table, suites, title, problems, paired=None, refs=None, verdicts
             "Smallest Δ detectable with 80% power ((t₀.₉₇₅ + t₀.₈) × the standard error of the per-seed Δ):",
             *power_lines(paired),
         ]
+        seeds = per_seed_lines(paired)
+        if seeds:
+            lines += ["", "Per-seed paired Δ (points; the seeds both rows share, in order):", *seeds]
     if verdicts:
         from dfx.report.verdict import EQUIVALENCE_MARGIN, NO_EFFECT
 

@@ -28,3 +28,8 @@
   - - seed=2
     - task=hard_mixed
     - model=fm_small
+- time: '2026-12-18T09:16:29'
+  runs:
+  - - seed=3
+    - task=hard_mixed
+    - model=df_small

@@ -8,6 +8,7 @@ import pytest
 import yaml
 
 from dfx.aggregate import aggregate
+from dfx.errors import ConfigError
 
 
 def write_run(sweep: Path, row: str, seed: int, successes: dict[str, list[int]], method="fm", nfe=10, suite="toy"):
@@ -155,7 +156,7 @@ def test_a_table_includes_rows_another_sweep_trained(tmp_path):
     spec = yaml.safe_load((peers / "multirun.yaml").read_text())
     spec["table"]["include_rows"] = {"variant=ref": "variant=peer_ref"}  # toy_peers has no sweeps/ file
     (peers / "multirun.yaml").write_text(yaml.safe_dump(spec))
-    with pytest.raises(SystemExit, match="needs sweeps/toy_peers.yaml to check them against"):
+    with pytest.raises(ConfigError, match="needs sweeps/toy_peers.yaml to check them against"):
         aggregate(peers)
 
 
@@ -206,7 +207,7 @@ def test_a_row_may_stand_in_for_another_sweeps_identical_runs_and_is_refused_whe
     changed = main / "hard_mixed" / "model=df_small" / "seed=1" / "config.yaml"
     changed.write_text(changed.read_text().replace("lr: 0.0005", "lr: 0.001", 1))
 
-    with pytest.raises(SystemExit, match=r"train differently:\n  model.lr: 0.001 there, 0.0005 here"):
+    with pytest.raises(ConfigError, match=r"train differently:\n  model.lr: 0.001 there, 0.0005 here"):
         aggregate(shared)
 
 
@@ -246,7 +247,7 @@ def test_included_runs_are_filtered_by_suite_and_checked_against_the_sweep_that_
     config = main / "hard_mixed" / "model=df_small" / "seed=0" / "config.yaml"
     config.write_text(config.read_text().replace("max_steps: 3000", "max_steps: 300"))
 
-    with pytest.raises(SystemExit, match="trainer.max_steps: 300 there, 3000 here"):
+    with pytest.raises(ConfigError, match="trainer.max_steps: 300 there, 3000 here"):
         sweep_runs(scaling, spec)
 
 

@@ -14,6 +14,7 @@ from pathlib import Path
 import yaml
 
 from dfx.config import PROJECT_DIR
+from dfx.errors import ConfigError
 from dfx.rundir import MULTIRUN, RunDir, has_json, multirun_config, read_json, read_launches
 
 NOT_IDENTITY = ("seed", "task")  # the seed is averaged over; the task (suite) is a column
@@ -84,7 +85,6 @@ def without_closed_loop(run_dir: Path) -> bool:
 
 def check_sweep_folder(folder: Path, command: str) -> None:
     """Refuse a folder that holds no sweep (``multirun.yaml``) and no run (``.hydra/overrides.yaml``)."""
-    from dfx.errors import ConfigError
 
     folder = Path(folder)
     if not folder.is_dir():
@@ -125,7 +125,7 @@ def sweep_runs(sweep_dir: Path, spec: dict) -> list[Run]:
     name = launched_config_name(sweep_dir) or sweep_dir.name
     checkable = (Path(PROJECT_DIR) / "sweeps" / f"{name}.yaml").is_file()  # not for test fixtures
     if isinstance(rows, dict) and not checkable:
-        raise SystemExit(f"table.include_rows maps rows, which needs sweeps/{name}.yaml to check them against")
+        raise ConfigError(f"table.include_rows maps rows, which needs sweeps/{name}.yaml to check them against")
     for other in spec.get("include") or []:
         folder = sweep_dir.parent / other
         if not folder.is_dir():  # listed by missing_includes: the table is written without those rows
@@ -180,14 +180,14 @@ def check_same_training(run: Run, other: str, name: str) -> None:
 
     config = RunDir(run.path).config_path
     if not config.is_file():
-        raise SystemExit(f"table.include: {run.path} has no {config.name}, so it cannot stand for {run.row} of {name}")
+        raise ConfigError(f"table.include: {run.path} has no {config.name}, so it cannot stand for {run.row} of {name}")
     row = [] if run.row == "default" else run.row.split(",")
     ours = training_of(compose_sweep(name, [*row, f"seed={run.seed}", f"task={run.suite}"]))
     theirs = training_of(OmegaConf.load(config))
     differ = [f"{k}: {theirs.get(k, '(absent)')!r} there, {ours.get(k, '(absent)')!r} here"
               for k in sorted(ours.keys() | theirs.keys()) if ours.get(k) != theirs.get(k)]
     if differ:
-        raise SystemExit(
+        raise ConfigError(
             f"table.include lets {other}'s run {run.path} stand for "
             f"{run.row} of sweeps/{name}.yaml, but they train differently:\n  " + "\n  ".join(differ)
             + f"\nRun that row in {name} instead, or take it out of include_rows."

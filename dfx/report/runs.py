@@ -85,7 +85,6 @@ def without_closed_loop(run_dir: Path) -> bool:
 
 def check_sweep_folder(folder: Path, command: str) -> None:
     """Refuse a folder that holds no sweep (``multirun.yaml``) and no run (``.hydra/overrides.yaml``)."""
-
     folder = Path(folder)
     if not folder.is_dir():
         raise ConfigError(f"{folder} is not a folder: run the sweep first (e.g. `make table-{folder.name}`)")

@@ -33,3 +33,8 @@
   - - seed=3
     - task=hard_mixed
     - model=df_small
+- time: '2026-12-18T09:26:27'
+  runs:
+  - - seed=3
+    - task=hard_mixed
+    - model=fm_small

@@ -64,6 +64,32 @@ def glance_rows(name: str, details: dict) -> list[list[str]]:
     return rows
 
 
+def not_yet_recorded(sweep: Path) -> list[str]:
+    """Runs ``sweeps/<name>.yaml`` asks for (its sweeper's grid) that have no finished record: one line per
+    row and suite, naming the missing seeds."""
+    import itertools
+
+    import yaml
+
+    config = Path(PROJECT_DIR) / "sweeps" / f"{sweep.name}.yaml"
+    if not config.is_file():
+        return []
+    grid = ((yaml.safe_load(config.read_text()) or {}).get("hydra") or {}).get("sweeper", {}).get("params") or {}
+    keys = list(grid)
+    values = [str(grid[k]).split(",") for k in keys]
+    recorded = set()
+    for done in sweep.rglob("done"):
+        overrides = yaml.safe_load((done.parent / ".hydra" / "overrides.yaml").read_text()) or []
+        recorded.add(frozenset(o for o in overrides if o.split("=", 1)[0] in keys))
+    missing: dict[tuple, list[str]] = {}
+    for combo in itertools.product(*values):
+        pairs = [f"{k}={v.strip()}" for k, v in zip(keys, combo)]
+        if frozenset(pairs) not in recorded:
+            rest = tuple(p for p in pairs if not p.startswith("seed="))
+            missing.setdefault(rest, []).append(next((p[5:] for p in pairs if p.startswith("seed=")), "-"))
+    return [f"- {' '.join(rest)}: seed {', '.join(seeds)}" for rest, seeds in sorted(missing.items())]
+
+
 def sweep_section(sweep: Path, tmp: Path) -> tuple[str, list[list[str]]]:
     from dfx.aggregate import aggregate
 
@@ -76,6 +102,10 @@ def sweep_section(sweep: Path, tmp: Path) -> tuple[str, list[list[str]]]:
             f"{', '.join(commits) or 'unknown'}). Regenerate: `python -m dfx.aggregate {sweep.as_posix()}`; "
             f"rerun: `make table-{sweep.name}` then `make record SWEEP={sweep.name}`.\n\n")
     body = md.split("\n", 1)[1].lstrip("\n") if md.startswith("### ") else md  # the title is in the heading
+    missing = not_yet_recorded(sweep)
+    if missing:
+        body += (f"\n**Not yet recorded** (asked for by `sweeps/{sweep.name}.yaml`; cells above are over the seeds "
+                 "that are):\n" + "\n".join(missing) + "\n")
     return head + body, glance_rows(sweep.name, details) if details else []
 
 

@@ -1,0 +1,3 @@
+- seed=3
+- task=hard_mixed
+- model=fm_small

@@ -60,8 +60,8 @@ def reevaluate(sweep: Path, latency=None, nfe=None, episodes_per_task: int = 50,
     """Every finished run of ``sweep`` into ``evals/<name>.json``. A run whose file already answers this
     request (same settings) is skipped, so an interrupted re-evaluation resumes; a file made with other
     settings is refused, naming both, before any rollout (``overwrite=True`` redoes it)."""
-    from dfx.eval.checkpoint_eval import describe_settings, evaluate_checkpoint, evaluation_settings
-    from dfx.eval.closed_loop import PROTOCOL, nfe_list
+    from dfx.eval.checkpoint_eval import describe_settings, evaluate_checkpoint, evaluation_settings, request_header
+    from dfx.eval.closed_loop import nfe_list
 
     plan, conflicts = [], []
     for run in sweep_runs(Path(sweep)):
@@ -73,14 +73,11 @@ def reevaluate(sweep: Path, latency=None, nfe=None, episodes_per_task: int = 50,
             import json
 
             old = evaluation_settings(json.loads(out.read_text()))
-            wanted = {**old, "protocol": PROTOCOL, "suite": cfg.task.name, "episodes_per_task": episodes_per_task,
-                      "max_steps": cfg.task.max_episode_steps, "latency": latency if latency is not None else "none",
-                      "nfe": sorted(nfes)}
-            if "batch_size" in old or wanted["latency"] == "measured":
-                wanted["batch_size"] = batch_size
-            if wanted["latency"] != "none":
-                wanted |= {"latency_mode": latency_mode, "control_hz": control_hz}
-            if old == wanted:
+            header = request_header(cfg.task.name, episodes_per_task, cfg.task.max_episode_steps, batch_size,
+                                    latency, latency_mode, control_hz)
+            # the checkpoint's step is the run's, not the request's
+            wanted = evaluation_settings({**header, "by_nfe": dict.fromkeys(nfes), "global_step": old["global_step"]})
+            if wanted == old:
                 log.info("%s exists with these settings: skipped", out)
                 continue
             differ = {k for k in wanted if wanted[k] != old.get(k)}

@@ -67,23 +67,21 @@ def glance_rows(name: str, details: dict) -> list[list[str]]:
 def not_yet_recorded(sweep: Path) -> list[str]:
     """Runs ``sweeps/<name>.yaml`` asks for (its sweeper's grid) that have no finished record: one line per
     row and suite, naming the missing seeds."""
-    import itertools
-
     import yaml
+
+    from dfx.sweep import expand_overrides
 
     config = Path(PROJECT_DIR) / "sweeps" / f"{sweep.name}.yaml"
     if not config.is_file():
         return []
     grid = ((yaml.safe_load(config.read_text()) or {}).get("hydra") or {}).get("sweeper", {}).get("params") or {}
     keys = list(grid)
-    values = [str(grid[k]).split(",") for k in keys]
     recorded = set()
     for done in sweep.rglob("done"):
         overrides = yaml.safe_load((done.parent / ".hydra" / "overrides.yaml").read_text()) or []
         recorded.add(frozenset(o for o in overrides if o.split("=", 1)[0] in keys))
     missing: dict[tuple, list[str]] = {}
-    for combo in itertools.product(*values):
-        pairs = [f"{k}={v.strip()}" for k, v in zip(keys, combo)]
+    for pairs in expand_overrides([f"{k}={v}" for k, v in grid.items()]):
         if frozenset(pairs) not in recorded:
             rest = tuple(p for p in pairs if not p.startswith("seed="))
             missing.setdefault(rest, []).append(next((p[5:] for p in pairs if p.startswith("seed=")), "-"))

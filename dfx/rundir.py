@@ -72,7 +72,7 @@ class RunDir:
             return None
         import fcntl
 
-        lock = self.path / LOCK
+        lock = self.lock_path
         if not lock.is_file():
             return "stopped"
         with open(lock) as handle:

@@ -20,7 +20,7 @@ from omegaconf import DictConfig
 
 from dfx.config import CONF_DIR, check_overrides, to_plain, validate_train_config
 from dfx.errors import BusyError, report_errors
-from dfx.rundir import RunDir
+from dfx.rundir import LOCK, RunDir
 
 log = logging.getLogger("dfx.train")
 
@@ -45,7 +45,7 @@ def summary_table(metrics: dict) -> str:
 
 def remove_if_nothing_written(run_dir: Path) -> None:
     """A run that failed before any work leaves no directory behind (only Hydra's own files were there)."""
-    if run_dir.is_dir() and {p.name for p in run_dir.iterdir()} <= {".hydra", "train.log", ".lock"}:
+    if run_dir.is_dir() and {p.name for p in run_dir.iterdir()} <= {".hydra", "train.log", LOCK}:
         shutil.rmtree(run_dir, ignore_errors=True)
         parent = run_dir.parent  # the <overrides> level above seed=<s>, if nothing else is in it
         if parent.is_dir() and not any(parent.iterdir()):
@@ -79,8 +79,7 @@ def unapplied_eval_settings(cfg: DictConfig, record: RunDir) -> list[str]:
     if not differ:
         return []
     shown = ", ".join(f"eval.{k}={asked[k]} (run used {used.get(k)})" for k in differ)
-    args = {"nfe": "nfe", "episodes_per_task": "episodes_per_task", "batch_size": "batch_size", "latency": "latency"}
-    cli = " ".join(f"{args[k]}={str(asked[k]).replace(' ', '')}" for k in differ if k in args)
+    cli = " ".join(f"{k}={str(asked[k]).replace(' ', '')}" for k in differ)  # dfx.evaluate takes eval's names
     return [
         f"warning: not applied to this finished run: {shown}",
         f"  to evaluate with them: python -m dfx.evaluate ckpt='{record.last_checkpoint}' {cli}",
@@ -138,7 +137,7 @@ def main(cfg: DictConfig) -> None:
         check_fits(cfg)  # before any data or model is built: a run that cannot fit says so now
         if launcher_rank() != 0:  # a DDP worker: rank 0 holds the run directory's lock
             return run(cfg, run_dir)
-        with path_lock(run_dir / ".lock", f"run directory {run_dir}", wait=False):
+        with path_lock(RunDir(run_dir).lock_path, f"run directory {run_dir}", wait=False):
             run(cfg, run_dir)
     except BusyError:
         raise  # the directory is another process's: leave it alone

@@ -95,6 +95,24 @@ def latency_tag(latency, latency_mode: str = "sync", control_hz=None) -> str:
     return tag + ("-async" if latency_mode == "async" else "") + (f"-{control_hz:g}hz" if control_hz else "")
 
 
+def request_header(suite: str, episodes_per_task: int, max_steps: int, batch_size: int, latency=None,
+                   latency_mode: str = "sync", control_hz=None) -> dict:
+    """The settings part of a results file, as :func:`evaluate_checkpoint` writes it (and a re-evaluation
+    compares it)."""
+    from dfx.eval.closed_loop import PROTOCOL
+
+    charged = latency not in (None, "none")
+    return {
+        "protocol": PROTOCOL,
+        "suite": suite,
+        "episodes_per_task": episodes_per_task,
+        "max_steps": max_steps,
+        "batch_size": batch_size,
+        "latency": latency if charged else "none",
+        **({"latency_mode": latency_mode, "control_hz": control_hz} if charged else {}),
+    }
+
+
 def evaluation_settings(results: dict) -> dict:
     """What decides a results file's numbers: two files with equal settings answer the same request."""
     keys = ("protocol", "suite", "episodes_per_task", "max_steps", "latency", "latency_mode", "control_hz",
@@ -158,7 +176,7 @@ def evaluate_checkpoint(
     """
     from dfx.atomic import check_writable, write_json
     from dfx.config import ConfigError, checked_nfes
-    from dfx.eval.closed_loop import PROTOCOL, evaluate_policy, nfe_list
+    from dfx.eval.closed_loop import evaluate_policy, nfe_list
     from dfx.locks import path_lock
     from dfx.policies.checkpoint import check_compatible, load_policy
 
@@ -195,18 +213,13 @@ def evaluate_checkpoint(
         if out.exists() and not overwrite:
             raise ConfigError(f"{out} exists: pass overwrite=true to replace it, or out=<another file>")
         results = {
-            "protocol": PROTOCOL,
             "checkpoint": str(ckpt),
             "global_step": step,
             "run_state": state,
             "model": cfg.model.name,
             "method": cfg.model.method,
-            "suite": task_cfg.name,
-            "episodes_per_task": episodes_per_task,
-            "max_steps": max_steps,
-            "batch_size": batch_size,
-            "latency": latency if latency is not None else "none",
-            **({"latency_mode": latency_mode, "control_hz": control_hz} if latency not in (None, "none") else {}),
+            **request_header(task_cfg.name, episodes_per_task, max_steps, batch_size, latency, latency_mode,
+                             control_hz),
             "by_nfe": {},
         }
         for n in nfes:

@@ -42,13 +42,6 @@ class EpisodeResult:
 ASYNC_MARGIN = 1  # async: ask for the next chunk when the queue holds (expected delay + 1) actions
 
 
-def hold_action(last: np.ndarray | None, dim: int) -> np.ndarray:
-    """Meta-World's hold action (``dfx.envs.adapter.MetaWorldAdapter.hold_action``)."""
-    from dfx.envs.adapter import MetaWorldAdapter
-
-    return MetaWorldAdapter().hold_action(last, dim)
-
-
 def episode_generator(task: str, index: int, call: int) -> torch.Generator:
     """The noise of evaluation episode ``index`` of ``task`` at its ``call``-th policy call."""
     import zlib
@@ -108,7 +101,7 @@ def rollout_batch(
     or None for torch's global generator. ``latency`` (:class:`dfx.eval.latency.Latency`) charges each
     call ``k`` control steps; ``mode`` says what the robot does meanwhile:
 
-    - ``sync``: it holds still for ``k`` steps (:func:`hold_action`), then runs the new chunk from its
+    - ``sync``: it holds still for ``k`` steps (the adapter's ``hold_action``), then runs the new chunk from its
       first action;
     - ``async``: it keeps running the actions it has queued (holding still if the queue runs dry, those
       steps counted); the new chunk replaces the queue from the index of the first action not yet

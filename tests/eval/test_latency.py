@@ -77,8 +77,9 @@ def test_sync_with_a_delay_longer_than_a_chunk_still_acts():
 
 
 def test_the_hold_action_keeps_the_gripper_and_stops_the_motion():
-    from dfx.eval.closed_loop import hold_action
+    from dfx.envs.adapter import MetaWorldAdapter
 
+    hold_action = MetaWorldAdapter().hold_action
     assert hold_action(None, 4).tolist() == [0, 0, 0, 0]
     assert hold_action(np.array([0.3, -0.2, 0.1, 1.0]), 4).tolist() == [0, 0, 0, 1.0]
 

@@ -8,4 +8,5 @@ nfe: null                 # null = each run's own eval.nfe; or a number / list, 
 episodes_per_task: 50
 batch_size: 50
 name: null                # results file <run>/evals/<name>.json; null = latency_<setting>
+where: null               # only the runs launched with these overrides, e.g. {task:mt10,seed:0}
 overwrite: false          # redo runs whose results file was made with other settings (else: refused, naming both)

@@ -31,8 +31,9 @@ def results_name(latency, name: str | None, latency_mode: str = "sync", control_
     return "latency_none" if latency in (None, "none") else f"latency_{latency_tag(latency, latency_mode, control_hz)}"
 
 
-def sweep_runs(sweep: Path) -> list:
-    """Finished runs of ``sweep`` and of the sweeps its table includes."""
+def sweep_runs(sweep: Path, where: dict | None = None) -> list:
+    """Finished runs of ``sweep`` and of the sweeps its table includes; with ``where`` (override key →
+    value, e.g. ``{task: mt10}``), only the runs launched with all of those overrides."""
     from dfx.report.runs import check_sweep_folder, missing_includes, sweep_table_spec
     from dfx.report.runs import sweep_runs as all_runs
 
@@ -40,7 +41,12 @@ def sweep_runs(sweep: Path) -> list:
     spec = sweep_table_spec(sweep)
     for line in missing_includes(sweep, spec):  # those runs are not re-evaluated; the table names them too
         log.warning(line)
-    return [r for r in all_runs(sweep, spec) if r.done]
+    runs = [r for r in all_runs(sweep, spec) if r.done]
+    if where is not None and not isinstance(where, dict):
+        raise ConfigError(f"where={where!r} must map override keys to values, e.g. where={{task:mt10,seed:0}}")
+    for key, value in (where or {}).items():
+        runs = [r for r in runs if f"{key}={value}" in r.overrides]
+    return runs
 
 
 def own_nfes(nfe, method: str) -> list[int] | None:
@@ -59,7 +65,7 @@ def own_nfes(nfe, method: str) -> list[int] | None:
 
 def reevaluate(sweep: Path, latency=None, nfe=None, episodes_per_task: int = 50, batch_size: int = 50,
                name: str | None = None, overwrite: bool = False, latency_mode: str = "sync",
-               control_hz=None) -> list[Path]:
+               control_hz=None, where: dict | None = None) -> list[Path]:
     """Every finished run of ``sweep`` into ``evals/<name>.json``. A run whose file already answers this
     request (same settings) is skipped, so an interrupted re-evaluation resumes; a file made with other
     settings is refused, naming both, before any rollout (``overwrite=True`` redoes it)."""
@@ -67,7 +73,7 @@ def reevaluate(sweep: Path, latency=None, nfe=None, episodes_per_task: int = 50,
     from dfx.eval.closed_loop import nfe_list
 
     plan, conflicts = [], []
-    for run in sweep_runs(Path(sweep)):
+    for run in sweep_runs(Path(sweep), where):
         record = RunDir(run.path)
         cfg = OmegaConf.load(record.config_path)
         nfes = own_nfes(nfe, cfg.model.method) or nfe_list(to_plain(cfg.eval.nfe), cfg.model.eval_nfe[0])
@@ -113,7 +119,8 @@ def main(argv: list[str] | None = None) -> None:
     cfg = compose_cli("reevaluate", argv)
     latency = to_plain(cfg.latency)
     written = reevaluate(Path(cfg.sweep), latency, to_plain(cfg.nfe), cfg.episodes_per_task, cfg.batch_size, cfg.name,
-                         bool(cfg.get("overwrite", False)), cfg.latency_mode, cfg.control_hz)
+                         bool(cfg.get("overwrite", False)), cfg.latency_mode, cfg.control_hz,
+                         to_plain(cfg.get("where")))
     print(f"wrote {len(written)} results files; aggregate with: python -m dfx.aggregate {cfg.sweep} "
           f"--eval-file evals/{results_name(latency, cfg.name, cfg.latency_mode, cfg.control_hz)}.json")
 

@@ -20,6 +20,11 @@ def test_reevaluate_a_sweep_with_latency_and_aggregate_it(tmp_path):
     assert result["by_nfe"]["2"]["latency"] == "25 ms (2 steps)"
     again = run_main("dfx.reevaluate", f"sweep={sweep}", "latency=25", "episodes_per_task=1").stdout
     assert "wrote 0 results files" in again  # resumable: finished files are kept
+    # part of a sweep: only the runs launched with every override in where=
+    one = run_main("dfx.reevaluate", f"sweep={sweep}", "latency=50", "episodes_per_task=1", "where={seed:1}").stdout
+    assert "wrote 1 results files" in one and [p.parts[-3] for p in sweep.rglob("evals/latency_50ms.json")] == ["seed=1"]
+    bad = run_main("dfx.reevaluate", f"sweep={sweep}", "latency=50", "where=seed", check=False)
+    assert bad.returncode == 1 and "where='seed' must map override keys to values" in bad.stderr
     table = run_main("dfx.aggregate", str(sweep), "--eval-file", "evals/latency_25ms.json").stdout
     assert "reach-v3" in table and "(n=2)" in table
     # a request with other settings never passes for the old file: refused before any rollout, naming both

@@ -33,16 +33,14 @@ $(addprefix table-,$(SWEEPS)): table-%: install ## run a paper table's sweep and
 	$(PY) -m dfx.train --config-dir sweeps --config-name $* $(ARGS)
 	$(PY) -m dfx.aggregate outputs/sweeps/$*
 
-table-latency: install ## the latency table: train on the dynamic task, re-evaluate under latency none / measured / paper in sync and async execution, aggregate each (Δ vs DF@2, and vs the same row without latency)
+table-latency: install ## the latency table: train on the dynamic task, re-evaluate under the paper's action and end-to-end latency in sync and async execution, aggregate each (Δ vs DF@2, and vs the same run without latency)
 	$(PY) -m dfx.train --config-dir sweeps --config-name latency $(ARGS)
-	$(PY) -m dfx.reevaluate sweep=outputs/sweeps/latency latency=none nfe=[10,4,2] && \
-		$(PY) -m dfx.aggregate outputs/sweeps/latency --eval-file evals/latency_none.json || exit 1
-	for M in sync async; do for L in measured paper; do \
+	for M in sync async; do for L in paper paper_e2e; do \
 		T=$$L$$( [ $$M = async ] && echo -async ); \
 		$(PY) -m dfx.reevaluate sweep=outputs/sweeps/latency latency=$$L latency_mode=$$M nfe=[10,4,2] && \
 		$(PY) -m dfx.aggregate outputs/sweeps/latency --eval-file evals/latency_$$T.json && \
 		$(PY) -m dfx.aggregate outputs/sweeps/latency --eval-file evals/latency_$$T.json \
-			--vs-eval-file evals/latency_none.json || exit 1; \
+			--vs-eval-file results.json || exit 1; \
 	done; done
 
 table-peer_tuning: install ## the LeRobot peers' lr grid on mt10, then each peer without the task signal at its chosen lr (conf/model/lerobot_*.yaml)

@@ -100,11 +100,34 @@ def sweep_section(sweep: Path, tmp: Path) -> tuple[str, list[list[str]]]:
             f"{', '.join(commits) or 'unknown'}). Regenerate: `python -m dfx.aggregate {sweep.as_posix()}`; "
             f"rerun: `make table-{sweep.name}` then `make record SWEEP={sweep.name}`.\n\n")
     body = md.split("\n", 1)[1].lstrip("\n") if md.startswith("### ") else md  # the title is in the heading
+    body += evaluations_sections(sweep, tmp, details.get("spec", {}))
     missing = not_yet_recorded(sweep)
     if missing:
         body += (f"\n**Not yet recorded** (asked for by `sweeps/{sweep.name}.yaml`; cells above are over the seeds "
                  "that are):\n" + "\n".join(missing) + "\n")
     return head + body, glance_rows(sweep.name, details) if details else []
+
+
+def evaluations_sections(sweep: Path, tmp: Path, spec: dict) -> str:
+    """The sweep's re-evaluations (``table.evaluations``: heading → results file, e.g. a latency setting),
+    each as its table (Δ vs the sweep's reference row) and what it costs each row against the run's own
+    evaluation (``results.json``: the training evaluation, which a re-evaluation without latency repeats
+    episode by episode). Files not recorded yet are named."""
+    from dfx.aggregate import aggregate
+    from dfx.report.runs import sweep_runs
+    from dfx.rundir import RESULTS, has_json
+
+    text, runs = "", sweep_runs(sweep, spec) if spec.get("evaluations") else []
+    for heading, eval_file in (spec.get("evaluations") or {}).items():
+        text += f"\n### {heading} (`{eval_file}`)\n\n"
+        if not any(r.done and has_json(r.path / eval_file) for r in runs):
+            text += f"Not recorded yet: no run of this table has `{eval_file}`.\n"
+            continue
+        for vs, lead in ((None, "Against the table's reference row:"),
+                         (RESULTS, "What it costs each row (Δ against the same run's own evaluation, `results.json`):")):
+            md = aggregate(sweep, tmp / sweep.name, eval_file=eval_file, vs_eval_file=vs)["md"].read_text()
+            text += f"{lead}\n\n" + (md.split("\n", 1)[1].lstrip("\n") if md.startswith("### ") else md) + "\n"
+    return text
 
 
 def numerics_section(path: Path) -> str | None:

@@ -20,10 +20,10 @@ def test_every_sweep_config_has_a_table_target():
         train = lines.index(f".venv/bin/python -m dfx.train --config-dir sweeps --config-name {sweep} seed=0")
         after = "\n".join(lines[train + 1 :])
         if sweep == "latency":  # re-evaluated under each latency setting and mode, one table per setting
-            assert "dfx.reevaluate sweep=outputs/sweeps/latency latency=none" in after
             assert "dfx.reevaluate sweep=outputs/sweeps/latency latency=$L latency_mode=$M" in after
-            assert "for M in sync async; do for L in measured paper" in after
+            assert "for M in sync async; do for L in paper paper_e2e" in after
             assert "dfx.aggregate outputs/sweeps/latency --eval-file evals/latency_$T.json" in after
+            assert "--vs-eval-file results.json" in after  # the training evaluation is the no-latency row
             continue
         if sweep == "peer_tuning":  # the lr grid, then each peer without the task signal at its chosen lr
             assert_task_signal_runs_use_the_chosen_lr(lines[train + 1 : -1])

@@ -47,3 +47,29 @@ def test_the_numerics_section_says_when_a_number_moved(tmp_path):
     text = numerics_section(tmp_path / "numerics.json")
     assert "| df_small | 2 steps, DIFFER | 2 episodes, identical | 0.500000 |" in text and "aaaaaaaaaa" in text
     assert numerics_section(tmp_path / "absent.json") is None
+
+
+def test_a_sweeps_reevaluations_get_a_table_each_and_their_cost_against_the_training_evaluation(tmp_path):
+    import json
+
+    root = tmp_path / "results"
+    root.mkdir()
+    sweep = root / "toy"
+    write_multirun(sweep, "toy", {"delta_vs": "variant=ref", "title": "toy table",
+                                  "evaluations": {"slow world": "evals/slow.json", "not run": "evals/later.json"}})
+    for seed in range(3):
+        for row, drop in (("variant=ref", 0), ("variant=new", 5 + seed)):
+            run = write_run(sweep, row, seed, {"a": [1] * 40 + [0] * 10})
+            slow = json.loads((run / "results.json").read_text())
+            detail = slow["by_nfe"]["10"]["tasks"]["a"]["episodes_detail"]
+            for episode in detail[:drop]:  # the new row loses `drop` episodes under the slow world
+                episode["success"] = False
+            slow["by_nfe"]["10"]["success"] = slow["by_nfe"]["10"]["tasks"]["a"]["success"] = (40 - drop) / 50
+            (run / "evals").mkdir()
+            (run / "evals" / "slow.json").write_text(json.dumps(slow))
+    page = render_page(root)
+    assert "### not run (`evals/later.json`)\n\nNot recorded yet: no run of this table has `evals/later.json`" in page
+    slow_tables = page.split("### slow world (`evals/slow.json`)")[1].split("\n## ")[0].split("\n### ")[0]
+    new = [line for line in slow_tables.splitlines() if line.startswith("| variant=new")]
+    assert len(new) == 2  # Δ vs the reference row, then vs the same row's own evaluation
+    assert "-12.0" in new[0] and "-12.0" in new[1]  # ref loses nothing: both Δ are the new row's loss

@@ -20,6 +20,12 @@ def test_reevaluate_a_sweep_with_latency_and_aggregate_it(tmp_path):
     assert result["by_nfe"]["2"]["latency"] == "25 ms (2 steps)"
     again = run_main("dfx.reevaluate", f"sweep={sweep}", "latency=25", "episodes_per_task=1").stdout
     assert "wrote 0 results files" in again  # resumable: finished files are kept
+    # with no latency a re-evaluation is the training evaluation again, episode by episode: a run's own
+    # results.json is the no-latency reference of its latency files (no `latency=none` pass needed)
+    run_main("dfx.reevaluate", f"sweep={sweep}", "latency=none", "episodes_per_task=1", "where={seed:0}")
+    run0 = next(p.parents[1] for p in sweep.rglob("evals/latency_none.json"))
+    again_none, trained = (json.loads((run0 / f).read_text())["by_nfe"] for f in ("evals/latency_none.json", "results.json"))
+    assert {n: e["episodes"] for n, e in again_none.items()} == {n: trained[n]["episodes"] for n in again_none}
     # part of a sweep: only the runs launched with every override in where=
     one = run_main("dfx.reevaluate", f"sweep={sweep}", "latency=50", "episodes_per_task=1", "where={seed:1}").stdout
     assert "wrote 1 results files" in one and [p.parts[-3] for p in sweep.rglob("evals/latency_50ms.json")] == ["seed=1"]

@@ -2,7 +2,8 @@
 
 A chunk at frame t is ``observation.state[t]`` with ``action[t : t+H]``, exactly what LeRobot's
 ``delta_timestamps`` returns (past the episode's end the last action repeats and
-``action_is_pad`` is true). State-only datasets are small, so their chunks are gathered once
+``action_is_pad`` is true). A dataset that keeps the scene's state apart from the robot's
+(``observation.environment_state``, e.g. LeRobot's PushT keypoints) gives the policy both, joined. State-only datasets are small, so their chunks are gathered once
 into tensors (vectorized, from the parquet columns); datasets with cameras are read lazily
 through ``LeRobotDataset.__getitem__`` so images are decoded per batch.
 """
@@ -20,6 +21,36 @@ from torchdata.stateful_dataloader import StatefulDataLoader
 
 from dfx.data.writer import VIDEO_BACKEND
 from dfx.errors import DfxError
+
+
+STATE, ENV_STATE = "observation.state", "observation.environment_state"
+
+
+def state_keys(features) -> list[str]:
+    """The features a policy's state is made of, in order: the robot's, then the scene's where the dataset
+    stores it apart (LeRobot's ``observation.environment_state``)."""
+    return [key for key in (STATE, ENV_STATE) if key in features]
+
+
+def joined_state(item: dict) -> dict:
+    """A dataset item whose ``observation.state`` is the robot's and the scene's state joined."""
+    if ENV_STATE in item:
+        item = {**item, STATE: torch.cat([torch.as_tensor(item[STATE]).reshape(-1),
+                                          torch.as_tensor(item.pop(ENV_STATE)).reshape(-1)])}
+    return item
+
+
+class JoinedState(Dataset):
+    """A LeRobotDataset read item by item (camera datasets), its items through :func:`joined_state`."""
+
+    def __init__(self, dataset):
+        self.dataset = dataset
+
+    def __len__(self) -> int:
+        return len(self.dataset)
+
+    def __getitem__(self, index):
+        return joined_state(self.dataset[index])
 
 
 class DatasetNotFoundError(DfxError, FileNotFoundError):
@@ -86,7 +117,8 @@ class Chunks:
 
 def materialize(ds) -> Chunks:
     """Every chunk of ``ds`` (opened with ``delta_timestamps`` for ``action``), without per-item reads."""
-    needed = ["observation.state", "action", "episode_index", "index", "task_index"]
+    keys = state_keys(ds.meta.features)
+    needed = [*keys, "action", "episode_index", "index", "task_index"]
     cols = ds.hf_dataset.select_columns(needed).with_format("numpy")[:]  # never decodes camera images
     episode = cols["episode_index"]
     if np.any(np.diff(episode) < 0) or np.any(np.diff(cols["index"]) != 1):
@@ -103,7 +135,8 @@ def materialize(ds) -> Chunks:
     frame_actions = np.asarray(cols["action"], dtype=np.float32).reshape(len(episode), -1)
     actions = frame_actions[np.clip(rows, lo, hi)]
     return Chunks(
-        state=torch.from_numpy(np.asarray(cols["observation.state"], dtype=np.float32).reshape(len(episode), -1)),
+        state=torch.from_numpy(np.concatenate(
+            [np.asarray(cols[key], dtype=np.float32).reshape(len(episode), -1) for key in keys], axis=1)),
         action=torch.from_numpy(actions),
         action_is_pad=torch.from_numpy(pad),
         task_index=torch.from_numpy(cols["task_index"].astype(np.int64)),
@@ -209,11 +242,14 @@ class ChunkDataModule(L.LightningDataModule):
             if key not in meta.features:
                 raise ValueError(f"dataset {self.root} has no '{key}' feature (it has {sorted(meta.features)})")
             shape = tuple(meta.features[key]["shape"])
+            if key == STATE and ENV_STATE in meta.features:  # the policy reads both, joined
+                shape = (int(np.prod(shape)) + int(np.prod(meta.features[ENV_STATE]["shape"])),)
             if dim is not None and shape != (dim,):
                 cfg_key = "task.state_dim" if key == "observation.state" else "task.action_dim"
                 raise ValueError(
                     f"dataset {self.root}: {key} has shape {shape}, but the task config expects ({dim},) "
-                    f"({cfg_key}): train with the task= the dataset was generated for"
+                    f"({cfg_key}{', with ' + ENV_STATE + ' joined' if key == STATE and ENV_STATE in meta.features else ''}): "
+                    "train with the task= the dataset was generated for"
                 )
 
     def setup(self, stage: str | None = None) -> None:
@@ -227,8 +263,8 @@ class ChunkDataModule(L.LightningDataModule):
         # One chunk table for both splits (and the normalizers); camera datasets are read per sample.
         self._frames = materialize(open_dataset(self.root, delta))
         if self.lazy:
-            self.train_set = open_dataset(self.root, delta, self.train_episodes)
-            self.val_set = open_dataset(self.root, delta, self.val_episodes) if self.val_episodes else []
+            self.train_set = JoinedState(open_dataset(self.root, delta, self.train_episodes))
+            self.val_set = JoinedState(open_dataset(self.root, delta, self.val_episodes)) if self.val_episodes else []
         else:
             self.train_set = ChunkDataset(self._frames.select(self._rows(self._frames, self.train_episodes)))
             self.val_set = ChunkDataset(self._frames.select(self._rows(self._frames, self.val_episodes)))

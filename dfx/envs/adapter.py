@@ -63,8 +63,9 @@ class Simulator:
     def close(self, env) -> None:
         env.close()
 
-    def hold_action(self, last: np.ndarray | None, dim: int) -> np.ndarray:
-        """The action that holds still (latency): zero by default."""
+    def hold_action(self, last: np.ndarray | None, dim: int, obs: np.ndarray | None = None) -> np.ndarray:
+        """The action that holds still (latency), given the last action run (None before the first) and the
+        current observation: zero by default (delta actions)."""
         return np.zeros(dim, dtype=np.float32)
 
     def expert_episodes(self, settings: dict, summary: dict) -> Iterator:

@@ -65,7 +65,7 @@ class MetaWorldAdapter(Simulator):
         close_renderers(env)
         env.close()
 
-    def hold_action(self, last: np.ndarray | None, dim: int) -> np.ndarray:
+    def hold_action(self, last: np.ndarray | None, dim: int, obs: np.ndarray | None = None) -> np.ndarray:
         """No motion (Meta-World's actions are position deltas, so zero), the gripper keeping its last
         command (0 before the first) so it does not drop what it holds. [dfx] choice; README, latency."""
         hold = np.zeros(dim, dtype=np.float32)

@@ -32,7 +32,7 @@ def camera_of(task_cfg) -> tuple[int, str]:
 
 def demo_chunks(cfg, n: int = 6, seed: int = 0):
     """A few demonstration chunks (states, actions, instructions) of the checkpoint's dataset, or None."""
-    from dfx.data.datamodule import open_dataset
+    from dfx.data.datamodule import joined_state, open_dataset
     from dfx.data.demos import default_root, demo_settings
 
     root = Path(cfg.data.root) if cfg.data.root else default_root(cfg.paths.data_dir, demo_settings(cfg.task))
@@ -44,7 +44,7 @@ def demo_chunks(cfg, n: int = 6, seed: int = 0):
     ds = open_dataset(root, {"action": [i / meta.fps for i in range(cfg.data.horizon)]})
     items = []
     for i in np.random.default_rng(seed).permutation(len(ds)):  # whole chunks only (no padding)
-        item = ds[int(i)]
+        item = joined_state(ds[int(i)])
         if not item["action_is_pad"].any():
             items.append(item)
         if len(items) == n:

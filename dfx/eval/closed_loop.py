@@ -89,7 +89,7 @@ class Episode:
         return ran
 
     def hold(self, steps: int, dim: int) -> None:
-        self.run([self.sim.hold_action(self.last, dim)] * steps, held=True)
+        self.run([self.sim.hold_action(self.last, dim, self.obs)] * steps, held=True)
 
 
 def rollout_batch(

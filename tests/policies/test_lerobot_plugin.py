@@ -63,3 +63,35 @@ def test_the_plugins_optimizer_and_schedule_are_the_dfx_presets():
             cfg.optim.warmup_steps, cfg.trainer.max_steps, cfg.optim.min_lr)
     assert DfxDiscreteForcingConfig(overrides=["model.lr=2e-4"]).get_optimizer_preset().lr == 2e-4
     assert DfxDiscreteForcingConfig(optimizer_lr=1e-3).get_scheduler_preset().peak_lr == 1e-3
+
+
+@pytest.mark.slow  # lerobot-train and lerobot-eval subprocesses
+def test_lerobot_eval_runs_a_dfx_policy_trained_by_lerobot_train_in_pusht(tmp_path):
+    """LeRobot's own evaluator on dfx's policy: trained on a PushT dataset in LeRobot's keypoint schema (its
+    observation.environment_state joined to observation.state by the plugin), rolled out in gym-pusht."""
+    import json
+
+    from tests.envs.test_pusht import write_pusht_dataset
+
+    root = write_pusht_dataset(tmp_path / "pusht_tiny")
+    out, evaluation = tmp_path / "lerobot", tmp_path / "eval"
+    env = {**os.environ, "HF_HUB_OFFLINE": "1", "HF_DATASETS_OFFLINE": "1", "WANDB_MODE": "disabled"}
+    bin_dir = Path(sys.executable).parent
+    train = subprocess.run(
+        [str(bin_dir / "lerobot-train"), "--policy.type=dfx_df", "--policy.model=df_tiny", "--dataset.repo_id=local/pusht",
+         f"--dataset.root={root}", "--steps=4", "--batch_size=8", f"--output_dir={out}", "--save_freq=4",
+         "--policy.push_to_hub=false", "--wandb.enable=false", "--policy.device=cpu", "--num_workers=0"],
+        capture_output=True, text=True, timeout=600, env=env,
+    )
+    assert train.returncode == 0, train.stdout[-3000:] + train.stderr[-3000:]
+    folder = out / "checkpoints" / "last" / "pretrained_model"
+    # in-process vector envs: LeRobot's subprocess envs do not import gym_pusht (README)
+    proc = subprocess.run(
+        [str(bin_dir / "lerobot-eval"), f"--policy.path={folder}", "--env.type=pusht",
+         "--env.obs_type=environment_state_agent_pos", "--env.episode_length=20", "--eval.n_episodes=2",
+         "--eval.batch_size=1", "--eval.use_async_envs=false", "--policy.device=cpu", f"--output_dir={evaluation}"],
+        capture_output=True, text=True, timeout=600, env=env,
+    )
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    overall = json.loads((evaluation / "eval_info.json").read_text())["overall"]
+    assert overall["n_episodes"] == 2 and 0.0 <= overall["pc_success"] <= 100.0

@@ -21,7 +21,8 @@ def dfx_config(config: DfxDiscreteForcingConfig):
 
     from dfx.config import CONF_DIR
 
-    state_dim = config.robot_state_feature.shape[0]
+    env_state = config.env_state_feature  # observation.environment_state, joined to the robot's state
+    state_dim = config.robot_state_feature.shape[0] + (env_state.shape[0] if env_state is not None else 0)
     action_dim = config.action_feature.shape[0]
     overrides = [
         f"model={config.model}",
@@ -44,7 +45,8 @@ def build_dfx_policy(config: DfxDiscreteForcingConfig):
 
 class DfxDiscreteForcingPolicy(PreTrainedPolicy):
     """``forward`` (training loss), ``predict_action_chunk`` (H actions) and ``select_action`` (one action,
-    from a queue refilled every ``n_action_steps``) over dfx's policy. Inputs: ``observation.state``, ``task``."""
+    from a queue refilled every ``n_action_steps``) over dfx's policy. Inputs: ``observation.state`` (and
+    ``observation.environment_state`` where the dataset has it, joined after it, as dfx's data loader does), ``task``."""
 
     config_class = DfxDiscreteForcingConfig
     name = "dfx_df"
@@ -69,14 +71,21 @@ class DfxDiscreteForcingPolicy(PreTrainedPolicy):
             raise ValueError("dfx policies read the instruction: the batch needs a 'task' entry")
         return [task] * n if isinstance(task, str) else list(task)
 
-    def forward(self, batch: dict[str, Tensor]) -> tuple[Tensor, dict]:
+    @staticmethod
+    def _state(batch: dict) -> Tensor:
         state = batch["observation.state"]
-        loss, logs = self.dfx({**batch, "task": self._tasks(batch, len(state))})
+        if "observation.environment_state" in batch:
+            state = torch.cat([state, batch["observation.environment_state"]], dim=-1)
+        return state
+
+    def forward(self, batch: dict[str, Tensor]) -> tuple[Tensor, dict]:
+        state = self._state(batch)
+        loss, logs = self.dfx({**batch, "observation.state": state, "task": self._tasks(batch, len(state))})
         return loss, {k: float(v) for k, v in logs.items()}
 
     @torch.no_grad()
     def predict_action_chunk(self, batch: dict[str, Tensor], **kwargs) -> Tensor:
-        state = batch["observation.state"]
+        state = self._state(batch)
         generator = kwargs.get("generator")
         return self.dfx.predict_chunk(state, self._tasks(batch, len(state)), nfe=self.config.nfe, generator=generator)
 

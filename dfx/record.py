@@ -61,6 +61,8 @@ def record_run(run: RunDir, target: Path) -> None:
         write_gz(run.results_path, target / f"{RESULTS}.gz")
     for ev in sorted((run.path / "evals").glob("*.json")):
         write_gz(ev, target / "evals" / f"{ev.name}.gz")
+    if not (run.path / COMMIT).is_file() and (target / COMMIT).is_file():
+        return  # a run from before commit.txt: its first record guessed closest (the folder has moved on since)
     commit = commit_of(run)
     if commit:
         write_text(target / COMMIT, commit + "\n")

@@ -38,3 +38,23 @@ def test_recorded_sweep_gives_the_same_table_and_holds_no_checkpoint(tmp_path):
     rows = lambda md: [line for line in md.splitlines() if line.startswith("|")]  # noqa: E731
     assert rows(ours) == rows(theirs) and "variant=new" in theirs and "unfinished" in ours
     assert aggregate(copy, tmp_path / "t3", eval_file="evals/latency_none.json")["md"].read_text().count("variant=new")
+
+
+def test_a_run_without_commit_txt_keeps_the_commit_its_first_record_found(tmp_path, monkeypatch):
+    """Runs from before commit.txt are recorded with their project folder's commit at the time; recording
+    them again later (the folder at another commit) must not rewrite that guess."""
+    from dfx import record
+
+    (tmp_path / "outputs").mkdir()
+    sweep = write_sweep(tmp_path / "outputs")
+    monkeypatch.setattr(record, "commit_of", lambda run: "aaaa (the project folder's commit when recorded)")
+    record_sweep(sweep, tmp_path / "results")
+    target = tmp_path / "results" / "toy" / "variant=new" / "seed=0" / "commit.txt"
+    assert target.read_text().startswith("aaaa")
+    monkeypatch.setattr(record, "commit_of", lambda run: "bbbb (the project folder's commit when recorded)")
+    record_sweep(sweep, tmp_path / "results")
+    assert target.read_text().startswith("aaaa")
+    monkeypatch.undo()
+    (sweep / "variant=new" / "seed=0" / "commit.txt").write_text("cccc\n")  # a run that knows its commit wins
+    record_sweep(sweep, tmp_path / "results")
+    assert target.read_text().startswith("cccc")

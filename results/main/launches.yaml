@@ -78,3 +78,23 @@
   - - seed=2
     - task=mt10
     - model=fm_small
+- time: '2026-12-18T13:10:13'
+  runs:
+  - - seed=3
+    - task=mt10
+    - model=df_small
+- time: '2026-12-18T13:10:32'
+  runs:
+  - - seed=3
+    - task=mt10
+    - model=fm_small
+- time: '2026-12-18T13:34:14'
+  runs:
+  - - seed=4
+    - task=mt10
+    - model=df_small
+- time: '2026-12-18T13:41:02'
+  runs:
+  - - seed=4
+    - task=mt10
+    - model=fm_small

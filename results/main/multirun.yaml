@@ -10,7 +10,7 @@ hydra:
     _target_: hydra._internal.core_plugins.basic_sweeper.BasicSweeper
     max_batch_size: null
     params:
-      seed: 0,1,2
+      seed: 0,1,2,3,4
       task: mt10,hard_mixed
       model: df_small,fm_small
   help:
@@ -100,6 +100,7 @@ hydra:
         class: logging.FileHandler
         formatter: simple
         filename: ${hydra.runtime.output_dir}/${hydra.job.name}.log
+        delay: true
     root:
       level: INFO
       handlers:
@@ -112,11 +113,11 @@ hydra:
   callbacks:
     plan:
       _target_: dfx.sweep.SweepPlan
-  output_subdir: .hydra
+  output_subdir: null
   overrides:
     hydra: []
     task:
-    - seed=2
+    - seed=4
     - task=mt10
     - model=fm_small
   job:
@@ -147,6 +148,8 @@ hydra:
         - eval.nfe
         - eval.batch_size
         - eval.latency
+        - eval.latency_mode
+        - eval.control_hz
   runtime:
     version: 1.3.8
     version_base: '1.3'
@@ -297,7 +300,7 @@ paths:
   project_dir: ${dfx_project_dir:}
   data_dir: ${.project_dir}/data
   output_dir: ${.project_dir}/outputs
-seed: 2
+seed: 4
 shared_layers: ${oc.select:model.default_shared_layers,null}
 alpha: 0.3
 train_source: gt
@@ -317,6 +320,8 @@ eval:
   nfe: ${model.eval_nfe}
   batch_size: 50
   latency: none
+  latency_mode: sync
+  control_hz: null
 ckpt_path: last
 table:
   plot: nfe

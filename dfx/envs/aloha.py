@@ -9,7 +9,8 @@ the cube; or the peg, then the socket), which dfx's data loader joins: a state p
 (LeRobot's hub ALOHA datasets hold camera frames instead). An action is the 14 joint targets in the same
 layout. Success is the task's top reward (4): the cube held by the left gripper off the table; the peg
 touching the socket's pin. Camera frames are rendered only when asked (``render``): gym-aloha's own env
-renders three 480 × 640 cameras every step (about 340 ms a step here), this one steps in about 1 ms.
+renders three 480 × 640 cameras every step, this one only the physics (``scripts/aloha_step_cost.py``:
+0.80 against 254 ms a step here).
 """
 
 from __future__ import annotations

@@ -19,11 +19,11 @@ import torch
 from torch.utils.data import DataLoader, Dataset, Sampler
 from torchdata.stateful_dataloader import StatefulDataLoader
 
-from dfx.data.writer import VIDEO_BACKEND
+from dfx.data.writer import ENV_STATE, VIDEO_BACKEND
 from dfx.errors import DfxError
 
 
-STATE, ENV_STATE = "observation.state", "observation.environment_state"
+STATE = "observation.state"
 
 
 def state_keys(features) -> list[str]:

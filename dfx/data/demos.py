@@ -52,6 +52,8 @@ def demo_settings(task_cfg: DictConfig, episodes_per_task: int | None = None, ex
         "state_dim": t["state_dim"],
         "action_dim": t["action_dim"],
     }
+    if env != "synthetic" and adapter(env).stores_environment_state:
+        settings["agent_state_dim"] = t["agent_state_dim"]  # stored apart: observation.environment_state
     if settings["expert"] in STYLE_VERSION:
         settings["style_version"] = STYLE_VERSION[settings["expert"]]
     for optional in ("image_size", "camera", "expert_options", "env_options"):
@@ -163,7 +165,8 @@ def _ensure_locked(root: Path, settings: dict) -> Path:
         log.warning("%s was left incomplete by a killed run: rebuilding it", partial_path(root))
     log.info("generating %s (%d episodes per task, expert=%s)", root, settings["episodes_per_task"], settings["expert"])
     start, summary = time.time(), {}
-    feats = features(settings["state_dim"], settings["action_dim"], settings.get("image_size"))
+    feats = features(settings["state_dim"], settings["action_dim"], settings.get("image_size"),
+                     settings.get("agent_state_dim"))
     manifest = {"settings": settings, "summary": summary}
     write_dataset(root, _episodes(settings, summary), fps=settings["fps"], feats=feats, manifest=manifest)
     log.info("wrote %s in %.0f s", root, time.time() - start)

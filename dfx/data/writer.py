@@ -23,17 +23,23 @@ VIDEO_BACKEND = "pyav"
 
 log = logging.getLogger(__name__)
 MANIFEST = "dfx_manifest.json"
+ENV_STATE = "observation.environment_state"
 
 
 def partial_path(root: Path) -> Path:
     return root.with_name(root.name + ".partial")
 
 
-def features(state_dim: int, action_dim: int, image_size: int | None = None) -> dict:
+def features(state_dim: int, action_dim: int, image_size: int | None = None, agent_state_dim: int | None = None) -> dict:
+    """The dataset's features; with ``agent_state_dim`` the state is stored as LeRobot splits it: the robot's
+    first ``agent_state_dim`` entries as observation.state, the rest as observation.environment_state."""
+    robot = agent_state_dim if agent_state_dim is not None else state_dim
     feats = {
-        "observation.state": {"dtype": "float32", "shape": (state_dim,), "names": None},
+        "observation.state": {"dtype": "float32", "shape": (robot,), "names": None},
         "action": {"dtype": "float32", "shape": (action_dim,), "names": None},
     }
+    if robot < state_dim:
+        feats[ENV_STATE] = {"dtype": "float32", "shape": (state_dim - robot,), "names": None}
     if image_size:
         feats["observation.image"] = {
             "dtype": "image",
@@ -58,13 +64,17 @@ def write_dataset(root: Path, episodes: Iterable[Episode], *, fps: int, feats: d
     ds = LeRobotDataset.create(f"local/{root.name}", fps=fps, features=feats, root=tmp, use_videos=False,
                                video_backend=VIDEO_BACKEND)
     n_episodes = n_frames = 0
+    robot = feats["observation.state"]["shape"][0]
     for ep in episodes:
         for t in range(len(ep.actions)):
+            state = np.asarray(ep.states[t], dtype=np.float32)
             frame = {
-                "observation.state": np.asarray(ep.states[t], dtype=np.float32),
+                "observation.state": state[:robot],
                 "action": np.asarray(ep.actions[t], dtype=np.float32),
                 "task": ep.instruction,
             }
+            if ENV_STATE in feats:
+                frame[ENV_STATE] = state[robot:]
             for key, frames in (ep.images or {}).items():
                 frame[key] = frames[t]
             ds.add_frame(frame)

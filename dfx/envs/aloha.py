@@ -94,6 +94,7 @@ class Aloha:
 
 class AlohaAdapter(Simulator):
     name = "aloha"
+    stores_environment_state = True  # datasets keep the object poses apart: observation.environment_state
 
     @property
     def fps(self) -> float:
@@ -130,9 +131,27 @@ class AlohaAdapter(Simulator):
         return hold
 
     def expert_episodes(self, settings: dict, summary: dict):
-        raise ConfigError("task.env=aloha has no scripted expert in dfx yet: train on your own LeRobotDataset "
-                          "(data.root=...) with observation.state (14 joint positions), "
-                          "observation.environment_state (the objects' poses) and action (14)")
+        """The scripted cube transfer (``dfx.envs.aloha_expert``) on demonstration seeds until
+        ``episodes_per_task`` succeed (at most 3× as many tries); insertion has no expert yet."""
+        from dfx.envs.aloha_expert import transfer_cube_episode
+        from dfx.episode import Episode
+
+        tasks = self.check_tasks(settings["tasks"])
+        if tasks != ["transfer_cube"]:
+            raise ConfigError(f"task.env=aloha has a scripted expert for transfer_cube only, not {tasks}: train "
+                              "insertion on your own LeRobotDataset (data.root=...) with observation.state (14 "
+                              "joint positions), observation.environment_state (the peg's and socket's poses) "
+                              "and action (14)")
+        env, wanted = self.make("transfer_cube"), settings["episodes_per_task"]
+        kept = attempts = 0
+        while kept < wanted and attempts < 3 * wanted:
+            states, actions, success = transfer_cube_episode(env, self.episode_seed("transfer_cube", "demo", attempts))
+            attempts += 1
+            if success:
+                kept += 1
+                yield Episode(states, actions, self.instruction("transfer_cube"))
+        summary["expert_success"] = {"transfer_cube": {"success": kept / max(attempts, 1), "kept": kept,
+                                                       "attempts": attempts}}
 
 
 register_adapter("aloha", AlohaAdapter)

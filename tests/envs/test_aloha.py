@@ -40,33 +40,13 @@ def test_aloha_layouts_follow_the_seed_and_holding_still_keeps_the_joints():
     assert sim.render(cube, 32, "top").shape == (32, 32, 3)
 
 
-def write_aloha_dataset(root: Path, episodes: int = 3, steps: int = 30) -> Path:
-    """Rollouts that hold the arms still with a little noise, in the suite's schema."""
-    from lerobot.datasets.lerobot_dataset import LeRobotDataset
-
-    feats = {
-        "observation.state": {"dtype": "float32", "shape": (14,), "names": None},
-        "observation.environment_state": {"dtype": "float32", "shape": (7,), "names": None},
-        "action": {"dtype": "float32", "shape": (14,), "names": None},
-    }
-    sim, rng = adapter(), np.random.default_rng(0)
-    env = sim.make("transfer_cube")
-    ds = LeRobotDataset.create("local/aloha_tiny", fps=50, features=feats, root=root, use_videos=False)
-    for i in range(episodes):
-        state = sim.reset(env, sim.episode_seed("transfer_cube", "demo", i))
-        for _ in range(steps):
-            action = (sim.hold_action(None, 14, state) + rng.normal(0, 0.01, 14)).astype(np.float32)
-            ds.add_frame({"observation.state": state[:14], "observation.environment_state": state[14:],
-                          "action": action, "task": sim.instruction("transfer_cube")})
-            state, *_ = env.step(action)
-        ds.save_episode()
-    ds.finalize()
-    return root
-
-
-@pytest.mark.slow  # a training subprocess
-def test_a_dfx_policy_trains_on_aloha_data_and_is_evaluated_in_the_scene(tmp_path):
-    data = write_aloha_dataset(tmp_path / "aloha_tiny")
+@pytest.mark.slow  # a generation and a training subprocess
+def test_the_scripted_expert_writes_demonstrations_a_dfx_policy_trains_on_and_is_evaluated(tmp_path):
+    data = tmp_path / "aloha_demos"
+    out = run_main("dfx.generate", "task=aloha_transfer_cube", "task.episodes_per_task=2", f"root={data}").stdout
+    assert "transfer_cube" in out and "expert success" in out and "(2/" in out
+    info = json.loads((data / "meta" / "info.json").read_text())["features"]
+    assert info["observation.state"]["shape"] == [14] and info["observation.environment_state"]["shape"] == [7]
     run = tmp_path / "run"
     run_cli("dfx.train", "model=df_tiny", "task=aloha_transfer_cube", f"data.root={data}", "debug=smoke",
             "eval.episodes_per_task=2", "task.max_episode_steps=24", f"hydra.run.dir={run}")
@@ -76,6 +56,16 @@ def test_a_dfx_policy_trains_on_aloha_data_and_is_evaluated_in_the_scene(tmp_pat
     assert json.loads((run / "metrics.json").read_text())["suite"] == "aloha_transfer_cube"
 
 
-def test_aloha_has_no_generator_yet_and_says_what_to_train_on(tmp_path):
-    out = run_main("dfx.generate", "task=aloha_transfer_cube", f"root={tmp_path / 'x'}", check=False)
-    assert out.returncode == 1 and "no scripted expert" in out.stderr and "data.root" in out.stderr
+def test_the_expert_transfers_the_cube_in_the_joint_scene():
+    """One scripted demonstration replayed in the scene dfx evaluates in ends in the scene's own success."""
+    from dfx.envs.aloha_expert import transfer_cube_episode
+
+    sim = adapter()
+    states, actions, success = transfer_cube_episode(sim.make("transfer_cube"), 0)
+    assert success and states.shape[1] == 21 and actions.shape == (len(states), 14)
+    assert states[-1][16] > 0.1  # the cube is off the table (its centre rests at 0.02)
+
+
+def test_insertion_has_no_expert_yet_and_says_what_to_train_on(tmp_path):
+    out = run_main("dfx.generate", "task=aloha_insertion", f"root={tmp_path / 'x'}", check=False)
+    assert out.returncode == 1 and "transfer_cube only" in out.stderr and "data.root" in out.stderr

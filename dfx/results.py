@@ -197,7 +197,7 @@ def _render(root: Path) -> str:
                      "on this page until they are run (`make table-<sweep>`, then `make record SWEEP=<sweep>`). "
                      "Those run before records were kept lost theirs with the machines that ran them (their "
                      "hand-written figures are in git history: RESULTS.md at commit e04e03d); the others "
-                     "(chunk_length, field, field_tuning, mode_candidates, simulators) have not been run yet:\n\n"
+                     "(chunk_length, field, field_tuning, mode_candidates, pixels, simulators) have not been run yet:\n\n"
                      + "".join(f"- `{name}` (`sweeps/{name}.yaml`)\n" for name in waiting))
     return "\n".join(p.rstrip("\n") + "\n" for p in parts)
 

@@ -1,0 +1,17 @@
+# DF against the baseline from camera frames (issue 34): reach_pixels (reach-v3 with the corner camera's 64×64
+# frame besides the state, a small CNN stem from random init in the observation encoder), at the state presets'
+# mt10 hyperparameters. A training step costs about twice a state run's (scripts/pixel_cost.py); pilot one seed.
+#   make table-pixels
+defaults:
+  - train
+  - _self_
+table:
+  delta_vs: model=df_small_pixels@2
+  title: "From camera frames: reach_pixels (success rate, mean over seeds, 95% CI; Δ vs DF@2)"
+hydra:
+  mode: MULTIRUN
+  sweeper:
+    params:
+      seed: 0,1,2
+      task: reach_pixels
+      model: df_small_pixels,fm_small_pixels

@@ -1,0 +1,3 @@
+- seed=4
+- task=mt10
+- model=df_small

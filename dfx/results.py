@@ -123,8 +123,8 @@ def evaluations_sections(sweep: Path, tmp: Path, spec: dict) -> str:
         if not any(r.done and has_json(r.path / eval_file) for r in runs):
             text += f"Not recorded yet: no run of this table has `{eval_file}`.\n"
             continue
-        for vs, lead in ((None, "Against the table's reference row:"),
-                         (RESULTS, "What it costs each row (Δ against the same run's own evaluation, `results.json`):")):
+        costs = "What it costs each row (Δ against the same run's own evaluation, `results.json`):"
+        for vs, lead in ((None, "Against the table's reference row:"), (RESULTS, costs)):
             md = aggregate(sweep, tmp / sweep.name, eval_file=eval_file, vs_eval_file=vs)["md"].read_text()
             text += f"{lead}\n\n" + (md.split("\n", 1)[1].lstrip("\n") if md.startswith("### ") else md) + "\n"
     return text
@@ -197,7 +197,8 @@ def _render(root: Path) -> str:
                      "on this page until they are run (`make table-<sweep>`, then `make record SWEEP=<sweep>`). "
                      "Those run before records were kept lost theirs with the machines that ran them (their "
                      "hand-written figures are in git history: RESULTS.md at commit e04e03d); the others "
-                     "(chunk_length, field, field_tuning, mode_candidates, pixels, simulators) have not been run yet:\n\n"
+                     "(chunk_length, field, field_tuning, mode_candidates, pixels, simulators) have not been run "
+                     "yet:\n\n"
                      + "".join(f"- `{name}` (`sweeps/{name}.yaml`)\n" for name in waiting))
     return "\n".join(p.rstrip("\n") + "\n" for p in parts)
 

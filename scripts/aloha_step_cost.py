@@ -11,8 +11,8 @@ import time
 
 
 def main() -> None:
-    import gymnasium as gym
     import gym_aloha  # noqa: F401 - registers gym_aloha/*
+    import gymnasium as gym
 
     from dfx.envs.adapter import adapter
 

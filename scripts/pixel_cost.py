@@ -44,7 +44,8 @@ def main() -> None:
         policies[name] = policy
     b = 64
     batch = {"observation.state": torch.randn(b, 39), "action": torch.rand(b, 8, 4) * 2 - 1,
-             "task": ["move the gripper to the goal position"] * b, "action_is_pad": torch.zeros(b, 8, dtype=torch.bool),
+             "task": ["move the gripper to the goal position"] * b,
+             "action_is_pad": torch.zeros(b, 8, dtype=torch.bool),
              "observation.image": torch.rand(b, 3, 64, 64)}
     train = {name: [] for name in policies}
     for _ in range(12):

@@ -3,7 +3,8 @@
 A chunk at frame t is ``observation.state[t]`` with ``action[t : t+H]``, exactly what LeRobot's
 ``delta_timestamps`` returns (past the episode's end the last action repeats and
 ``action_is_pad`` is true). A dataset that keeps the scene's state apart from the robot's
-(``observation.environment_state``, e.g. LeRobot's PushT keypoints) gives the policy both, joined. State-only datasets are small, so their chunks are gathered once
+(``observation.environment_state``, e.g. LeRobot's PushT keypoints) gives the policy both, joined.
+State-only datasets are small, so their chunks are gathered once
 into tensors (vectorized, from the parquet columns); datasets with cameras are read lazily
 through ``LeRobotDataset.__getitem__`` so images are decoded per batch.
 """
@@ -21,7 +22,6 @@ from torchdata.stateful_dataloader import StatefulDataLoader
 
 from dfx.data.writer import ENV_STATE, VIDEO_BACKEND
 from dfx.errors import DfxError
-
 
 STATE = "observation.state"
 
@@ -244,11 +244,12 @@ class ChunkDataModule(L.LightningDataModule):
             shape = tuple(meta.features[key]["shape"])
             if key == STATE and ENV_STATE in meta.features:  # the policy reads both, joined
                 shape = (int(np.prod(shape)) + int(np.prod(meta.features[ENV_STATE]["shape"])),)
+            joined = f", with {ENV_STATE} joined" if key == STATE and ENV_STATE in meta.features else ""
             if dim is not None and shape != (dim,):
                 cfg_key = "task.state_dim" if key == "observation.state" else "task.action_dim"
                 raise ValueError(
                     f"dataset {self.root}: {key} has shape {shape}, but the task config expects ({dim},) "
-                    f"({cfg_key}{', with ' + ENV_STATE + ' joined' if key == STATE and ENV_STATE in meta.features else ''}): "
+                    f"({cfg_key}{joined}): "
                     "train with the task= the dataset was generated for"
                 )
 

@@ -13,12 +13,36 @@ from dfx.errors import ConfigError
 
 
 def dataset_root(cfg: DictConfig) -> Path:
-    """``data.root`` if given (must exist), else the task's generated dataset (created if missing)."""
+    """``data.root`` if given (must exist), ``data.repo_id`` (a LeRobot hub dataset, fetched once into
+    LeRobot's cache, ``HF_LEROBOT_HOME``), else the task's generated dataset (created if missing)."""
+    repo_id = cfg.data.get("repo_id")
+    if repo_id is not None:
+        if cfg.data.root is not None:
+            raise ConfigError(f"data.root={cfg.data.root} and data.repo_id={repo_id} name two datasets: pass one")
+        root = hub_dataset(str(repo_id))
+        check_dataset_tasks(root, cfg.task)
+        return root
     if cfg.data.root is not None:
         root = require_dataset(cfg.data.root, cfg.task.name)
         check_dataset_tasks(root, cfg.task)
         return root
     return ensure_demos(cfg.task, cfg.paths.data_dir)
+
+
+def hub_dataset(repo_id: str) -> Path:
+    """The local folder of LeRobot's dataset ``repo_id``: LeRobot's cache if it holds it (no network),
+    else downloaded there by LeRobot (needs the hub)."""
+    from lerobot.datasets.lerobot_dataset import LeRobotDataset
+
+    from dfx.data.writer import VIDEO_BACKEND
+
+    try:
+        return Path(LeRobotDataset(repo_id, video_backend=VIDEO_BACKEND).root)
+    except Exception as err:  # noqa: BLE001 - offline, unknown id, no permission: one message
+        raise ConfigError(
+            f"data.repo_id={repo_id}: LeRobot could not open it ({type(err).__name__}: {str(err)[:300]}). It needs the "
+            "hub once (then it is read from LeRobot's cache, HF_LEROBOT_HOME); offline, pass data.root=<a local copy>"
+        ) from err
 
 
 def check_dataset_tasks(root: Path, task_cfg: DictConfig) -> None:

@@ -30,7 +30,9 @@ def partial_path(root: Path) -> Path:
     return root.with_name(root.name + ".partial")
 
 
-def features(state_dim: int, action_dim: int, image_size: int | None = None, agent_state_dim: int | None = None) -> dict:
+def features(
+    state_dim: int, action_dim: int, image_size: int | None = None, agent_state_dim: int | None = None
+) -> dict:
     """The dataset's features; with ``agent_state_dim`` the state is stored as LeRobot splits it: the robot's
     first ``agent_state_dim`` entries as observation.state, the rest as observation.environment_state."""
     robot = agent_state_dim if agent_state_dim is not None else state_dim

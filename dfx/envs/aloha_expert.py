@@ -40,7 +40,8 @@ def waypoints_right(cube: np.ndarray, start: np.ndarray) -> list:
     lift = MEET + [0, 0, 0.08]
     return [(0, start, LEVEL, 1), (40, RIGHT_ABOVE, DOWN, 1), (80, grasp + [0, 0, 0.1], DOWN, 1),
             (105, grasp, DOWN, 1), (125, grasp, DOWN, 0), (185, MEET, DOWN, 0), (295, MEET, DOWN, 0),
-            (310, MEET, DOWN, 1), (340, lift, DOWN, 1), (380, lift + [0.1, 0, 0], DOWN, 1), (STEPS, lift + [0.1, 0, 0], DOWN, 1)]
+            (310, MEET, DOWN, 1), (340, lift, DOWN, 1), (380, lift + [0.1, 0, 0], DOWN, 1),
+            (STEPS, lift + [0.1, 0, 0], DOWN, 1)]
 
 
 def waypoints_left(start: np.ndarray, cube_now: np.ndarray | None = None) -> list:

@@ -6,8 +6,8 @@ The state is LeRobot's keypoint schema (``obs_type=environment_state_agent_pos``
 (``observation.environment_state``, 16), which dfx's data loader joins into an 18-dim state. An action is the
 agent's target xy in the 512 × 512 workspace (absolute, so holding still is aiming at where the agent is).
 Success is gym-pusht's own (``info["is_success"]``: the block covers more than 95% of the target). PushT has
-no scripted expert here: train on LeRobot's dataset (``lerobot/pusht_keypoints``, fetched once with the hub)
-or on your own demonstrations, ``data.root=<LeRobotDataset>``.
+no scripted expert here: train on LeRobot's dataset (``data.repo_id=lerobot/pusht_keypoints``, fetched once
+with the hub) or on your own demonstrations, ``data.root=<LeRobotDataset>``.
 """
 
 from __future__ import annotations
@@ -69,8 +69,8 @@ class PushTAdapter(Simulator):
         return zlib.crc32(task.encode()) % 1000 * 1_000_000 + {"demo": 0, "eval": 100_000}[split] + index
 
     def make(self, task: str, options: dict | None = None) -> PushT:
-        import gymnasium as gym
         import gym_pusht  # noqa: F401 - registers gym_pusht/PushT-v0
+        import gymnasium as gym
 
         self.check_tasks([task])
         if options:
@@ -89,9 +89,9 @@ class PushTAdapter(Simulator):
 
     def expert_episodes(self, settings: dict, summary: dict):
         raise ConfigError("task.env=pusht has no scripted expert in dfx: train on LeRobot's PushT demonstrations "
-                          "(lerobot/pusht_keypoints, downloaded once with the hub, then data.root=<its folder>) or on "
-                          "your own LeRobotDataset with observation.state (2), observation.environment_state (16) "
-                          "and action (2)")
+                          "(data.repo_id=lerobot/pusht_keypoints, fetched once with the hub) or on "
+                          "your own LeRobotDataset (data.root=...) with observation.state (2), "
+                          "observation.environment_state (16) and action (2)")
 
 
 register_adapter("pusht", PushTAdapter)

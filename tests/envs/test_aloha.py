@@ -5,7 +5,6 @@ suite's schema (observation.state 14, observation.environment_state 7, action 14
 from __future__ import annotations
 
 import json
-from pathlib import Path
 
 import numpy as np
 import pytest

@@ -62,10 +62,12 @@ def write_pusht_dataset(root: Path, episodes: int = 4, steps: int = 25) -> Path:
 
 @pytest.mark.slow  # a training subprocess
 def test_a_dfx_policy_trains_on_pusht_data_and_is_evaluated_in_gym_pusht(tmp_path):
-    data = write_pusht_dataset(tmp_path / "pusht_tiny")
+    """Through ``data.repo_id``, as with LeRobot's hub dataset: here LeRobot's cache already holds it (offline)."""
+    write_pusht_dataset(tmp_path / "lerobot_home" / "local" / "pusht_tiny")
     run = tmp_path / "run"
-    run_cli("dfx.train", "model=df_tiny", "task=pusht", f"data.root={data}", "debug=smoke",
-            "eval.episodes_per_task=2", "task.max_episode_steps=30", f"hydra.run.dir={run}")
+    run_cli("dfx.train", "model=df_tiny", "task=pusht", "data.repo_id=local/pusht_tiny", "debug=smoke",
+            "eval.episodes_per_task=2", "task.max_episode_steps=30", f"hydra.run.dir={run}",
+            env={"HF_LEROBOT_HOME": str(tmp_path / "lerobot_home"), "HF_HUB_OFFLINE": "1"})
     result = json.loads((run / "results.json").read_text())["by_nfe"]["2"]
     episodes = result["tasks"]["pusht"]["episodes_detail"]
     assert len(episodes) == 2 and all(e["steps"] == 30 for e in episodes)  # no success in 30 steps: full length
@@ -76,6 +78,12 @@ def test_a_dfx_policy_trains_on_pusht_data_and_is_evaluated_in_gym_pusht(tmp_pat
              f"out={out}")
     again = json.loads(out.read_text())["by_nfe"]["2"]
     assert again["control_hz"] == 10.0 and again["latency_steps_mean"] == 2.0 and again["held_share"] > 0
+
+
+def test_a_hub_dataset_that_cannot_be_fetched_is_one_clear_error(tmp_path):
+    out = run_cli("dfx.train", "task=pusht", "model=df_tiny", "data.repo_id=lerobot/no_such_dataset",
+                  f"hydra.run.dir={tmp_path / 'run'}", check=False, env={"HF_HUB_OFFLINE": "1"})
+    assert out.returncode == 1 and "data.repo_id=lerobot/no_such_dataset" in out.stderr and "data.root" in out.stderr
 
 
 def test_pusht_has_no_generator_and_says_what_to_train_on(tmp_path):

@@ -24,11 +24,13 @@ def test_reevaluate_a_sweep_with_latency_and_aggregate_it(tmp_path):
     # results.json is the no-latency reference of its latency files (no `latency=none` pass needed)
     run_main("dfx.reevaluate", f"sweep={sweep}", "latency=none", "episodes_per_task=1", "where={seed:0}")
     run0 = next(p.parents[1] for p in sweep.rglob("evals/latency_none.json"))
-    again_none, trained = (json.loads((run0 / f).read_text())["by_nfe"] for f in ("evals/latency_none.json", "results.json"))
+    names = ("evals/latency_none.json", "results.json")
+    again_none, trained = (json.loads((run0 / f).read_text())["by_nfe"] for f in names)
     assert {n: e["episodes"] for n, e in again_none.items()} == {n: trained[n]["episodes"] for n in again_none}
     # part of a sweep: only the runs launched with every override in where=
     one = run_main("dfx.reevaluate", f"sweep={sweep}", "latency=50", "episodes_per_task=1", "where={seed:1}").stdout
-    assert "wrote 1 results files" in one and [p.parts[-3] for p in sweep.rglob("evals/latency_50ms.json")] == ["seed=1"]
+    assert "wrote 1 results files" in one
+    assert [p.parts[-3] for p in sweep.rglob("evals/latency_50ms.json")] == ["seed=1"]
     bad = run_main("dfx.reevaluate", f"sweep={sweep}", "latency=50", "where=seed", check=False)
     assert bad.returncode == 1 and "where='seed' must map override keys to values" in bad.stderr
     table = run_main("dfx.aggregate", str(sweep), "--eval-file", "evals/latency_25ms.json").stdout

@@ -78,9 +78,10 @@ def test_lerobot_eval_runs_a_dfx_policy_trained_by_lerobot_train_in_pusht(tmp_pa
     env = {**os.environ, "HF_HUB_OFFLINE": "1", "HF_DATASETS_OFFLINE": "1", "WANDB_MODE": "disabled"}
     bin_dir = Path(sys.executable).parent
     train = subprocess.run(
-        [str(bin_dir / "lerobot-train"), "--policy.type=dfx_df", "--policy.model=df_tiny", "--dataset.repo_id=local/pusht",
-         f"--dataset.root={root}", "--steps=4", "--batch_size=8", f"--output_dir={out}", "--save_freq=4",
-         "--policy.push_to_hub=false", "--wandb.enable=false", "--policy.device=cpu", "--num_workers=0"],
+        [str(bin_dir / "lerobot-train"), "--policy.type=dfx_df", "--policy.model=df_tiny",
+         "--dataset.repo_id=local/pusht", f"--dataset.root={root}", "--steps=4", "--batch_size=8",
+         f"--output_dir={out}", "--save_freq=4", "--policy.push_to_hub=false", "--wandb.enable=false",
+         "--policy.device=cpu", "--num_workers=0"],
         capture_output=True, text=True, timeout=600, env=env,
     )
     assert train.returncode == 0, train.stdout[-3000:] + train.stderr[-3000:]

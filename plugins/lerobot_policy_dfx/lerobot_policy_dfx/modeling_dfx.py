@@ -46,7 +46,8 @@ def build_dfx_policy(config: DfxDiscreteForcingConfig):
 class DfxDiscreteForcingPolicy(PreTrainedPolicy):
     """``forward`` (training loss), ``predict_action_chunk`` (H actions) and ``select_action`` (one action,
     from a queue refilled every ``n_action_steps``) over dfx's policy. Inputs: ``observation.state`` (and
-    ``observation.environment_state`` where the dataset has it, joined after it, as dfx's data loader does), ``task``."""
+    ``observation.environment_state`` where the dataset has it, joined after it, as dfx's data loader does),
+    ``task``."""
 
     config_class = DfxDiscreteForcingConfig
     name = "dfx_df"

@@ -148,6 +148,14 @@ def test_a_table_includes_rows_another_sweep_trained(tmp_path):
     rows = {line.split(" | ")[0].strip("| ") for line in md.splitlines() if line.startswith("| variant=")}
     assert rows == {"variant=ref", "variant=peer"}  # variant=new of the main sweep is not included
     assert "| variant=peer | fm | 0.00M | 0.00M | 10 |" in md and "+0.0 [+0.0, +0.0]" in md
+    # a table over fewer seeds than the sweep it includes keeps every row on its own seeds
+    spec = yaml.safe_load((peers / "multirun.yaml").read_text())
+    spec["hydra"]["sweeper"]["params"] = {"seed": "0,1"}
+    (peers / "multirun.yaml").write_text(yaml.safe_dump(spec))
+    two = aggregate(peers)["md"].read_text()
+    assert "| variant=ref |" in two and "(n=2)" in two.split("| variant=ref |")[1].split("\n")[0]
+    spec["hydra"]["sweeper"]["params"] = {}
+    (peers / "multirun.yaml").write_text(yaml.safe_dump(spec))
     (tmp_path / "main").rename(tmp_path / "gone")
 
     alone = aggregate(peers)["md"].read_text()  # without the reference row: the peer's cells, no Δ

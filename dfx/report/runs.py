@@ -116,9 +116,11 @@ def sweep_runs(sweep_dir: Path, spec: dict) -> list[Run]:
     ``include_rows`` may map a row of the other sweep to a row of this one (``{variant=df:
     shared_layers=1}``): those runs then stand for that row. Every included run is checked to be the
     run this sweep would train for its row (``check_same_training``), where the sweep's config is
-    in ``sweeps/``."""
+    in ``sweeps/``. Only the seeds this sweep's grid asks for are included (main has 5 seeds, a table of
+    3 keeps its cells over the same 3 seeds in every row)."""
     runs = find_runs(sweep_dir)
     own = {(r.row, r.suite, r.seed) for r in runs if r.done}
+    seeds = grid_seeds(sweep_dir)
     rows, suites = spec.get("include_rows"), spec.get("include_suites")
     name = launched_config_name(sweep_dir) or sweep_dir.name
     checkable = (Path(PROJECT_DIR) / "sweeps" / f"{name}.yaml").is_file()  # not for test fixtures
@@ -131,6 +133,8 @@ def sweep_runs(sweep_dir: Path, spec: dict) -> list[Run]:
         for run in find_runs(folder):
             if not run.done or (rows is not None and run.row not in rows) or (suites and run.suite not in suites):
                 continue
+            if seeds is not None and run.seed not in seeds:
+                continue
             if isinstance(rows, dict):
                 run.alias = rows[run.row]
             if (run.row, run.suite, run.seed) in own:  # this sweep trained that run itself
@@ -139,6 +143,20 @@ def sweep_runs(sweep_dir: Path, spec: dict) -> list[Run]:
                 check_same_training(run, other, name)
             runs.append(run)
     return runs
+
+
+def grid_seeds(sweep_dir: Path) -> set[str] | None:
+    """The seeds the sweep's grid asks for (``hydra.sweeper.params.seed`` of ``sweeps/<name>.yaml``, else of its
+    ``multirun.yaml``), None where it names none."""
+    from dfx.sweep import expand_overrides
+
+    name = launched_config_name(sweep_dir)
+    for path in ([Path(PROJECT_DIR) / "sweeps" / f"{name}.yaml"] if name else []) + [sweep_dir / MULTIRUN]:
+        if path.is_file():
+            params = ((yaml.safe_load(path.read_text()) or {}).get("hydra") or {}).get("sweeper", {}).get("params")
+            if params and "seed" in params:
+                return {combo[0].split("=", 1)[1] for combo in expand_overrides([f"seed={params['seed']}"])}
+    return None
 
 
 def training_of(cfg) -> dict:

@@ -212,6 +212,13 @@ def test_a_row_may_stand_in_for_another_sweeps_identical_runs_and_is_refused_whe
     assert "| ref |" in rows["shared_layers=1"] and "-5.0 [" in rows["shared_layers=0"]
     assert "missing" not in md
 
+    # a run trained before a key existed (its config lacks eval.latency_mode) did what the default does
+    older = main / "hard_mixed" / "model=df_small" / "seed=0" / "config.yaml"
+    cfg = OmegaConf.load(older)
+    del cfg.eval["latency_mode"]
+    OmegaConf.save(cfg, older)
+    assert "| ref |" in aggregate(shared)["md"].read_text()
+
     changed = main / "hard_mixed" / "model=df_small" / "seed=1" / "config.yaml"
     changed.write_text(changed.read_text().replace("lr: 0.0005", "lr: 0.001", 1))
 

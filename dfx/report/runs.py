@@ -185,9 +185,14 @@ def check_same_training(run: Run, other: str, name: str) -> None:
     config = RunDir(run.path).config_path
     if not config.is_file():
         raise ConfigError(f"table.include: {run.path} has no {config.name}, so it cannot stand for {run.row} of {name}")
+    from dfx.config import compose_config
+
     row = [] if run.row == "default" else run.row.split(",")
     ours = training_of(compose_sweep(name, [*row, f"seed={run.seed}", f"task={run.suite}"]))
     theirs = training_of(OmegaConf.load(config))
+    # a key added after that run was trained did what its default does (new keys keep old behaviour)
+    defaults = training_of(compose_config("train", [*row, f"seed={run.seed}", f"task={run.suite}"]))
+    theirs = {**{k: v for k, v in defaults.items() if k not in theirs}, **theirs}
     differ = [f"{k}: {theirs.get(k, '(absent)')!r} there, {ours.get(k, '(absent)')!r} here"
               for k in sorted(ours.keys() | theirs.keys()) if ours.get(k) != theirs.get(k)]
     if differ:

@@ -35,7 +35,17 @@ def demo_chunks(cfg, n: int = 6, seed: int = 0):
     from dfx.data.datamodule import joined_state, open_dataset
     from dfx.data.demos import default_root, demo_settings
 
-    root = Path(cfg.data.root) if cfg.data.root else default_root(cfg.paths.data_dir, demo_settings(cfg.task))
+    if cfg.data.get("repo_id"):  # the hub dataset it trained on, in LeRobot's cache since then
+        from dfx.data.root import hub_dataset
+        from dfx.errors import ConfigError
+
+        try:
+            root = hub_dataset(str(cfg.data.repo_id))
+        except ConfigError as err:  # the figure is an extra: never a reason to fail an evaluation
+            log.info("skipping the chunk figure: %s", err)
+            return None
+    else:
+        root = Path(cfg.data.root) if cfg.data.root else default_root(cfg.paths.data_dir, demo_settings(cfg.task))
     try:
         meta = open_dataset(root).meta
     except FileNotFoundError:

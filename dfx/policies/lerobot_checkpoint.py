@@ -27,6 +27,8 @@ class LeRobotCheckpointPolicy:
         self.lerobot, self.pre, self.post = lerobot_policy, preprocessor, postprocessor
         self.dfx = lerobot_policy.dfx
         self.method, self.default_nfe = self.dfx.method, self.dfx.default_nfe
+        config = lerobot_policy.config  # a dataset with observation.environment_state: dfx's state is both, joined
+        self.robot_dim = config.robot_state_feature.shape[0] if config.env_state_feature is not None else None
 
     def eval(self):
         self.lerobot.eval()
@@ -34,8 +36,13 @@ class LeRobotCheckpointPolicy:
 
     @torch.inference_mode()
     def predict_chunk(self, state, tasks, nfe=None, generator=None, images=None) -> torch.Tensor:
-        batch = self.pre({"observation.state": state.float(), "task": list(tasks)})
-        chunk = self.dfx.predict_chunk(batch["observation.state"], list(tasks), nfe=nfe, generator=generator)
+        state = state.float()
+        inputs = {"observation.state": state}
+        if self.robot_dim is not None:  # LeRobot normalizes the two parts with their own statistics
+            inputs = {"observation.state": state[:, : self.robot_dim],
+                      "observation.environment_state": state[:, self.robot_dim :]}
+        batch = self.pre({**inputs, "task": list(tasks)})
+        chunk = self.dfx.predict_chunk(self.lerobot._state(batch), list(tasks), nfe=nfe, generator=generator)
         return self.post(chunk)
 
 

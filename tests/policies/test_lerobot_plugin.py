@@ -96,3 +96,7 @@ def test_lerobot_eval_runs_a_dfx_policy_trained_by_lerobot_train_in_pusht(tmp_pa
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
     overall = json.loads((evaluation / "eval_info.json").read_text())["overall"]
     assert overall["n_episodes"] == 2 and 0.0 <= overall["pc_success"] <= 100.0
+    # and dfx's evaluator runs the same checkpoint in the same simulator (the state split for LeRobot's normalizers)
+    result = evaluate_checkpoint(folder, make_cfg("task=pusht").task, episodes_per_task=1, max_steps=16,
+                                 out=tmp_path / "dfx.json")
+    assert result["by_nfe"]["2"]["tasks"]["pusht"]["episodes_detail"][0]["steps"] == 16

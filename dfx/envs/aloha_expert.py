@@ -32,7 +32,7 @@ def quat_about_y(degrees: float) -> np.ndarray:
     return np.array([np.cos(half), 0.0, np.sin(half), 0.0])
 
 
-LEVEL, DOWN = quat_about_y(0), quat_about_y(-90)  # right gripper: as it starts, pointing down
+LEVEL, DOWN = quat_about_y(0), quat_about_y(-90)  # a gripper as it starts; the right one pointing down
 
 
 def waypoints_right(cube: np.ndarray, start: np.ndarray) -> list:

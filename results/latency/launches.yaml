@@ -6,3 +6,11 @@
   runs:
   - - seed=0
     - model=fm_small
+- time: '2026-12-18T14:29:01'
+  runs:
+  - - seed=1
+    - model=df_small
+- time: '2026-12-18T14:29:44'
+  runs:
+  - - seed=1
+    - model=fm_small

@@ -14,3 +14,11 @@
   runs:
   - - seed=1
     - model=fm_small
+- time: '2026-12-18T14:39:06'
+  runs:
+  - - seed=2
+    - model=df_small
+- time: '2026-12-18T14:48:32'
+  runs:
+  - - seed=2
+    - model=fm_small

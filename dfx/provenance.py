@@ -26,8 +26,8 @@ def environment_lines() -> list[str]:
     packages = {}
     for dist in importlib.metadata.distributions():
         name = dist.metadata["Name"] or ""
-        if name.strip():
-            packages[canonical(name)] = dist.version
+        if name.strip():  # the first on sys.path is the one imported (pkg_resources appends setuptools' vendored
+            packages.setdefault(canonical(name), dist.version)  # copies, e.g. an older importlib_metadata)
     head = [f"python=={platform.python_version()}", f"platform=={platform.platform()}"]
     return head + [f"{name}=={version}" for name, version in sorted(packages.items())]
 

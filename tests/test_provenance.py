@@ -46,7 +46,12 @@ def test_cli_compares_two_runs(tmp_path, capsys):
 def test_the_environment_is_the_one_requirements_lock_pins():
     """install.sh installs with requirements.lock as constraints: a package that differs means the lock
     is stale (a dependency changed without `make lock`) or the environment was changed by hand."""
+    import warnings
     from pathlib import Path
+
+    with warnings.catch_warnings():  # pygame (gym-pusht) imports it: it appends setuptools' vendored packages
+        warnings.simplefilter("ignore")  # (an older importlib_metadata among them) to sys.path
+        import pkg_resources  # noqa: F401
 
     from dfx.config import PROJECT_DIR
 

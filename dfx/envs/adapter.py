@@ -49,7 +49,16 @@ class Simulator:
         return [self.instruction(t) for t in self.known_tasks()]
 
     def episode_seed(self, task: str, split: str, index: int) -> int:
-        raise NotImplementedError
+        """Seed of episode ``index`` of a split: demonstrations from 0, evaluations from 100 000 in a block of
+        the task's own (disjoint for any dataset size here). Meta-World keeps its own rule."""
+        import zlib
+
+        return zlib.crc32(task.encode()) % 1000 * 1_000_000 + {"demo": 0, "eval": 100_000}[split] + index
+
+    def refuse_options(self, options: dict | None) -> None:
+        """For simulators whose tasks take no ``task.env_options``."""
+        if options:
+            raise ConfigError(f"task.env_options={options} is not supported for task.env={self.name}: leave it unset")
 
     def make(self, task: str, options: dict | None = None):
         raise NotImplementedError

@@ -16,7 +16,6 @@ renders three 480 × 640 cameras every step, this one only the physics (``script
 from __future__ import annotations
 
 import os
-import zlib
 
 import numpy as np
 
@@ -106,14 +105,9 @@ class AlohaAdapter(Simulator):
     def instruction(self, task: str) -> str:
         return TASKS[task][3]
 
-    def episode_seed(self, task: str, split: str, index: int) -> int:
-        """Demonstration seeds from 0, evaluation seeds from 100 000 (disjoint for any dataset size here)."""
-        return zlib.crc32(task.encode()) % 1000 * 1_000_000 + {"demo": 0, "eval": 100_000}[split] + index
-
     def make(self, task: str, options: dict | None = None) -> Aloha:
         self.check_tasks([task])
-        if options:
-            raise ConfigError(f"task.env_options={options} is not supported for task.env=aloha: leave it unset")
+        self.refuse_options(options)
         return Aloha(task)
 
     def reset(self, env: Aloha, seed: int) -> np.ndarray:

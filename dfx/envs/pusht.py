@@ -12,8 +12,6 @@ with the hub) or on your own demonstrations, ``data.root=<LeRobotDataset>``.
 
 from __future__ import annotations
 
-import zlib
-
 import numpy as np
 
 from dfx.envs.adapter import Simulator, register_adapter
@@ -64,17 +62,12 @@ class PushTAdapter(Simulator):
     def instruction(self, task: str) -> str:
         return TASKS[task]
 
-    def episode_seed(self, task: str, split: str, index: int) -> int:
-        """Demonstration seeds from 0, evaluation seeds from 100 000 (disjoint for any dataset size here)."""
-        return zlib.crc32(task.encode()) % 1000 * 1_000_000 + {"demo": 0, "eval": 100_000}[split] + index
-
     def make(self, task: str, options: dict | None = None) -> PushT:
         import gym_pusht  # noqa: F401 - registers gym_pusht/PushT-v0
         import gymnasium as gym
 
         self.check_tasks([task])
-        if options:
-            raise ConfigError(f"task.env_options={options} is not supported for task.env=pusht: leave it unset")
+        self.refuse_options(options)
         config = lerobot_config()
         return PushT(gym.make(f"gym_{config.type}/{config.task}", **config.gym_kwargs))
 

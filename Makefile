@@ -3,12 +3,13 @@
 PY := .venv/bin/python
 ARGS ?=
 
-SWEEPS := $(filter-out latency peer_tuning,$(basename $(notdir $(wildcard sweeps/*.yaml))))
+LATENCY_SWEEPS := latency latency_chunk
+SWEEPS := $(filter-out $(LATENCY_SWEEPS) peer_tuning,$(basename $(notdir $(wildcard sweeps/*.yaml))))
 
-.PHONY: help install lock train test test-fast test-gpu gpu-check record results lint clean-outputs table-latency table-peer_tuning $(addprefix table-,$(SWEEPS))
+.PHONY: help install lock train test test-fast test-gpu gpu-check record results lint clean-outputs table-peer_tuning $(addprefix table-,$(LATENCY_SWEEPS)) $(addprefix table-,$(SWEEPS))
 
 help: ## show this help
-	@awk 'BEGIN {FS = ":.*## "} /^[$$(a-zA-Z_%-][^:]*:.*## / {sub(/^\$$\(addprefix table-.*/, "table-<sweep>", $$1); \
+	@awk 'BEGIN {FS = ":.*## "} /^[$$(a-zA-Z_%-][^:]*:.*## / {sub(/^\$$\(addprefix table-,\$$\(LATENCY.*/, "table-latency*", $$1); sub(/^\$$\(addprefix table-.*/, "table-<sweep>", $$1); \
 		printf "  \033[36m%-16s\033[0m %s\n", $$1, $$2}' $(MAKEFILE_LIST)
 
 install: ## create the Python 3.12 environment (.venv) and install dfx into it
@@ -33,13 +34,13 @@ $(addprefix table-,$(SWEEPS)): table-%: install ## run a paper table's sweep and
 	$(PY) -m dfx.train --config-dir sweeps --config-name $* $(ARGS)
 	$(PY) -m dfx.aggregate outputs/sweeps/$*
 
-table-latency: install ## the latency table: train on the dynamic task, re-evaluate under the paper's action and end-to-end latency in sync and async execution, aggregate each (Δ vs DF@2, and vs the same run without latency)
-	$(PY) -m dfx.train --config-dir sweeps --config-name latency $(ARGS)
+$(addprefix table-,$(LATENCY_SWEEPS)): table-%: install ## the latency tables (table-latency, table-latency_chunk): train on the dynamic task, re-evaluate under the paper's action and end-to-end latency in sync and async execution, aggregate each (Δ vs DF@2, and vs the same run without latency)
+	$(PY) -m dfx.train --config-dir sweeps --config-name $* $(ARGS)
 	for M in sync async; do for L in paper paper_e2e; do \
 		T=$$L$$( [ $$M = async ] && echo -async ); \
-		$(PY) -m dfx.reevaluate sweep=outputs/sweeps/latency latency=$$L latency_mode=$$M nfe=[10,4,2] && \
-		$(PY) -m dfx.aggregate outputs/sweeps/latency --eval-file evals/latency_$$T.json && \
-		$(PY) -m dfx.aggregate outputs/sweeps/latency --eval-file evals/latency_$$T.json \
+		$(PY) -m dfx.reevaluate sweep=outputs/sweeps/$* latency=$$L latency_mode=$$M nfe=[10,4,2] && \
+		$(PY) -m dfx.aggregate outputs/sweeps/$* --eval-file evals/latency_$$T.json && \
+		$(PY) -m dfx.aggregate outputs/sweeps/$* --eval-file evals/latency_$$T.json \
 			--vs-eval-file results.json || exit 1; \
 	done; done
 

@@ -101,11 +101,17 @@ def aggregate(
 
         verdicts = verdict_lines(spec["paper"], paired, suites, lambda name: row_key(name, frame),
                                  spec.get("paper_source", ""))
+    qualified = None
+    if spec.get("qualify") and paired and not vs_eval_file:  # a candidate suite's rule (dfx/report/qualify.py)
+        from dfx.report.qualify import qualify_lines, rule_text
+
+        qualified = [*qualify_lines(spec["qualify"], paired, suites, lambda name: row_key(name, frame)), "",
+                     rule_text(spec["qualify"], spec.get("delta_vs") or "the reference row")]
     if details is not None:
         details.update(spec=spec, frame=frame, suites=suites, paired=paired)
     paired_csv(frame, paired).to_csv(paths["csv"], index=False)
     paths["md"].write_text(to_markdown(table, suites, spec["title"], problems, paired, refs, verdicts, reference,
-                                         environment_notes(runs), family))
+                                         environment_notes(runs), family, qualified))
     paths["tex"].write_text(to_latex(table, suites, spec["title"]))
     paths["tasks"] = out_dir / f"{name}-tasks.md"
     paths["tasks"].write_text(to_task_markdown(cells, suites, spec["title"]))

@@ -8,6 +8,7 @@ defaults:
 table:
   title: "Mode-failure candidates (success rate; Δ vs the baseline at NFE 10)"
   delta_vs: model=fm_small@10
+  qualify: {below: 15, rows: [model=regression@1, model=fm_small@1]}   # dfx/report/qualify.py
 hydra:
   mode: MULTIRUN
   sweeper:

@@ -127,9 +127,10 @@ def text_rows(table, suites) -> tuple[list[str], list[list[str]], set[tuple[int,
 
 
 def to_markdown(table, suites, title, problems, paired=None, refs=None, verdicts=None, reference=None,
-                notes=None, family=None) -> str:
+                notes=None, family=None, qualified=None) -> str:
     """``reference``: what Δ is taken against, when it is not a reference row (``refs``); ``notes``: lines
-    about the runs in the table (e.g. trained in different package environments)."""
+    about the runs in the table (e.g. trained in different package environments); ``qualified``: the lines
+    of a candidate suite's rule (``dfx.report.qualify``)."""
     lines = [f"### {title}", "", markdown_table(*text_rows(table, suites))]
     lines += [
         "",
@@ -162,6 +163,8 @@ def to_markdown(table, suites, title, problems, paired=None, refs=None, verdicts
                   f"A paper Δ under {NO_EFFECT:g} points is a claim of no effect: it agrees only when the whole "
                   f"interval lies within ±{EQUIVALENCE_MARGIN:g} points, and is inconclusive when the interval is "
                   "wider and contains 0."]
+    if qualified:
+        lines += ["", "#### Does the suite qualify?", "", *qualified]
     if family:
         lines += ["", family]
     if problems:

@@ -36,6 +36,10 @@ this project's CI machine (2 CPU cores, no GPU), two single-thread runs side by 
 """
 
 
+# sweeps whose tables were computed before run records were committed (figures: RESULTS.md at commit e04e03d)
+RUN_BEFORE_RECORDS = {"ablation", "alpha", "candidates", "peer_tuning", "peers", "scaling", "shared_layers"}
+
+
 def recorded_sweeps(root: Path) -> list[Path]:
     found = [p.parent for p in root.glob(f"*/{MULTIRUN}")]
     rank = {name: i for i, name in enumerate(ORDER)}
@@ -196,10 +200,11 @@ def _render(root: Path) -> str:
         parts.append("## Tables without records yet\n\nThese sweeps have no committed records, so their tables are not "
                      "on this page until they are run (`make table-<sweep>`, then `make record SWEEP=<sweep>`). "
                      "Those run before records were kept lost theirs with the machines that ran them (their "
-                     "hand-written figures are in git history: RESULTS.md at commit e04e03d); the others "
-                     "(chunk_length, field, field_tuning, mode_candidates, pixels, simulators) have not been run "
-                     "yet:\n\n"
-                     + "".join(f"- `{name}` (`sweeps/{name}.yaml`)\n" for name in waiting))
+                     "hand-written figures are in git history: RESULTS.md at commit e04e03d); the others have not "
+                     "been run yet:\n\n"
+                     + "".join(f"- `{name}` (`sweeps/{name}.yaml`)"
+                               f"{' (run before records were kept)' if name in RUN_BEFORE_RECORDS else ''}\n"
+                               for name in waiting))
     return "\n".join(p.rstrip("\n") + "\n" for p in parts)
 
 

@@ -1,0 +1,79 @@
+"""``python -m dfx.queue <sweep> [key=value ...] > QUEUE``: a sweep's runs as one command per line.
+
+``scripts/streams.sh QUEUE`` then runs them as two single-thread streams (the machine's cores, the way the
+recorded tables were computed). The lines are the sweep's grid (``hydra.sweeper.params`` of
+``sweeps/<sweep>.yaml``, a command-line ``key=value`` replacing that key's values, e.g. ``seed=0`` for a
+pilot), seed-major so that a pilot seed of every row finishes before the next seed starts; runs already
+finished under ``outputs/sweeps/<sweep>`` are left out, and every line's config is composed first, so a
+typo fails here rather than in a stream an hour later.
+"""
+
+from __future__ import annotations
+
+import argparse
+import shlex
+import sys
+from pathlib import Path
+
+import yaml
+
+from dfx.errors import ConfigError, report_errors
+from dfx.config import PROJECT_DIR
+
+PYTHON = ".venv/bin/python"
+
+
+def grid(name: str, overrides: list[str]) -> list[list[str]]:
+    """The sweep's runs (override lists), seed-major, ``overrides`` replacing the grid's values of their keys."""
+    from dfx.sweep import expand_overrides
+
+    path = Path(PROJECT_DIR) / "sweeps" / f"{name}.yaml"
+    if not path.is_file():
+        known = sorted(p.stem for p in path.parent.glob("*.yaml"))
+        raise ConfigError(f"no sweep {name!r}: sweeps/{name}.yaml does not exist (sweeps: {', '.join(known)})")
+    params = (((yaml.safe_load(path.read_text()) or {}).get("hydra") or {}).get("sweeper") or {}).get("params") or {}
+    axes = {str(k): str(v) for k, v in params.items()}
+    for o in overrides:
+        if "=" not in o:
+            raise ConfigError(f"{o!r} is not key=value (e.g. seed=0 or model=df_small,fm_small)")
+        key, value = o.split("=", 1)
+        axes[key] = value
+    seed_first = sorted(axes, key=lambda k: k != "seed")  # stable: the grid's own order after the seed
+    return expand_overrides([f"{k}={axes[k]}" for k in seed_first])
+
+
+def queue_lines(name: str, overrides: list[str], sweeps_dir: Path) -> list[str]:
+    """One ``dfx.train`` command per run of the grid not yet finished in ``sweeps_dir/<name>``."""
+    from dfx.config import compose_sweep
+    from dfx.rundir import RunDir
+
+    runs = [RunDir(h.parent) for h in (sweeps_dir / name).rglob(".hydra")]
+    finished = {frozenset(r.overrides() or []) for r in runs if r.done}  # the marker training skips a run by
+    lines = []
+    for combo in grid(name, overrides):
+        if frozenset(combo) in finished:
+            continue
+        compose_sweep(name, combo)  # a bad key or value fails now, naming it
+        lines.append(f"{PYTHON} -m dfx.train --config-dir sweeps --config-name {name} "
+                     + " ".join(shlex.quote(o) for o in combo))
+    return lines
+
+
+@report_errors
+def main(argv: list[str] | None = None) -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("sweep", help="a sweep config name (sweeps/<sweep>.yaml), e.g. main")
+    parser.add_argument("overrides", nargs="*", help="key=value replacing the grid's values, e.g. seed=0")
+    parser.add_argument("--sweeps-dir", type=Path, default=Path(PROJECT_DIR) / "outputs" / "sweeps",
+                        help="where the sweep's finished runs are looked for (default outputs/sweeps)")
+    args = parser.parse_args(argv)
+    lines = queue_lines(args.sweep, args.overrides, args.sweeps_dir)
+    total = len(grid(args.sweep, args.overrides))
+    if lines:
+        print("\n".join(lines))
+    print(f"{len(lines)} of the grid's {total} runs to train ({total - len(lines)} finished under "
+          f"{args.sweeps_dir / args.sweep})", file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main()

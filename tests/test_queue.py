@@ -1,0 +1,41 @@
+"""A sweep's runs as a queue of commands for scripts/streams.sh (dfx.queue)."""
+
+import pytest
+import yaml
+
+from dfx.errors import ConfigError
+from dfx.queue import main, queue_lines
+
+TRAIN = ".venv/bin/python -m dfx.train --config-dir sweeps --config-name latency_chunk"
+
+
+def finish(sweeps, name, overrides):
+    run = sweeps / name / "_".join(overrides)
+    (run / ".hydra").mkdir(parents=True)
+    (run / ".hydra" / "overrides.yaml").write_text(yaml.safe_dump(overrides))
+    (run / "done").write_text("")
+
+
+def test_the_grid_comes_seed_major_and_finished_runs_are_left_out(tmp_path):
+    lines = queue_lines("latency_chunk", [], tmp_path)
+    assert lines[:3] == [f"{TRAIN} seed=0 data.horizon=16 model=df_small", f"{TRAIN} seed=0 data.horizon=16 model=fm_small",
+                         f"{TRAIN} seed=1 data.horizon=16 model=df_small"]
+    assert len(lines) == 6
+    finish(tmp_path, "latency_chunk", ["seed=0", "data.horizon=16", "model=fm_small"])
+    assert f"{TRAIN} seed=0 data.horizon=16 model=fm_small" not in queue_lines("latency_chunk", [], tmp_path)
+    assert len(queue_lines("latency_chunk", [], tmp_path)) == 5
+
+
+def test_a_command_line_value_replaces_the_grids_values_of_that_key(tmp_path, capsys):
+    main(["latency_chunk", "seed=3,4", "model=fm_small", "--sweeps-dir", str(tmp_path)])
+    out = capsys.readouterr()
+    assert out.out.splitlines() == [f"{TRAIN} seed=3 data.horizon=16 model=fm_small",
+                                    f"{TRAIN} seed=4 data.horizon=16 model=fm_small"]
+    assert "2 of the grid's 2 runs to train" in out.err
+
+
+@pytest.mark.parametrize("args, message", [(["nope"], "no sweep 'nope'"), (["main", "seed"], "not key=value"),
+                                           (["main", "model=df_smal"], "df_smal")])
+def test_a_bad_sweep_or_override_fails_before_any_line_is_written(tmp_path, args, message):
+    with pytest.raises((ConfigError, Exception), match=message):
+        queue_lines(args[0], args[1:], tmp_path)

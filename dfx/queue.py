@@ -17,8 +17,8 @@ from pathlib import Path
 
 import yaml
 
-from dfx.errors import ConfigError, report_errors
 from dfx.config import PROJECT_DIR
+from dfx.errors import ConfigError, report_errors
 
 PYTHON = ".venv/bin/python"
 

@@ -18,7 +18,8 @@ def finish(sweeps, name, overrides):
 
 def test_the_grid_comes_seed_major_and_finished_runs_are_left_out(tmp_path):
     lines = queue_lines("latency_chunk", [], tmp_path)
-    assert lines[:3] == [f"{TRAIN} seed=0 data.horizon=16 model=df_small", f"{TRAIN} seed=0 data.horizon=16 model=fm_small",
+    assert lines[:3] == [f"{TRAIN} seed=0 data.horizon=16 model=df_small",
+                         f"{TRAIN} seed=0 data.horizon=16 model=fm_small",
                          f"{TRAIN} seed=1 data.horizon=16 model=df_small"]
     assert len(lines) == 6
     finish(tmp_path, "latency_chunk", ["seed=0", "data.horizon=16", "model=fm_small"])

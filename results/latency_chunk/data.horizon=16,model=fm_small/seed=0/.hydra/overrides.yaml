@@ -1,0 +1,3 @@
+- seed=0
+- data.horizon=16
+- model=fm_small

@@ -18,3 +18,13 @@
   - - seed=1
     - data.horizon=16
     - model=fm_small
+- time: '2026-12-18T17:45:15'
+  runs:
+  - - seed=2
+    - data.horizon=16
+    - model=df_small
+- time: '2026-12-18T17:59:35'
+  runs:
+  - - seed=2
+    - data.horizon=16
+    - model=fm_small

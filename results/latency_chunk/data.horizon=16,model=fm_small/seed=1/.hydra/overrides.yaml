@@ -1,0 +1,3 @@
+- seed=1
+- data.horizon=16
+- model=fm_small

@@ -1,0 +1,3 @@
+- seed=2
+- data.horizon=16
+- model=df_small

@@ -1,0 +1,3 @@
+- seed=2
+- data.horizon=16
+- model=fm_small

@@ -19,10 +19,10 @@ def test_every_sweep_config_has_a_table_target():
         lines = proc.stdout.splitlines()
         train = lines.index(f".venv/bin/python -m dfx.train --config-dir sweeps --config-name {sweep} seed=0")
         after = "\n".join(lines[train + 1 :])
-        if sweep == "latency":  # re-evaluated under each latency setting and mode, one table per setting
-            assert "dfx.reevaluate sweep=outputs/sweeps/latency latency=$L latency_mode=$M" in after
+        if sweep in ("latency", "latency_chunk"):  # re-evaluated under each latency setting and mode, one table each
+            assert f"dfx.reevaluate sweep=outputs/sweeps/{sweep} latency=$L latency_mode=$M" in after
             assert "for M in sync async; do for L in paper paper_e2e" in after
-            assert "dfx.aggregate outputs/sweeps/latency --eval-file evals/latency_$T.json" in after
+            assert f"dfx.aggregate outputs/sweeps/{sweep} --eval-file evals/latency_$T.json" in after
             assert "--vs-eval-file results.json" in after  # the training evaluation is the no-latency row
             continue
         if sweep == "peer_tuning":  # the lr grid, then each peer without the task signal at its chosen lr

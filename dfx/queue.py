@@ -42,21 +42,21 @@ def grid(name: str, overrides: list[str]) -> list[list[str]]:
     return expand_overrides([f"{k}={axes[k]}" for k in seed_first])
 
 
-def queue_lines(name: str, overrides: list[str], sweeps_dir: Path) -> list[str]:
-    """One ``dfx.train`` command per run of the grid not yet finished in ``sweeps_dir/<name>``."""
+def queue_lines(name: str, overrides: list[str], sweeps_dir: Path) -> tuple[list[str], int]:
+    """One ``dfx.train`` command per run of the grid not yet finished in ``sweeps_dir/<name>``, and the grid's size."""
     from dfx.config import compose_sweep
     from dfx.rundir import RunDir
 
     runs = [RunDir(h.parent) for h in (sweeps_dir / name).rglob(".hydra")]
     finished = {frozenset(r.overrides() or []) for r in runs if r.done}  # the marker training skips a run by
-    lines = []
-    for combo in grid(name, overrides):
+    lines, combos = [], grid(name, overrides)
+    for combo in combos:
         if frozenset(combo) in finished:
             continue
         compose_sweep(name, combo)  # a bad key or value fails now, naming it
         lines.append(f"{PYTHON} -m dfx.train --config-dir sweeps --config-name {name} "
                      + " ".join(shlex.quote(o) for o in combo))
-    return lines
+    return lines, len(combos)
 
 
 @report_errors
@@ -67,8 +67,7 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--sweeps-dir", type=Path, default=Path(PROJECT_DIR) / "outputs" / "sweeps",
                         help="where the sweep's finished runs are looked for (default outputs/sweeps)")
     args = parser.parse_args(argv)
-    lines = queue_lines(args.sweep, args.overrides, args.sweeps_dir)
-    total = len(grid(args.sweep, args.overrides))
+    lines, total = queue_lines(args.sweep, args.overrides, args.sweeps_dir)
     if lines:
         print("\n".join(lines))
     print(f"{len(lines)} of the grid's {total} runs to train ({total - len(lines)} finished under "

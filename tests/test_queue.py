@@ -17,14 +17,14 @@ def finish(sweeps, name, overrides):
 
 
 def test_the_grid_comes_seed_major_and_finished_runs_are_left_out(tmp_path):
-    lines = queue_lines("latency_chunk", [], tmp_path)
+    lines, total = queue_lines("latency_chunk", [], tmp_path)
     assert lines[:3] == [f"{TRAIN} seed=0 data.horizon=16 model=df_small",
                          f"{TRAIN} seed=0 data.horizon=16 model=fm_small",
                          f"{TRAIN} seed=1 data.horizon=16 model=df_small"]
-    assert len(lines) == 6
+    assert len(lines) == total == 6
     finish(tmp_path, "latency_chunk", ["seed=0", "data.horizon=16", "model=fm_small"])
-    assert f"{TRAIN} seed=0 data.horizon=16 model=fm_small" not in queue_lines("latency_chunk", [], tmp_path)
-    assert len(queue_lines("latency_chunk", [], tmp_path)) == 5
+    assert f"{TRAIN} seed=0 data.horizon=16 model=fm_small" not in queue_lines("latency_chunk", [], tmp_path)[0]
+    assert len(queue_lines("latency_chunk", [], tmp_path)[0]) == 5
 
 
 def test_a_command_line_value_replaces_the_grids_values_of_that_key(tmp_path, capsys):

@@ -34,6 +34,8 @@ $(addprefix table-,$(SWEEPS)): table-%: install ## run a paper table's sweep and
 	$(PY) -m dfx.train --config-dir sweeps --config-name $* $(ARGS)
 	$(PY) -m dfx.aggregate outputs/sweeps/$*
 
+table-field: table-field_twin  # the field table is on hard_mixed and on twin, the suite where the conditional mean fails
+
 $(addprefix table-,$(LATENCY_SWEEPS)): table-%: install ## the latency tables (table-latency, table-latency_chunk): train on the dynamic task, re-evaluate under the paper's action and end-to-end latency in sync and async execution, aggregate each (Δ vs DF@2, and vs the same run without latency)
 	$(PY) -m dfx.train --config-dir sweeps --config-name $* $(ARGS)
 	for M in sync async; do for L in paper paper_e2e; do \

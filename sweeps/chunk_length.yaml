@@ -1,20 +1,20 @@
 # Chunk length H (issues 31 and 33): DF@2, the baseline at every NFE and regression at H = 8, 16, 32 on the
-# reporting suite, every chunk executed whole before replanning, so a reader sees where the few-step
-# penalty appears. H = 8 is the main sweep's DF and baseline and the field sweep's regression (not
-# retrained). Under latency (issue 31) the same runs are re-evaluated:
+# reporting suite and on twin (the suite where the conditional mean fails), every chunk executed whole
+# before replanning, so a reader sees where the few-step penalty appears. H = 8 is not retrained: on
+# hard_mixed the main sweep's DF and baseline and the field sweep's regression, on twin mode_candidates'
+# baseline and regression and field_twin's DF. Under latency (issue 31) the same runs are re-evaluated:
 #   python -m dfx.reevaluate sweep=outputs/sweeps/chunk_length latency=paper latency_mode=sync|async nfe=[10,4,2]
 #   make table-chunk_length
 defaults:
   - train
-  - override task: hard_mixed
   - _self_
 table:
-  include: [main, field]
+  include: [main, field, mode_candidates, field_twin]
   include_rows:
     model=df_small: data.horizon=8,model=df_small
     model=fm_small: data.horizon=8,model=fm_small
     model=regression: data.horizon=8,model=regression
-  include_suites: [hard_mixed]
+  include_suites: [hard_mixed, twin]
   delta_vs: data.horizon=8,model=fm_small@10
   title: "Chunk length H (success rate, mean over seeds, 95% CI; Δ vs the baseline at NFE 10, H = 8)"
 hydra:
@@ -22,5 +22,6 @@ hydra:
   sweeper:
     params:
       seed: 0,1,2
+      task: hard_mixed,twin
       data.horizon: 16,32
       model: df_small,fm_small,regression

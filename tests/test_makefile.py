@@ -30,6 +30,8 @@ def test_every_sweep_config_has_a_table_target():
             assert lines[-1] == ".venv/bin/python -m dfx.aggregate outputs/sweeps/peer_tuning"
             continue
         assert lines[train + 1] == f".venv/bin/python -m dfx.aggregate outputs/sweeps/{sweep}"
+        if sweep == "field":  # the field on twin (the suite where the mean fails) comes with it
+            assert ".venv/bin/python -m dfx.aggregate outputs/sweeps/field_twin" in lines[:train]
 
 
 def assert_task_signal_runs_use_the_chosen_lr(lines):

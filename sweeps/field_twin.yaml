@@ -1,0 +1,24 @@
+# DF vs the few-step field on twin (issue 33), the suite where the conditional mean fails
+# (sweeps/mode_candidates.yaml qualifies it): every method at each NFE it has, paired Δ vs DF@2, at mt10's
+# hyperparameters. The baseline and regression are mode_candidates' twin runs (not retrained); DF and the
+# rest of the field train here, the field with fm_small's recipe until sweeps/field_tuning.yaml has
+# chosen each method's lr. `make table-field` runs this sweep, then sweeps/field.yaml (hard_mixed).
+#   make table-field_twin
+defaults:
+  - train
+  - override task: twin
+  - _self_
+table:
+  include: [mode_candidates]
+  include_rows: [model=fm_small, model=regression]
+  include_suites: [twin]
+  delta_vs: model=df_small@2
+  plot: nfe
+  bench: results/bench/calls.json   # batch-1 call per row: python -m dfx.bench mode=calls out=results/bench
+  title: "DF vs the few-step field on twin (success rate, mean over seeds, 95% CI; Δ vs DF@2)"
+hydra:
+  mode: MULTIRUN
+  sweeper:
+    params:
+      seed: 0,1,2
+      model: df_small,mip,shortcut,meanflow

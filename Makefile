@@ -4,12 +4,13 @@ PY := .venv/bin/python
 ARGS ?=
 
 LATENCY_SWEEPS := latency latency_chunk
-SWEEPS := $(filter-out $(LATENCY_SWEEPS) peer_tuning,$(basename $(notdir $(wildcard sweeps/*.yaml))))
+FIELD_SWEEPS := field field_twin
+SWEEPS := $(filter-out $(LATENCY_SWEEPS) $(FIELD_SWEEPS) peer_tuning,$(basename $(notdir $(wildcard sweeps/*.yaml))))
 
-.PHONY: help install lock train test test-fast test-gpu gpu-check record results lint clean-outputs table-peer_tuning $(addprefix table-,$(LATENCY_SWEEPS)) $(addprefix table-,$(SWEEPS))
+.PHONY: help install lock train test test-fast test-gpu gpu-check record results lint clean-outputs table-peer_tuning $(addprefix table-,$(LATENCY_SWEEPS) $(FIELD_SWEEPS)) $(addprefix table-,$(SWEEPS))
 
 help: ## show this help
-	@awk 'BEGIN {FS = ":.*## "} /^[$$(a-zA-Z_%-][^:]*:.*## / {sub(/^\$$\(addprefix table-,\$$\(LATENCY.*/, "table-latency*", $$1); sub(/^\$$\(addprefix table-.*/, "table-<sweep>", $$1); \
+	@awk 'BEGIN {FS = ":.*## "} /^[$$(a-zA-Z_%-][^:]*:.*## / {sub(/^\$$\(addprefix table-,\$$\(LATENCY.*/, "table-latency*", $$1); sub(/^\$$\(addprefix table-,\$$\(FIELD.*/, "table-field*", $$1); sub(/^\$$\(addprefix table-.*/, "table-<sweep>", $$1); \
 		printf "  \033[36m%-16s\033[0m %s\n", $$1, $$2}' $(MAKEFILE_LIST)
 
 install: ## create the Python 3.12 environment (.venv) and install dfx into it
@@ -32,6 +33,11 @@ test-gpu: install ## the CUDA tests (on a machine with a GPU)
 
 $(addprefix table-,$(SWEEPS)): table-%: install ## run a paper table's sweep and aggregate it: table-main table-ablation table-shared_layers table-alpha table-scaling table-peers
 	$(PY) -m dfx.train --config-dir sweeps --config-name $* $(ARGS)
+	$(PY) -m dfx.aggregate outputs/sweeps/$*
+
+$(addprefix table-,$(FIELD_SWEEPS)): table-%: install ## the few-step field tables (table-field: twin and hard_mixed): train, add DF@1 to DF's evaluation (table.extra_eval), aggregate
+	$(PY) -m dfx.train --config-dir sweeps --config-name $* $(ARGS)
+	$(PY) -m dfx.reevaluate sweep=outputs/sweeps/$* extra_eval=true
 	$(PY) -m dfx.aggregate outputs/sweeps/$*
 
 table-field: table-field_twin  # the field table is on hard_mixed and on twin, the suite where the conditional mean fails

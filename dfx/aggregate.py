@@ -20,6 +20,7 @@ from dfx.report.plots import nfe_plot, scaling_plot
 from dfx.report.runs import (
     check_sweep_folder,
     environment_notes,
+    extra_eval_file,
     missing_includes,
     problems_of,
     sweep_runs,
@@ -66,9 +67,14 @@ def aggregate(
     out_dir.mkdir(parents=True, exist_ok=True)
     spec = sweep_table_spec(sweep_dir)
     runs = [r for r in sweep_runs(sweep_dir, spec) if all(o in r.overrides for o in only or [])]
-    frame, suites, cells = collect(runs, eval_file)
+    extra = None if eval_file else spec.get("extra_eval")  # more NFE settings for some rows (DF@1)
+    frame, suites, cells = collect(runs, eval_file, extra)
     problems = [p for p in problems_of(sweep_dir, runs) if all(o in p for o in only or [])]
     problems += missing_includes(sweep_dir, spec)
+    wanted = {r.path: extra_eval_file(extra, r) for r in runs if r.done and extra_eval_file(extra, r)}
+    problems += [f"no {file} (NFE {extra['nfe']}): {path}; "
+                 f"`python -m dfx.reevaluate sweep={sweep_dir} extra_eval=true` adds it"
+                 for path, file in wanted.items() if not has_json(path / file)]
     for file in filter(None, (eval_file, vs_eval_file)):  # a done run without a file it is read from
         problems += [f"no {file}: {r.path}" for r in runs if r.done and not has_json(r.path / file)]
     name = sweep_dir.name + "".join(f"-{o}" for o in only or []) + (f"-{Path(eval_file).stem}" if eval_file else "")

@@ -31,9 +31,10 @@ def results_name(latency, name: str | None, latency_mode: str = "sync", control_
     return "latency_none" if latency in (None, "none") else f"latency_{latency_tag(latency, latency_mode, control_hz)}"
 
 
-def sweep_runs(sweep: Path, where: dict | None = None) -> list:
+def sweep_runs(sweep: Path, where: dict | None = None, rows: list[str] | None = None) -> list:
     """Finished runs of ``sweep`` and of the sweeps its table includes; with ``where`` (override key →
-    value, e.g. ``{task: mt10}``), only the runs launched with all of those overrides."""
+    value, e.g. ``{task: mt10}``), only the runs launched with all of those overrides; with ``rows``, only
+    those rows' runs."""
     from dfx.report.runs import check_sweep_folder, missing_includes, sweep_table_spec
     from dfx.report.runs import sweep_runs as all_runs
 
@@ -46,7 +47,7 @@ def sweep_runs(sweep: Path, where: dict | None = None) -> list:
         raise ConfigError(f"where={where!r} must map override keys to values, e.g. where={{task:mt10,seed:0}}")
     for key, value in (where or {}).items():
         runs = [r for r in runs if f"{key}={value}" in r.overrides]
-    return runs
+    return [r for r in runs if rows is None or r.row in rows]
 
 
 def own_nfes(nfe, method: str) -> list[int] | None:
@@ -63,9 +64,9 @@ def own_nfes(nfe, method: str) -> list[int] | None:
     return checked_nfes(wanted, method, key="nfe") if wanted else None
 
 
-def reevaluate(sweep: Path, latency=None, nfe=None, episodes_per_task: int = 50, batch_size: int = 50,
+def reevaluate(sweep: Path, latency=None, nfe=None, episodes_per_task: int | None = None, batch_size: int = 50,
                name: str | None = None, overwrite: bool = False, latency_mode: str = "sync",
-               control_hz=None, where: dict | None = None) -> list[Path]:
+               control_hz=None, where: dict | None = None, rows: list[str] | None = None) -> list[Path]:
     """Every finished run of ``sweep`` into ``evals/<name>.json``. A run whose file already answers this
     request (same settings) is skipped, so an interrupted re-evaluation resumes; a file made with other
     settings is refused, naming both, before any rollout (``overwrite=True`` redoes it)."""
@@ -73,16 +74,17 @@ def reevaluate(sweep: Path, latency=None, nfe=None, episodes_per_task: int = 50,
     from dfx.eval.closed_loop import nfe_list
 
     plan, conflicts = [], []
-    for run in sweep_runs(Path(sweep), where):
+    for run in sweep_runs(Path(sweep), where, rows):
         record = RunDir(run.path)
         cfg = OmegaConf.load(record.config_path)
         nfes = own_nfes(nfe, cfg.model.method) or nfe_list(to_plain(cfg.eval.nfe), cfg.model.eval_nfe[0])
+        episodes = episodes_per_task or cfg.eval.episodes_per_task  # None: the training evaluation's
         out = record.eval_path(results_name(latency, name, latency_mode, control_hz))
         if out.is_file() and not overwrite:
             import json
 
             old = evaluation_settings(json.loads(out.read_text()))
-            header = request_header(cfg.task.name, episodes_per_task, cfg.task.max_episode_steps, batch_size,
+            header = request_header(cfg.task.name, episodes, cfg.task.max_episode_steps, batch_size,
                                     latency, latency_mode, control_hz)
             # the checkpoint's step is the run's, not the request's
             wanted = evaluation_settings({**header, "by_nfe": dict.fromkeys(nfes), "global_step": old["global_step"]})
@@ -95,7 +97,7 @@ def reevaluate(sweep: Path, latency=None, nfe=None, episodes_per_task: int = 50,
                 f"{describe_settings({k: wanted[k] for k in sorted(differ)})}"
             )
             continue
-        plan.append((record, cfg, nfes, out))
+        plan.append((record, cfg, nfes, episodes, out))
     if conflicts:
         raise ConfigError(
             f"{len(conflicts)} results file(s) were made with other settings than this request:\n  "
@@ -103,9 +105,9 @@ def reevaluate(sweep: Path, latency=None, nfe=None, episodes_per_task: int = 50,
             + "\npass overwrite=true to redo them, or name=<another file name> to keep both"
         )
     written = []
-    for record, cfg, nfes, out in plan:
+    for record, cfg, nfes, episodes, out in plan:
         evaluate_checkpoint(
-            record.last_checkpoint, cfg.task, nfes, episodes_per_task,
+            record.last_checkpoint, cfg.task, nfes, episodes,
             batch_size, cfg.task.max_episode_steps, out, tensorboard=False, overwrite=overwrite, latency=latency,
             latency_mode=latency_mode, control_hz=control_hz,
         )
@@ -118,11 +120,35 @@ def main(argv: list[str] | None = None) -> None:
     logging.basicConfig(level=logging.INFO, format="[%(name)s] %(message)s")
     cfg = compose_cli("reevaluate", argv)
     latency = to_plain(cfg.latency)
-    written = reevaluate(Path(cfg.sweep), latency, to_plain(cfg.nfe), cfg.episodes_per_task, cfg.batch_size, cfg.name,
+    nfe, name, rows = to_plain(cfg.nfe), cfg.name, None
+    if cfg.get("extra_eval"):  # the table's own extra evaluation (table.extra_eval), e.g. DF@1 in the field tables
+        nfe, name, rows = extra_eval_request(Path(cfg.sweep), cfg)
+    written = reevaluate(Path(cfg.sweep), latency, nfe, cfg.episodes_per_task, cfg.batch_size, name,
                          bool(cfg.get("overwrite", False)), cfg.latency_mode, cfg.control_hz,
-                         to_plain(cfg.get("where")))
+                         to_plain(cfg.get("where")), rows)
+    if rows is not None:
+        print(f"wrote {len(written)} results files; `python -m dfx.aggregate {cfg.sweep}` adds them to its table")
+        return
     print(f"wrote {len(written)} results files; aggregate with: python -m dfx.aggregate {cfg.sweep} "
-          f"--eval-file evals/{results_name(latency, cfg.name, cfg.latency_mode, cfg.control_hz)}.json")
+          f"--eval-file evals/{results_name(latency, name, cfg.latency_mode, cfg.control_hz)}.json")
+
+
+def extra_eval_request(sweep: Path, cfg) -> tuple[list[int], str, list[str]]:
+    """NFE settings, file name and rows of the sweep's ``table.extra_eval``; refused with anything that
+    would make the file something other than what the table reads (a latency, another name or NFE)."""
+    from dfx.report.runs import check_sweep_folder, sweep_table_spec
+
+    check_sweep_folder(sweep, "dfx.reevaluate")
+    extra = sweep_table_spec(sweep).get("extra_eval")
+    if not extra:
+        raise ConfigError(f"extra_eval=true: {sweep}'s table has no extra_eval (rows, nfe, name) to evaluate")
+    clashes = [key for key, default in (("latency", "none"), ("nfe", None), ("name", None), ("where", None),
+                                        ("episodes_per_task", None))
+               if to_plain(cfg.get(key)) != default]
+    if clashes or cfg.latency_mode != "sync":
+        raise ConfigError(f"extra_eval=true takes its NFE settings, name and rows from the table; "
+                          f"drop {', '.join(clashes) or 'latency_mode'}")
+    return list(extra["nfe"]), extra["name"], list(extra["rows"])
 
 
 if __name__ == "__main__":

@@ -12,6 +12,7 @@ table:
   include_rows: [model=df_small, model=fm_small]
   include_suites: [hard_mixed]
   delta_vs: model=df_small@2
+  extra_eval: {rows: [model=df_small], nfe: [1], name: df_nfe_1}   # DF@1, the discrete pass alone: dfx.reevaluate extra_eval=true
   plot: nfe
   bench: results/bench/calls.json   # batch-1 call per row: python -m dfx.bench mode=calls out=results/bench
   title: "DF vs the few-step field (success rate, mean over seeds, 95% CI; Δ vs DF@2)"

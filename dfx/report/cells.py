@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import pandas as pd
 
-from dfx.report.runs import Run, episode_records, evaluations
+from dfx.report.runs import Run, episode_records, evaluations, extra_eval_file
 
 
 @dataclass
@@ -36,8 +36,10 @@ class Cell:
         return (self.mean() - half, self.mean() + half)
 
 
-def collect(runs: list[Run], eval_file: str | None = None) -> tuple[pd.DataFrame, list[str], dict]:
-    """Tidy frame: one line per (row, nfe, suite) with the per-seed successes aggregated."""
+def collect(runs: list[Run], eval_file: str | None = None, extra_evals: dict | None = None,
+            ) -> tuple[pd.DataFrame, list[str], dict]:
+    """Tidy frame: one line per (row, nfe, suite) with the per-seed successes aggregated. ``extra_evals``:
+    ``table.extra_eval``, more NFE settings for some rows' training evaluations."""
     cells: dict[tuple, Cell] = {}
     info: dict[tuple, dict] = {}
     call_ms: dict[tuple, list[float]] = {}
@@ -46,9 +48,10 @@ def collect(runs: list[Run], eval_file: str | None = None) -> tuple[pd.DataFrame
         if not run.done:
             continue
         m = run.metrics
-        details = episode_records(run, eval_file)
+        extra = extra_eval_file(extra_evals, run)
+        details = episode_records(run, eval_file, extra)
         horizon = None  # read from the run's config once, if an evaluation charged latency
-        for nfe, ev in evaluations(run, eval_file).items():
+        for nfe, ev in evaluations(run, eval_file, extra).items():
             key = (run.row, int(nfe), run.suite)
             cell = cells.setdefault(key, Cell())
             cell.values.append(ev["success"])

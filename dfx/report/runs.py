@@ -242,30 +242,42 @@ def sweep_table_spec(sweep_dir: Path) -> dict:
     return {"title": f"sweep {sweep_dir.name}"}
 
 
-def evaluations(run: Run, eval_file: str | None) -> dict:
-    """NFE → evaluation: metrics.json's (the end-of-training evaluation) or ``<run>/<eval_file>``'s."""
+def evaluations(run: Run, eval_file: str | None, extra_file: str | None = None) -> dict:
+    """NFE → evaluation: metrics.json's (the end-of-training evaluation) or ``<run>/<eval_file>``'s.
+    ``extra_file`` (``table.extra_eval``): a later evaluation of the run at more NFE settings, added to the
+    training evaluation's (which wins where both hold one)."""
     if eval_file is None:
-        return run.metrics.get("eval") or {}
+        extra = read_json(run.path / extra_file)["by_nfe"] if extra_file and has_json(run.path / extra_file) else {}
+        return extra | (run.metrics.get("eval") or {})
     path = run.path / eval_file
     return read_json(path)["by_nfe"] if has_json(path) else {}
 
 
-def episode_records(run: Run, eval_file: str | None) -> dict[str, dict[str, dict[int, float]]]:
-    """NFE → task → evaluation seed → success, from the run's results file (empty if it has none)."""
+def episode_records(run: Run, eval_file: str | None, extra_file: str | None = None) -> dict[str, dict[str, dict]]:
+    """NFE → task → evaluation seed → success, from the run's results file (empty if it has none), with
+    ``extra_file``'s NFE settings added as in :func:`evaluations`."""
     path = run.path / eval_file if eval_file else RunDir(run.path).results_path
+    extra = episode_records(run, extra_file) if extra_file and eval_file is None else {}
     if not has_json(path):
-        return {}
+        return extra
     try:
         by_nfe = read_json(path)["by_nfe"]
     except (OSError, ValueError, KeyError):
-        return {}
-    return {
+        return extra
+    return extra | {
         str(nfe): {
             task: {int(e["seed"]): float(e["success"]) for e in t.get("episodes_detail") or []}
             for task, t in ev["tasks"].items()
         }
         for nfe, ev in by_nfe.items()
     }
+
+
+def extra_eval_file(extra: dict | None, run: Run) -> str | None:
+    """``table.extra_eval: {rows: [...], nfe: [...], name: <name>}``: ``evals/<name>.json``, which adds NFE
+    settings to the training evaluation of those rows' runs (e.g. DF@1, which DF's training evaluation does
+    not run); ``python -m dfx.reevaluate sweep=<sweep> extra_eval=true`` writes it."""
+    return f"evals/{extra['name']}.json" if extra and run.row in extra["rows"] else None
 
 
 def missing_includes(sweep_dir: Path, spec: dict) -> list[str]:

@@ -44,3 +44,36 @@ def test_reevaluate_a_sweep_with_latency_and_aggregate_it(tmp_path):
     # and the records say which checkpoint step, run state and protocol made them
     result = json.loads(files[0].read_text())
     assert result["run_state"] == "finished" and result["global_step"] > 0 and result["protocol"] == 2
+
+
+def test_a_tables_extra_evaluation_adds_nfe_settings_to_the_training_evaluation(tmp_path):
+    """``table.extra_eval`` (DF@1 in the field tables): ``extra_eval=true`` evaluates those rows' runs at the
+    extra NFE settings with their own protocol, and the table shows them next to the training evaluation."""
+    import yaml
+
+    from dfx.report.runs import find_runs
+
+    sweep = tmp_path / "sweep"
+    run_cli(
+        "dfx.train", "-m", "model=df_tiny", "task=reach-v3", "task.episodes_per_task=2", "debug=smoke", "seed=0,1",
+        "task.max_episode_steps=60", f"paths.data_dir={tmp_path / 'data'}", f"hydra.sweep.dir={sweep}",
+    )
+    row = find_runs(sweep)[0].row
+    multirun = sweep / "multirun.yaml"
+    config = yaml.safe_load(multirun.read_text())
+    config["table"] = {"title": "extra", "extra_eval": {"rows": [row], "nfe": [1], "name": "df_nfe_1"}}
+    multirun.write_text(yaml.safe_dump(config))
+    before = run_main("dfx.aggregate", str(sweep)).stdout
+    assert "no evals/df_nfe_1.json (NFE [1])" in before and "extra_eval=true` adds it" in before
+    clash = run_main("dfx.reevaluate", f"sweep={sweep}", "extra_eval=true", "latency=25", check=False)
+    assert clash.returncode == 1 and "drop latency" in clash.stderr
+    out = run_main("dfx.reevaluate", f"sweep={sweep}", "extra_eval=true").stdout
+    assert "wrote 2 results files" in out
+    run0 = find_runs(sweep)[0].path
+    trained, extra = (json.loads((run0 / f).read_text()) for f in ("results.json", "evals/df_nfe_1.json"))
+    assert set(extra["by_nfe"]) == {"1"} and extra["episodes_per_task"] == trained["episodes_per_task"]
+    after = run_main("dfx.aggregate", str(sweep)).stdout
+    assert "df_nfe_1" not in after  # nothing missing any more
+    lines = [line for line in after.splitlines() if line.startswith(f"| {row}")]
+    assert [line.split("|")[5].strip() for line in lines] == ["2", "1"], after  # DF@2 from training, DF@1 added
+    assert "wrote 0 results files" in run_main("dfx.reevaluate", f"sweep={sweep}", "extra_eval=true").stdout

@@ -8,3 +8,23 @@
   - - seed=0
     - task=twin
     - model=fm_small
+- time: '2026-12-18T19:15:14'
+  runs:
+  - - seed=1
+    - task=twin
+    - model=fm_small
+- time: '2026-12-18T19:15:35'
+  runs:
+  - - seed=1
+    - task=twin
+    - model=regression
+- time: '2026-12-18T19:21:51'
+  runs:
+  - - seed=2
+    - task=twin
+    - model=fm_small
+- time: '2026-12-18T19:27:24'
+  runs:
+  - - seed=2
+    - task=twin
+    - model=regression

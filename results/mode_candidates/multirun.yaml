@@ -117,13 +117,13 @@ hydra:
   overrides:
     hydra: []
     task:
-    - seed=0
+    - seed=2
     - task=twin
-    - model=fm_small
+    - model=regression
   job:
     name: train
     chdir: false
-    override_dirname: model=fm_small,task=twin
+    override_dirname: model=regression,task=twin
     id: ???
     num: ???
     config_name: mode_candidates
@@ -181,7 +181,7 @@ hydra:
       source: discrete_guided
       comm: 'off'
       order: d2c
-      model: fm_small
+      model: regression
       hydra/env: default
       hydra/callbacks: null
       hydra/job_logging: default
@@ -193,15 +193,12 @@ hydra:
       hydra/output: default
   verbose: false
 model:
-  method: fm
-  repeats: 2
+  method: regression
+  repeats: 1
   time_s: 0.999
   mlp_ratio: 4.0
   interleave: true
   eval_nfe:
-  - 10
-  - 4
-  - 2
   - 1
   betas:
   - 0.9
@@ -220,7 +217,7 @@ model:
   min_lr: 1.0e-05
   warmup_steps: 100
   scale: small
-  name: fm_small
+  name: regression
 order:
   name: d2c
 comm:
@@ -294,7 +291,7 @@ paths:
   project_dir: ${dfx_project_dir:}
   data_dir: ${.project_dir}/data
   output_dir: ${.project_dir}/outputs
-seed: 0
+seed: 2
 shared_layers: ${oc.select:model.default_shared_layers,null}
 alpha: 0.3
 train_source: gt
@@ -320,3 +317,8 @@ ckpt_path: last
 table:
   title: Mode-failure candidates (success rate; Δ vs the baseline at NFE 10)
   delta_vs: model=fm_small@10
+  qualify:
+    below: 15
+    rows:
+    - model=regression@1
+    - model=fm_small@1

@@ -18,7 +18,7 @@ from pathlib import Path
 import torch
 
 from dfx.cli import compose_cli, compose_config
-from dfx.config import PROJECT_DIR
+from dfx.config import PROJECT_DIR, checked_nfes, to_plain
 from dfx.errors import ConfigError, report_errors
 from dfx.methods import method
 from dfx.models.context import LayerwiseContext
@@ -81,7 +81,8 @@ def main(argv: list[str] | None = None) -> None:
     if cfg.mode == "passes":
         return passes_bench(cfg, device)
     if cfg.mode == "calls":
-        return calls_bench(cfg, device, list(cfg.models), "each model at each NFE it evaluates")
+        return calls_bench(cfg, device, list(cfg.models), "each model at each NFE it evaluates",
+                           only=to_plain(cfg.calls_nfe))
     if cfg.mode != "latency":
         raise ConfigError(f"mode={cfg.mode!r} is not one of latency, train, passes, calls")
     if method(cfg.model.method).peer:
@@ -162,7 +163,8 @@ def calls_bench(cfg, device, models: list[str], title: str, only: dict | None = 
         policy = build_policy(c)
         policy.fit_normalizers(-torch.ones(2, c.task.state_dim), torch.ones(2, c.task.action_dim))
         policy = policy.to(device).eval()
-        for n in (only or {}).get(name, list(c.model.eval_nfe)):
+        wanted = (only or {}).get(name)
+        for n in checked_nfes(wanted, c.model.method, key=f"calls_nfe.{name}") if wanted else c.model.eval_nfe:
             g = torch.Generator().manual_seed(0)
             calls.append((name, int(n), policy, lambda p=policy, n=n, g=g: p.predict_chunk(state, tasks, n, g)))
     timer, times = Timer(device), {i: [] for i in range(len(calls))}

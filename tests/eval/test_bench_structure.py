@@ -1,6 +1,7 @@
 """The latency bench and the structure analysis run end to end and write what they promise."""
 
 import csv
+import json
 
 import pytest
 
@@ -19,6 +20,16 @@ def test_bench_writes_the_table_in_the_papers_shape(tmp_path):
         assert {(f"DF ({setting})", "2"), *((f"FM ({setting})", n) for n in ("10", "4", "2"))} <= names
     assert len(rows) == 12
     assert all(float(r[k]) > 0 for r in rows for k in COLUMNS[2:])
+
+
+def test_calls_mode_times_each_model_at_each_nfe_into_calls_json(tmp_path):
+    run_main("dfx.bench", "mode=calls", "models=[df_tiny,fm_tiny]", "+calls_nfe.df_tiny=[2,1]", "calls=2",
+             "warmup=1", f"out={tmp_path}")
+    medians = json.loads((tmp_path / "calls.json").read_text())["p50_ms"]
+    assert {m: sorted(n) for m, n in medians.items()} == {"df_tiny": ["1", "2"], "fm_tiny": ["1", "10", "2", "4"]}
+    assert all(ms > 0 for nfes in medians.values() for ms in nfes.values())
+    bad = run_main("dfx.bench", "mode=calls", "models=[df_tiny]", "+calls_nfe.df_tiny=[3]", check=False)
+    assert bad.returncode == 1 and "calls_nfe.df_tiny=[3] has [3]" in bad.stderr
 
 
 def test_passes_mode_times_each_pass_at_each_batch_size():

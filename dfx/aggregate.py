@@ -72,8 +72,10 @@ def aggregate(
     problems = [p for p in problems_of(sweep_dir, runs) if all(o in p for o in only or [])]
     problems += missing_includes(sweep_dir, spec)
     wanted = {r.path: extra_eval_file(extra, r) for r in runs if r.done and extra_eval_file(extra, r)}
+    # records (results/<sweep>) hold no checkpoints: the re-evaluation runs where the sweep trained
+    trained = sweep_dir if any((p / "checkpoints").is_dir() for p in wanted) else f"outputs/sweeps/{sweep_dir.name}"
     problems += [f"no {file} (NFE {extra['nfe']}): {path}; "
-                 f"`python -m dfx.reevaluate sweep={sweep_dir} extra_eval=true` adds it"
+                 f"`python -m dfx.reevaluate sweep={trained} extra_eval=true` adds it"
                  for path, file in wanted.items() if not has_json(path / file)]
     for file in filter(None, (eval_file, vs_eval_file)):  # a done run without a file it is read from
         problems += [f"no {file}: {r.path}" for r in runs if r.done and not has_json(r.path / file)]

@@ -1,0 +1,16 @@
+- time: '2026-12-18T19:32:58'
+  runs:
+  - - seed=0
+    - model=df_small
+- time: '2026-12-18T19:33:18'
+  runs:
+  - - seed=1
+    - model=df_small
+- time: '2026-12-18T19:52:38'
+  runs:
+  - - seed=2
+    - model=df_small
+- time: '2026-12-18T19:53:13'
+  runs:
+  - - seed=0
+    - model=mip

@@ -14,3 +14,11 @@
   runs:
   - - seed=0
     - model=mip
+- time: '2026-12-18T20:09:02'
+  runs:
+  - - seed=0
+    - model=shortcut
+- time: '2026-12-18T20:14:05'
+  runs:
+  - - seed=0
+    - model=meanflow

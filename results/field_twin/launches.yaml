@@ -22,3 +22,7 @@
   runs:
   - - seed=0
     - model=meanflow
+- time: '2026-12-18T20:21:43'
+  runs:
+  - - seed=1
+    - model=mip

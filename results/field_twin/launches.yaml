@@ -26,3 +26,7 @@
   runs:
   - - seed=1
     - model=mip
+- time: '2026-12-18T20:30:04'
+  runs:
+  - - seed=1
+    - model=shortcut

@@ -30,3 +30,11 @@
   runs:
   - - seed=1
     - model=shortcut
+- time: '2026-12-18T20:37:14'
+  runs:
+  - - seed=1
+    - model=meanflow
+- time: '2026-12-18T20:40:33'
+  runs:
+  - - seed=2
+    - model=mip

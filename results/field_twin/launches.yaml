@@ -38,3 +38,11 @@
   runs:
   - - seed=2
     - model=mip
+- time: '2026-12-18T20:51:44'
+  runs:
+  - - seed=2
+    - model=shortcut
+- time: '2026-12-18T20:55:05'
+  runs:
+  - - seed=2
+    - model=meanflow

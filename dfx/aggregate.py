@@ -19,6 +19,7 @@ from dfx.report.cells import collect, paired_columns, paired_csv, pivot, referen
 from dfx.report.plots import nfe_plot, scaling_plot
 from dfx.report.runs import (
     check_sweep_folder,
+    checked_extra_eval,
     environment_notes,
     extra_eval_file,
     missing_includes,
@@ -67,11 +68,11 @@ def aggregate(
     out_dir.mkdir(parents=True, exist_ok=True)
     spec = sweep_table_spec(sweep_dir)
     runs = [r for r in sweep_runs(sweep_dir, spec) if all(o in r.overrides for o in only or [])]
-    extra = None if eval_file else spec.get("extra_eval")  # more NFE settings for some rows (DF@1)
+    extra = None if eval_file else checked_extra_eval(spec.get("extra_eval"))  # more NFE settings for some rows (DF@1)
     frame, suites, cells = collect(runs, eval_file, extra)
     problems = [p for p in problems_of(sweep_dir, runs) if all(o in p for o in only or [])]
     problems += missing_includes(sweep_dir, spec)
-    wanted = {r.path: extra_eval_file(extra, r) for r in runs if r.done and extra_eval_file(extra, r)}
+    wanted = {r.path: file for r in runs if r.done and (file := extra_eval_file(extra, r))}
     # records (results/<sweep>) hold no checkpoints: the re-evaluation runs where the sweep trained
     trained = sweep_dir if any((p / "checkpoints").is_dir() for p in wanted) else f"outputs/sweeps/{sweep_dir.name}"
     problems += [f"no {file} (NFE {extra['nfe']}): {path}; "

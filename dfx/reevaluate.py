@@ -139,10 +139,9 @@ def extra_eval_request(sweep: Path, cfg) -> tuple[list[int], str, list[str]]:
     from dfx.report.runs import check_sweep_folder, checked_extra_eval, sweep_table_spec
 
     check_sweep_folder(sweep, "dfx.reevaluate")
-    extra = sweep_table_spec(sweep).get("extra_eval")
+    extra = checked_extra_eval(sweep_table_spec(sweep).get("extra_eval"))
     if not extra:
         raise ConfigError(f"extra_eval=true: {sweep}'s table has no extra_eval (rows, nfe, name) to evaluate")
-    checked_extra_eval(extra)
     clashes = [key for key, default in (("latency", "none"), ("nfe", None), ("name", None), ("where", None),
                                         ("episodes_per_task", None))
                if to_plain(cfg.get(key)) != default]

@@ -277,12 +277,15 @@ def extra_eval_file(extra: dict | None, run: Run) -> str | None:
     """``table.extra_eval: {rows: [...], nfe: [...], name: <name>}``: ``evals/<name>.json``, which adds NFE
     settings to the training evaluation of those rows' runs (e.g. DF@1, which DF's training evaluation does
     not run); ``python -m dfx.reevaluate sweep=<sweep> extra_eval=true`` writes it."""
-    return f"evals/{checked_extra_eval(extra)['name']}.json" if extra and run.row in extra["rows"] else None
+    return f"evals/{extra['name']}.json" if extra and run.row in extra["rows"] else None
 
 
-def checked_extra_eval(extra: dict) -> dict:
-    """``table.extra_eval`` with its three keys, or a ConfigError naming what it lacks."""
-    missing = sorted({"rows", "nfe", "name"} - set(extra or {}))
+def checked_extra_eval(extra: dict | None) -> dict | None:
+    """``table.extra_eval`` (None where the table has none) with its three keys, or a ConfigError naming what
+    it lacks; checked once where the spec is read, so :func:`extra_eval_file` can trust it."""
+    if extra is None:
+        return None
+    missing = sorted({"rows", "nfe", "name"} - set(extra))
     if missing:
         raise ConfigError(f"table.extra_eval={extra!r} lacks {missing}: give rows, nfe and name, e.g. "
                           "{rows: [model=df_small], nfe: [1], name: df_nfe_1}")

@@ -77,8 +77,8 @@ def test_a_tables_extra_evaluation_adds_nfe_settings_to_the_training_evaluation(
     lines = [line for line in after.splitlines() if line.startswith(f"| {row}")]
     assert [line.split("|")[5].strip() for line in lines] == ["2", "1"], after  # DF@2 from training, DF@1 added
     assert "wrote 0 results files" in run_main("dfx.reevaluate", f"sweep={sweep}", "extra_eval=true").stdout
-    config["table"]["extra_eval"] = {"rows": [row], "nfe": [1]}  # a table spec without its file name
+    config["table"]["extra_eval"] = {"nfe": [1]}  # a table spec without its rows and file name
     multirun.write_text(yaml.safe_dump(config))
     for command in (("dfx.aggregate", str(sweep)), ("dfx.reevaluate", f"sweep={sweep}", "extra_eval=true")):
         bad = run_main(*command, check=False)
-        assert bad.returncode == 1 and "table.extra_eval=" in bad.stderr and "lacks ['name']" in bad.stderr
+        assert bad.returncode == 1 and "table.extra_eval=" in bad.stderr and "lacks ['name', 'rows']" in bad.stderr

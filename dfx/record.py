@@ -11,7 +11,9 @@ reads it as it reads ``outputs/``):
     done
 
 plus the sweep's ``multirun.yaml`` and ``launches.yaml``. Copying again replaces a run's record only
-when its source changed; runs that are not finished are listed and left out.
+when its source changed; runs that are not finished are listed and left out. ``launches.yaml`` is merged,
+not replaced: a sweep resumed on a fresh machine (its outputs/ gone) must not make the record forget
+the launches that trained the runs already in results/.
 """
 
 from __future__ import annotations
@@ -68,16 +70,30 @@ def record_run(run: RunDir, target: Path) -> None:
         write_text(target / COMMIT, commit + "\n")
 
 
+def merge_launches(recorded: list[dict], new: list[dict]) -> list[dict]:
+    """Every launch of either list once, in time order (a launch recorded before is not repeated)."""
+    merged = list(recorded)
+    merged += [launch for launch in new if launch not in recorded]
+    return sorted(merged, key=lambda launch: str(launch.get("time", "")))
+
+
 def record_sweep(sweep: Path, to: Path) -> tuple[list[Path], list[Path]]:
     """(recorded run folders, left out: unfinished) for the sweep folder ``sweep``."""
+    import yaml
+
+    from dfx.atomic import write_text
+    from dfx.rundir import read_launches
+
     sweep = Path(sweep)
     if not (sweep / MULTIRUN).is_file():
         raise ConfigError(f"{sweep} is not a sweep folder (no {MULTIRUN}): record e.g. outputs/sweeps/main")
     target_sweep = Path(to) / sweep.name
     target_sweep.mkdir(parents=True, exist_ok=True)
-    for name in (MULTIRUN, LAUNCHES):
-        if (sweep / name).is_file():
-            shutil.copyfile(sweep / name, target_sweep / name)
+    if (sweep / MULTIRUN).is_file():
+        shutil.copyfile(sweep / MULTIRUN, target_sweep / MULTIRUN)
+    if (sweep / LAUNCHES).is_file():
+        launches = merge_launches(read_launches(target_sweep) or [], read_launches(sweep) or [])
+        write_text(target_sweep / LAUNCHES, yaml.safe_dump(launches, sort_keys=False))
     recorded, left = [], []
     for overrides in sorted(sweep.rglob(OVERRIDES)):
         run = RunDir(overrides.parent.parent)

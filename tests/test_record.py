@@ -58,3 +58,21 @@ def test_a_run_without_commit_txt_keeps_the_commit_its_first_record_found(tmp_pa
     (sweep / "variant=new" / "seed=0" / "commit.txt").write_text("cccc\n")  # a run that knows its commit wins
     record_sweep(sweep, tmp_path / "results")
     assert target.read_text().startswith("cccc")
+
+
+def test_recording_a_sweep_resumed_on_a_fresh_machine_keeps_the_earlier_launches(tmp_path):
+    """The sweep folder of a fresh machine knows only its own launches; the record keeps both machines'."""
+    import yaml
+
+    from dfx.rundir import record_launch
+
+    (tmp_path / "first").mkdir()
+    (tmp_path / "second").mkdir()
+    first, second = write_sweep(tmp_path / "first"), write_sweep(tmp_path / "second")
+    (first / "launches.yaml").write_text(yaml.safe_dump([{"time": "2026-12-18T21:01:39", "runs": [["seed=0"]]}]))
+    record_sweep(first, tmp_path / "results")
+    record_launch(second, [["seed=1"], ["seed=2"]])
+    record_sweep(second, tmp_path / "results")
+    record_sweep(second, tmp_path / "results")  # again: nothing repeated
+    launches = yaml.safe_load((tmp_path / "results" / "toy" / "launches.yaml").read_text())
+    assert [launch["runs"] for launch in launches] == [[["seed=0"]], [["seed=1"], ["seed=2"]]]

@@ -14,3 +14,19 @@
   runs:
   - - model=mip
     - model.lr=0.00025
+- time: '2026-12-20T09:42:57'
+  runs:
+  - - model=mip
+    - model.lr=0.00025
+- time: '2026-12-20T09:43:17'
+  runs:
+  - - model=mip
+    - model.lr=0.0005
+- time: '2026-12-20T09:58:35'
+  runs:
+  - - model=mip
+    - model.lr=0.001
+- time: '2026-12-20T09:58:58'
+  runs:
+  - - model=shortcut
+    - model.lr=0.00025

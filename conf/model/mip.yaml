@@ -1,5 +1,6 @@
 # The Minimal Iterative Policy (dfx/policies/mip.py): fm_small's network, two supervised passes, t* = 0.9
-# (the authors' default). lr: fm_small's until its mt10 grid is run.
+# (the authors' default). lr 1e-3, chosen by its mt10 grid (results/field_tuning, one seed: 90.4 / 91.0 /
+# 94.2 at 2.5e-4 / 5e-4 / 1e-3; the grid's edge, 2e-3 not tried).
 defaults:
   - _fm
   - _small
@@ -8,3 +9,4 @@ name: mip
 method: mip
 t_star: 0.9
 eval_nfe: [2]
+lr: 1.0e-3

@@ -30,3 +30,11 @@
   runs:
   - - model=shortcut
     - model.lr=0.00025
+- time: '2026-12-20T10:12:21'
+  runs:
+  - - model=shortcut
+    - model.lr=0.0005
+- time: '2026-12-20T10:16:07'
+  runs:
+  - - model=shortcut
+    - model.lr=0.001

@@ -117,11 +117,11 @@ hydra:
     hydra: []
     task:
     - model=shortcut
-    - model.lr=0.00025
+    - model.lr=0.001
   job:
     name: train
     chdir: false
-    override_dirname: model.lr=0.00025,model=shortcut
+    override_dirname: model.lr=0.001,model=shortcut
     id: ???
     num: ???
     config_name: field_tuning
@@ -213,7 +213,7 @@ model:
     layers: 2
     heads: 4
     state_tokens: 2
-  lr: 0.00025
+  lr: 0.001
   min_lr: 1.0e-05
   warmup_steps: 100
   scale: small

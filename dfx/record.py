@@ -11,9 +11,10 @@ reads it as it reads ``outputs/``):
     done
 
 plus the sweep's ``multirun.yaml`` and ``launches.yaml``. Copying again replaces a run's record only
-when its source changed; runs that are not finished are listed and left out. ``launches.yaml`` is merged,
-not replaced: a sweep resumed on a fresh machine (its outputs/ gone) must not make the record forget
-the launches that trained the runs already in results/.
+when its source changed, and wholly when the run was trained again (another ``done`` time), so that no
+evaluation of the old training stays beside the new one; runs that are not finished are listed and left
+out. ``launches.yaml`` is merged, not replaced: a sweep resumed on a fresh machine (its outputs/ gone) must
+not make the record forget the launches that trained the runs already in results/.
 """
 
 from __future__ import annotations
@@ -55,6 +56,9 @@ def write_gz(source: Path, target: Path) -> None:
 def record_run(run: RunDir, target: Path) -> None:
     from dfx.atomic import write_text
 
+    if (target / DONE).is_file() and (target / DONE).read_bytes() != (run.path / DONE).read_bytes():
+        # another training of this run (retrained, e.g. at a new lr): none of the old record's files belong to it
+        shutil.rmtree(target)
     for name in PLAIN:
         if (run.path / name).is_file():
             (target / name).parent.mkdir(parents=True, exist_ok=True)

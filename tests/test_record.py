@@ -76,3 +76,24 @@ def test_recording_a_sweep_resumed_on_a_fresh_machine_keeps_the_earlier_launches
     record_sweep(second, tmp_path / "results")  # again: nothing repeated
     launches = yaml.safe_load((tmp_path / "results" / "toy" / "launches.yaml").read_text())
     assert [launch["runs"] for launch in launches] == [[["seed=0"]], [["seed=1"], ["seed=2"]]]
+
+
+def test_a_retrained_run_replaces_its_whole_record(tmp_path):
+    """A run trained again (e.g. at a new lr) must not keep the old training's later evaluations beside its
+    own; the same training recorded again keeps what its record already holds."""
+    (tmp_path / "outputs").mkdir()
+    sweep = write_sweep(tmp_path / "outputs")
+    run = sweep / "variant=new" / "seed=0"
+    (run / "evals").mkdir()
+    (run / "evals" / "df_nfe_1.json").write_text((run / "results.json").read_text())
+    record_sweep(sweep, tmp_path / "results")
+    target = tmp_path / "results" / "toy" / "variant=new" / "seed=0"
+    (run / "evals" / "df_nfe_1.json").unlink()
+    record_sweep(sweep, tmp_path / "results")  # the same training: its recorded evaluation stays
+    assert (target / "evals" / "df_nfe_1.json.gz").is_file()
+    (run / "done").write_text("2026-12-20T10:00:00\n")  # trained again
+    (run / "results.json").write_text(json.dumps([]))
+    record_sweep(sweep, tmp_path / "results")
+    assert not (target / "evals").exists()
+    assert json.loads(gzip.decompress((target / "results.json.gz").read_bytes())) == []
+    assert (target / "done").read_text() == "2026-12-20T10:00:00\n"

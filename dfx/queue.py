@@ -45,15 +45,21 @@ def grid(name: str, overrides: list[str]) -> list[list[str]]:
 def queue_lines(name: str, overrides: list[str], sweeps_dir: Path) -> tuple[list[str], int]:
     """One ``dfx.train`` command per run of the grid not yet finished in ``sweeps_dir/<name>``, and the grid's size."""
     from dfx.config import compose_sweep
+    from dfx.report.runs import trained_otherwise
     from dfx.rundir import RunDir
 
     runs = [RunDir(h.parent) for h in (sweeps_dir / name).rglob(".hydra")]
-    finished = {frozenset(r.overrides() or []) for r in runs if r.done}  # the marker training skips a run by
+    finished = {frozenset(r.overrides() or []): r for r in runs if r.done}  # the marker training skips a run by
     lines, combos = [], grid(name, overrides)
     for combo in combos:
+        cfg = compose_sweep(name, combo)  # a bad key or value fails now, naming it
         if frozenset(combo) in finished:
+            run = finished[frozenset(combo)]
+            differ = trained_otherwise(cfg, run.path)
+            if differ:  # training would skip it (done), so it is not queued; the tables list it as stale
+                print(f"finished but trained otherwise than sweeps/{name}.yaml trains it now ({'; '.join(differ)}):"
+                      f" delete {run.path} to queue it again", file=sys.stderr)
             continue
-        compose_sweep(name, combo)  # a bad key or value fails now, naming it
         lines.append(f"{PYTHON} -m dfx.train --config-dir sweeps --config-name {name} "
                      + " ".join(shlex.quote(o) for o in combo))
     return lines, len(combos)

@@ -266,6 +266,40 @@ def test_included_runs_are_filtered_by_suite_and_checked_against_the_sweep_that_
         sweep_runs(scaling, spec)
 
 
+def test_a_run_its_own_sweep_now_trains_otherwise_is_listed_as_stale_not_averaged(tmp_path):
+    """A preset changed after a sweep's run finished (e.g. a tuned lr): the table must not average the old
+    training into the row it now names; it lists the run with what changed, and dfx.queue says to retrain it."""
+    from omegaconf import OmegaConf
+
+    from dfx.cli import compose_sweep
+    from dfx.queue import queue_lines
+
+    main = tmp_path / "main"
+    write_multirun(main, "main")
+    for seed in (0, 1, 2):
+        run = write_run(main / "mt10", "model=df_small", seed, {"a": [1, 0, 1]}, "df", 2, "mt10")
+        overrides = [f"seed={seed}", "task=mt10", "model=df_small"]
+        (run / ".hydra" / "overrides.yaml").write_text(yaml.safe_dump(overrides))
+        OmegaConf.save(compose_sweep("main", overrides), run / "config.yaml", resolve=True)
+    assert "stale" not in aggregate(main)["md"].read_text()
+    old = main / "mt10" / "model=df_small" / "seed=1" / "config.yaml"
+    old.write_text(old.read_text().replace("lr: 0.0005", "lr: 0.001", 1))
+
+    md = aggregate(main)["md"].read_text()
+    assert (f"- stale: {old.parent} was trained otherwise than sweeps/main.yaml trains model=df_small now "
+            "(model.lr: 0.001 there, 0.0005 here): train it again") in md
+    assert "(n=2)" in md  # the row's cell is over the two seeds trained as the sweep trains them now
+
+    import contextlib
+    import io
+
+    err = io.StringIO()
+    with contextlib.redirect_stderr(err):
+        lines, _ = queue_lines("main", ["seed=1", "task=mt10", "model=df_small"], tmp_path)
+    assert lines == []  # training skips a finished run, so it is not queued: the message says what to do
+    assert f"model.lr: 0.001 there, 0.0005 here): delete {old.parent} to queue it again" in err.getvalue()
+
+
 def test_a_table_whose_included_sweep_has_not_run_is_written_and_says_so(tmp_path):
     """scaling, peers, ablation... take rows from main: without main the table still comes out, its
     own rows complete, and the missing sweep is named with the command that makes it."""

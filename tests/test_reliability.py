@@ -107,9 +107,10 @@ def test_a_refused_launch_touches_nothing_of_the_running_run(finished_run, tmp_p
 def test_relaunching_a_finished_run_with_other_eval_settings_says_they_were_not_applied(finished_run, tmp_path):
     proc = run_cli("dfx.train", "model=df_tiny", "task=reach-v3", "task.episodes_per_task=2", "debug=smoke",
                    "eval.episodes_per_task=5", "task.max_episode_steps=60", f"paths.data_dir={tmp_path / 'data'}",
-                   f"hydra.run.dir={finished_run}")
+                   "model.lr=0.0123", f"hydra.run.dir={finished_run}")
     assert "already finished" in proc.stdout
     assert "not applied to this finished run: eval.episodes_per_task=5 (run used 1)" in proc.stdout
+    assert "trained otherwise than this launch trains it (model.lr: 0.001 there, 0.0123 here): delete" in proc.stdout
     assert "python -m dfx.evaluate ckpt=" in proc.stdout and "episodes_per_task=5" in proc.stdout
     assert "eval.episodes_per_task=5" not in (finished_run / ".hydra/overrides.yaml").read_text()
 

@@ -1,5 +1,6 @@
 # Shortcut model (dfx/policies/shortcut.py): fm_small's network + a step-size embedding; evaluated at 1, 2 and 4 steps.
-# lr: fm_small's until its mt10 grid is run.
+# lr 1e-3, chosen by its mt10 grid at NFE 4 (results/field_tuning, one seed: 92.8 / 94.4 / 95.4 at 2.5e-4 / 5e-4 /
+# 1e-3; the grid's edge, 2e-3 not tried).
 defaults:
   - _fm
   - _small
@@ -9,3 +10,4 @@ method: shortcut
 bootstrap_fraction: 0.25
 min_step_inverse: 128
 eval_nfe: [4, 2, 1]
+lr: 1.0e-3

@@ -7,6 +7,7 @@ launches asked for but that are missing, unfinished or broken are listed, never 
 
 from __future__ import annotations
 
+import functools
 import json
 from dataclasses import dataclass
 from pathlib import Path
@@ -27,6 +28,7 @@ class Run:
     metrics: dict | None = None
     ignore: tuple[str, ...] = ()  # keys that do not change a run's identity (Hydra's exclude_keys)
     broken: str | None = None  # why a finished run's records cannot be used
+    stale: str | None = None  # how the sweep's config now trains this finished run's row otherwise
     alias: str | None = None  # the row it stands for in another sweep's table (table.include_rows mapping)
 
     @property
@@ -119,11 +121,14 @@ def sweep_runs(sweep_dir: Path, spec: dict) -> list[Run]:
     in ``sweeps/``. Only the seeds this sweep's grid asks for are included (main has 5 seeds, a table of
     3 keeps its cells over the same 3 seeds in every row)."""
     runs = find_runs(sweep_dir)
+    name = launched_config_name(sweep_dir) or sweep_dir.name
+    checkable = (Path(PROJECT_DIR) / "sweeps" / f"{name}.yaml").is_file()  # not for test fixtures
+    if checkable:
+        for run in runs:
+            mark_stale(run, name)
     own = {(r.row, r.suite, r.seed) for r in runs if r.done}
     seeds = grid_seeds(sweep_dir)
     rows, suites = spec.get("include_rows"), spec.get("include_suites")
-    name = launched_config_name(sweep_dir) or sweep_dir.name
-    checkable = (Path(PROJECT_DIR) / "sweeps" / f"{name}.yaml").is_file()  # not for test fixtures
     if isinstance(rows, dict) and not checkable:
         raise ConfigError(f"table.include_rows maps rows, which needs sweeps/{name}.yaml to check them against")
     for other in spec.get("include") or []:
@@ -176,31 +181,71 @@ def training_of(cfg) -> dict:
     return flat
 
 
-def check_same_training(run: Run, other: str, name: str) -> None:
-    """Refuse an included run that is not the run ``sweeps/<name>.yaml`` would train for its row."""
+@functools.cache
+def row_training(name: str, row: str, seed: str, suite: str, config_name: str = "") -> dict:
+    """``training_of`` the run ``sweeps/<name>.yaml`` trains for that row, seed and suite (``config_name``:
+    the plain ``conf/<config_name>.yaml`` instead); cached: a results page asks for each run several times."""
+    from dfx.config import compose_config, compose_sweep
+
+    overrides = [*([] if row == "default" else row.split(",")), f"seed={seed}", f"task={suite}"]
+    return training_of(compose_config(config_name, overrides) if config_name else compose_sweep(name, overrides))
+
+
+def training_differences(run: Run, name: str) -> list[str]:
+    """How the finished ``run`` trained otherwise than ``sweeps/<name>.yaml`` trains its row now, one
+    ``key: value there, value here`` line each (nothing where they agree)."""
     from omegaconf import OmegaConf
 
-    from dfx.config import compose_sweep
+    ours = row_training(name, run.row, run.seed, run.suite)
+    theirs = training_of(OmegaConf.load(RunDir(run.path).config_path))
+    # a key added after that run was trained did what its default does (new keys keep old behaviour)
+    defaults = row_training(name, run.row, run.seed, run.suite, config_name="train")
+    theirs = {**{k: v for k, v in defaults.items() if k not in theirs}, **theirs}
+    return differences(theirs, ours)
 
+
+def differences(theirs: dict, ours: dict) -> list[str]:
+    """``key: value there, value here`` for each training key where two ``training_of`` dicts disagree."""
+    return [f"{k}: {theirs.get(k, '(absent)')!r} there, {ours.get(k, '(absent)')!r} here"
+            for k in sorted(ours.keys() | theirs.keys()) if ours.get(k) != theirs.get(k)]
+
+
+def trained_otherwise(cfg, run_dir: Path) -> list[str]:
+    """How the finished run in ``run_dir`` was trained otherwise than ``cfg`` (a launch's config) trains it
+    (keys both know; nothing where its config.yaml is missing)."""
+    from omegaconf import OmegaConf
+
+    config = RunDir(run_dir).config_path
+    if not config.is_file():
+        return []
+    ours, theirs = training_of(cfg), training_of(OmegaConf.load(config))
+    return differences({k: theirs[k] for k in theirs.keys() & ours.keys()}, ours)
+
+
+def check_same_training(run: Run, other: str, name: str) -> None:
+    """Refuse an included run that is not the run ``sweeps/<name>.yaml`` would train for its row."""
     config = RunDir(run.path).config_path
     if not config.is_file():
         raise ConfigError(f"table.include: {run.path} has no {config.name}, so it cannot stand for {run.row} of {name}")
-    from dfx.config import compose_config
-
-    row = [] if run.row == "default" else run.row.split(",")
-    ours = training_of(compose_sweep(name, [*row, f"seed={run.seed}", f"task={run.suite}"]))
-    theirs = training_of(OmegaConf.load(config))
-    # a key added after that run was trained did what its default does (new keys keep old behaviour)
-    defaults = training_of(compose_config("train", [*row, f"seed={run.seed}", f"task={run.suite}"]))
-    theirs = {**{k: v for k, v in defaults.items() if k not in theirs}, **theirs}
-    differ = [f"{k}: {theirs.get(k, '(absent)')!r} there, {ours.get(k, '(absent)')!r} here"
-              for k in sorted(ours.keys() | theirs.keys()) if ours.get(k) != theirs.get(k)]
+    differ = training_differences(run, name)
     if differ:
         raise ConfigError(
             f"table.include lets {other}'s run {run.path} stand for "
             f"{run.row} of sweeps/{name}.yaml, but they train differently:\n  " + "\n  ".join(differ)
             + f"\nRun that row in {name} instead, or take it out of include_rows."
         )
+
+
+def mark_stale(run: Run, name: str) -> None:
+    """A sweep's own finished run that ``sweeps/<name>.yaml`` now trains otherwise (a preset's lr changed
+    since) is no longer one of its cells: it is listed, with what changed, until it is trained again."""
+    if not run.done or not RunDir(run.path).config_path.is_file():
+        return
+    differ = training_differences(run, name)
+    if differ:
+        run.done = False
+        run.stale = (f"{run.path} was trained otherwise than sweeps/{name}.yaml trains {run.row} now ("
+                     + "; ".join(differ) + "): train it again")
 
 
 def expected_runs(sweep_dir: Path) -> list[list[str]]:
@@ -301,7 +346,8 @@ def missing_includes(sweep_dir: Path, spec: dict) -> list[str]:
 def problems_of(sweep_dir: Path, runs: list[Run]) -> list[str]:
     found = {(r.row, r.suite, r.seed) for r in runs}
     found_any_suite = {(r.row, r.seed) for r in runs}
-    problems = [f"broken: {r.broken}" if r.broken else f"unfinished: {r.path}" for r in runs if not r.done]
+    problems = [f"broken: {r.broken}" if r.broken else f"stale: {r.stale}" if r.stale else f"unfinished: {r.path}"
+                for r in runs if not r.done]
     ignore = identity_free_keys(sweep_dir)
     for combo in expected_runs(sweep_dir):
         expected = Run(sweep_dir, combo, False, None, ignore)

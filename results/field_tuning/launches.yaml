@@ -38,3 +38,11 @@
   runs:
   - - model=shortcut
     - model.lr=0.001
+- time: '2026-12-20T10:42:29'
+  runs:
+  - - model=meanflow
+    - model.lr=0.00025
+- time: '2026-12-20T10:52:00'
+  runs:
+  - - model=meanflow
+    - model.lr=0.0005

@@ -46,3 +46,15 @@
   runs:
   - - seed=2
     - model=meanflow
+- time: '2026-12-20T10:25:03'
+  runs:
+  - - seed=0
+    - model=mip
+- time: '2026-12-20T10:28:43'
+  runs:
+  - - seed=1
+    - model=mip
+- time: '2026-12-20T10:38:35'
+  runs:
+  - - seed=2
+    - model=mip

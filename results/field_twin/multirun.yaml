@@ -117,11 +117,11 @@ hydra:
     hydra: []
     task:
     - seed=2
-    - model=meanflow
+    - model=mip
   job:
     name: train
     chdir: false
-    override_dirname: model=meanflow
+    override_dirname: model=mip
     id: ???
     num: ???
     config_name: field_twin
@@ -179,7 +179,7 @@ hydra:
       source: discrete_guided
       comm: 'off'
       order: d2c
-      model: meanflow
+      model: mip
       hydra/env: default
       hydra/callbacks: null
       hydra/job_logging: default
@@ -191,14 +191,13 @@ hydra:
       hydra/output: default
   verbose: false
 model:
-  method: meanflow
+  method: mip
   repeats: 2
   time_s: 0.999
   mlp_ratio: 4.0
   interleave: true
   eval_nfe:
   - 2
-  - 1
   betas:
   - 0.9
   - 0.95
@@ -212,16 +211,12 @@ model:
     layers: 2
     heads: 4
     state_tokens: 2
-  lr: 0.0005
+  lr: 0.001
   min_lr: 1.0e-05
   warmup_steps: 100
   scale: small
-  name: meanflow
-  interval_fraction: 0.25
-  weight_power: 1.0
-  weight_eps: 0.001
-  time_mu: -0.4
-  time_sigma: 1.0
+  name: mip
+  t_star: 0.9
 order:
   name: d2c
 comm:

@@ -198,9 +198,9 @@ def training_differences(run: Run, name: str) -> list[str]:
 
     ours = row_training(name, run.row, run.seed, run.suite)
     theirs = training_of(OmegaConf.load(RunDir(run.path).config_path))
-    # a key added after that run was trained did what its default does (new keys keep old behaviour)
-    defaults = row_training(name, run.row, run.seed, run.suite, config_name="train")
-    theirs = {**{k: v for k, v in defaults.items() if k not in theirs}, **theirs}
+    if ours.keys() - theirs.keys():  # a key added after that run was trained did what its default does
+        defaults = row_training(name, run.row, run.seed, run.suite, config_name="train")
+        theirs = {**{k: v for k, v in defaults.items() if k not in theirs}, **theirs}
     return differences(theirs, ours)
 
 

@@ -1,7 +1,7 @@
 # DF vs the few-step field (issue 33): every method at each NFE it has, on the reporting suite (and on the
 # suite where the conditional mean fails, once one qualifies), paired Δ vs DF@2. DF and the baseline are
-# the main sweep's hard_mixed runs (not retrained); the field trains here, with fm_small's recipe until
-# sweeps/field_tuning.yaml has chosen each method's lr.
+# the main sweep's hard_mixed runs (not retrained); the field trains here, with fm_small's recipe at the lr
+# sweeps/field_tuning.yaml chose for each method (conf/model/<method>.yaml).
 #   make table-field
 defaults:
   - train

@@ -1,8 +1,8 @@
 # DF vs the few-step field on twin (issue 33), the suite where the conditional mean fails
 # (sweeps/mode_candidates.yaml qualifies it): every method at each NFE it has, paired Δ vs DF@2, at mt10's
 # hyperparameters. The baseline and regression are mode_candidates' twin runs (not retrained); DF and the
-# rest of the field train here, the field with fm_small's recipe until sweeps/field_tuning.yaml has
-# chosen each method's lr. `make table-field` runs this sweep, then sweeps/field.yaml (hard_mixed).
+# rest of the field train here, the field with fm_small's recipe at the lr sweeps/field_tuning.yaml chose
+# for each method on mt10 (conf/model/<method>.yaml). `make table-field` runs this sweep, then sweeps/field.yaml (hard_mixed).
 #   make table-field_twin
 defaults:
   - train

@@ -58,3 +58,15 @@
   runs:
   - - seed=2
     - model=mip
+- time: '2026-12-20T10:58:40'
+  runs:
+  - - seed=0
+    - model=shortcut
+- time: '2026-12-20T11:08:01'
+  runs:
+  - - seed=1
+    - model=shortcut
+- time: '2026-12-20T11:08:23'
+  runs:
+  - - seed=2
+    - model=shortcut

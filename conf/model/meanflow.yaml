@@ -1,5 +1,6 @@
 # MeanFlow (dfx/policies/meanflow.py): fm_small's network + an interval embedding; evaluated at 1 and 2 steps.
-# lr: fm_small's until its mt10 grid is run.
+# lr 1e-3, chosen by its mt10 grid at NFE 2 (results/field_tuning, one seed: 86.2 / 87.8 / 90.2 at 2.5e-4 / 5e-4 /
+# 1e-3; the grid's edge, 2e-3 not tried).
 defaults:
   - _fm
   - _small
@@ -12,3 +13,4 @@ weight_eps: 1.0e-3
 time_mu: -0.4
 time_sigma: 1.0
 eval_nfe: [2, 1]
+lr: 1.0e-3

@@ -46,3 +46,7 @@
   runs:
   - - model=meanflow
     - model.lr=0.0005
+- time: '2026-12-20T11:16:44'
+  runs:
+  - - model=meanflow
+    - model.lr=0.001

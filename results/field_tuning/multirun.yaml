@@ -117,11 +117,11 @@ hydra:
     hydra: []
     task:
     - model=meanflow
-    - model.lr=0.0005
+    - model.lr=0.001
   job:
     name: train
     chdir: false
-    override_dirname: model.lr=0.0005,model=meanflow
+    override_dirname: model.lr=0.001,model=meanflow
     id: ???
     num: ???
     config_name: field_tuning
@@ -212,7 +212,7 @@ model:
     layers: 2
     heads: 4
     state_tokens: 2
-  lr: 0.0005
+  lr: 0.001
   min_lr: 1.0e-05
   warmup_steps: 100
   scale: small

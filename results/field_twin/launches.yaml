@@ -70,3 +70,11 @@
   runs:
   - - seed=2
     - model=shortcut
+- time: '2026-12-20T11:45:02'
+  runs:
+  - - seed=0
+    - model=meanflow
+- time: '2026-12-20T11:47:37'
+  runs:
+  - - seed=1
+    - model=meanflow

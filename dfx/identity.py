@@ -43,3 +43,38 @@ def excluded_keys() -> tuple[str, ...]:
 def default_suite() -> str:
     """The suite a run trains without ``task=`` (``conf/train.yaml``'s defaults list)."""
     return next(d["task"] for d in _train_yaml()["defaults"] if isinstance(d, dict) and "task" in d)
+
+
+def training_of(cfg) -> dict:
+    """``TRAINING_KEYS`` of a config, resolved, as flat ``a.b.c: value`` leaves."""
+    from omegaconf import OmegaConf
+
+    from dfx.config import to_plain
+
+    def leaves(prefix, node):
+        if isinstance(node, dict):
+            return {k: v for key, sub in node.items() for k, v in leaves(f"{prefix}.{key}", sub).items()}
+        return {} if prefix in NOT_TRAINING else {prefix: node}
+
+    flat = {}
+    for key in TRAINING_KEYS:
+        flat |= leaves(key, to_plain(OmegaConf.select(cfg, key)))
+    return flat
+
+
+def differences(theirs: dict, ours: dict) -> list[str]:
+    """``key: value there, value here`` for each training key where two ``training_of`` dicts disagree."""
+    return [f"{k}: {theirs.get(k, '(absent)')!r} there, {ours.get(k, '(absent)')!r} here"
+            for k in sorted(ours.keys() | theirs.keys()) if ours.get(k) != theirs.get(k)]
+
+
+def trained_otherwise(cfg, config: Path, skip: tuple[str, ...] = ()) -> list[str]:
+    """How the finished run whose resolved config is ``config`` was trained otherwise than ``cfg`` (a launch's
+    config) trains it: keys both know, minus those under ``skip``; nothing where ``config`` is missing."""
+    from omegaconf import OmegaConf
+
+    if not Path(config).is_file():
+        return []
+    ours, theirs = training_of(cfg), training_of(OmegaConf.load(config))
+    shared = [k for k in theirs.keys() & ours.keys() if not k.startswith(tuple(f"{p}." for p in skip))]
+    return differences({k: theirs[k] for k in shared}, {k: ours[k] for k in shared})

@@ -45,7 +45,7 @@ def grid(name: str, overrides: list[str]) -> list[list[str]]:
 def queue_lines(name: str, overrides: list[str], sweeps_dir: Path) -> tuple[list[str], int]:
     """One ``dfx.train`` command per run of the grid not yet finished in ``sweeps_dir/<name>``, and the grid's size."""
     from dfx.config import compose_sweep
-    from dfx.report.runs import trained_otherwise
+    from dfx.identity import trained_otherwise
     from dfx.rundir import RunDir
 
     runs = [RunDir(h.parent) for h in (sweeps_dir / name).rglob(".hydra")]
@@ -55,7 +55,7 @@ def queue_lines(name: str, overrides: list[str], sweeps_dir: Path) -> tuple[list
         cfg = compose_sweep(name, combo)  # a bad key or value fails now, naming it
         if frozenset(combo) in finished:
             run = finished[frozenset(combo)]
-            differ = trained_otherwise(cfg, run.path)
+            differ = trained_otherwise(cfg, run.config_path)
             if differ:  # training would skip it (done), so it is not queued; the tables list it as stale
                 print(f"finished but trained otherwise than sweeps/{name}.yaml trains it now ({'; '.join(differ)}):"
                       f" delete {run.path} to queue it again", file=sys.stderr)

@@ -93,9 +93,9 @@ def run(cfg: DictConfig, run_dir: Path) -> None:
     if record.done:
         metrics = record.read_metrics()
         print(f"already finished (delete {run_dir} to run it again):\n{summary_table(metrics)}")
-        from dfx.report.runs import trained_otherwise
+        from dfx.identity import trained_otherwise
 
-        differ = [d for d in trained_otherwise(cfg, run_dir) if not d.startswith("eval.")]  # eval: the next lines
+        differ = trained_otherwise(cfg, record.config_path, skip=("eval",))  # eval: unapplied_eval_settings
         if differ:  # e.g. a preset's lr changed since: tables list the run as stale until it is trained again
             print(f"warning: this finished run was trained otherwise than this launch trains it ({'; '.join(differ)}):"
                   f" delete {run_dir} to train it again")

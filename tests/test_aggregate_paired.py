@@ -231,7 +231,7 @@ def test_a_row_may_stand_in_for_another_sweeps_identical_runs_and_is_refused_whe
 def test_the_reference_rows_taken_from_main_compose_to_mains_training(name, row):
     """Every sweep that takes main's df_small on hard_mixed for one of its rows would train exactly that run."""
     from dfx.cli import compose_sweep
-    from dfx.report.runs import training_of
+    from dfx.identity import training_of
 
     for seed in (0, 2):
         main = training_of(compose_sweep("main", ["model=df_small", f"seed={seed}", "task=hard_mixed"]))

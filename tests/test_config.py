@@ -194,7 +194,7 @@ def test_a_few_step_presets_own_settings_show_its_policy_configs_defaults(model)
 def test_the_default_run_is_the_main_sweeps_mt10_df_small_seed_0():
     """README quotes that record as the default run's success: they must train identically."""
     from dfx.config import compose_config, compose_sweep
-    from dfx.report.runs import training_of
+    from dfx.identity import training_of
 
     assert training_of(compose_config("train", [])) == training_of(
         compose_sweep("main", ["seed=0", "task=mt10", "model=df_small"]))

@@ -16,7 +16,7 @@ import yaml
 
 from dfx.config import PROJECT_DIR
 from dfx.errors import ConfigError
-from dfx.identity import NOT_IDENTITY, NOT_TRAINING, TRAINING_KEYS, default_suite
+from dfx.identity import NOT_IDENTITY, default_suite, differences, training_of
 from dfx.rundir import MULTIRUN, RunDir, has_json, multirun_config, read_json, read_launches
 
 
@@ -164,31 +164,25 @@ def grid_seeds(sweep_dir: Path) -> set[str] | None:
     return None
 
 
-def training_of(cfg) -> dict:
-    """``TRAINING_KEYS`` of a config, resolved, as flat ``a.b.c: value`` leaves."""
-    from omegaconf import OmegaConf
+@functools.cache
+def row_training(name: str, row: str, seed: str, suite: str) -> dict:
+    """``training_of`` the run ``sweeps/<name>.yaml`` trains for that row, seed and suite; cached: a results
+    page asks for each run several times."""
+    from dfx.config import compose_sweep
 
-    from dfx.config import to_plain
-
-    def leaves(prefix, node):
-        if isinstance(node, dict):
-            return {k: v for key, sub in node.items() for k, v in leaves(f"{prefix}.{key}", sub).items()}
-        return {} if prefix in NOT_TRAINING else {prefix: node}
-
-    flat = {}
-    for key in TRAINING_KEYS:
-        flat |= leaves(key, to_plain(OmegaConf.select(cfg, key)))
-    return flat
+    return training_of(compose_sweep(name, row_overrides(row, seed, suite)))
 
 
 @functools.cache
-def row_training(name: str, row: str, seed: str, suite: str, config_name: str = "") -> dict:
-    """``training_of`` the run ``sweeps/<name>.yaml`` trains for that row, seed and suite (``config_name``:
-    the plain ``conf/<config_name>.yaml`` instead); cached: a results page asks for each run several times."""
-    from dfx.config import compose_config, compose_sweep
+def default_training(row: str, seed: str, suite: str) -> dict:
+    """``training_of`` the plain ``conf/train.yaml`` for that row: what a key did before a sweep set it."""
+    from dfx.config import compose_config
 
-    overrides = [*([] if row == "default" else row.split(",")), f"seed={seed}", f"task={suite}"]
-    return training_of(compose_config(config_name, overrides) if config_name else compose_sweep(name, overrides))
+    return training_of(compose_config("train", row_overrides(row, seed, suite)))
+
+
+def row_overrides(row: str, seed: str, suite: str) -> list[str]:
+    return [*([] if row == "default" else row.split(",")), f"seed={seed}", f"task={suite}"]
 
 
 def training_differences(run: Run, name: str) -> list[str]:
@@ -199,27 +193,9 @@ def training_differences(run: Run, name: str) -> list[str]:
     ours = row_training(name, run.row, run.seed, run.suite)
     theirs = training_of(OmegaConf.load(RunDir(run.path).config_path))
     if ours.keys() - theirs.keys():  # a key added after that run was trained did what its default does
-        defaults = row_training(name, run.row, run.seed, run.suite, config_name="train")
+        defaults = default_training(run.row, run.seed, run.suite)
         theirs = {**{k: v for k, v in defaults.items() if k not in theirs}, **theirs}
     return differences(theirs, ours)
-
-
-def differences(theirs: dict, ours: dict) -> list[str]:
-    """``key: value there, value here`` for each training key where two ``training_of`` dicts disagree."""
-    return [f"{k}: {theirs.get(k, '(absent)')!r} there, {ours.get(k, '(absent)')!r} here"
-            for k in sorted(ours.keys() | theirs.keys()) if ours.get(k) != theirs.get(k)]
-
-
-def trained_otherwise(cfg, run_dir: Path) -> list[str]:
-    """How the finished run in ``run_dir`` was trained otherwise than ``cfg`` (a launch's config) trains it
-    (keys both know; nothing where its config.yaml is missing)."""
-    from omegaconf import OmegaConf
-
-    config = RunDir(run_dir).config_path
-    if not config.is_file():
-        return []
-    ours, theirs = training_of(cfg), training_of(OmegaConf.load(config))
-    return differences({k: theirs[k] for k in theirs.keys() & ours.keys()}, ours)
 
 
 def check_same_training(run: Run, other: str, name: str) -> None:

@@ -1,5 +1,6 @@
 # Tuning the few-step field on mt10 (the tuning suite), one seed, as the peers were: a learning-rate grid
 # around fm_small's 5e-4 for each method; the chosen lr goes into conf/model/<method>.yaml.
+# 2e-3 was added after mip, shortcut and meanflow all peaked at 1e-3, the first grid's edge.
 #   python -m dfx.train --config-dir sweeps --config-name field_tuning
 #   python -m dfx.aggregate outputs/sweeps/field_tuning
 defaults:
@@ -14,4 +15,4 @@ hydra:
   sweeper:
     params:
       model: regression,mip,shortcut,meanflow
-      model.lr: 2.5e-4,5e-4,1e-3
+      model.lr: 2.5e-4,5e-4,1e-3,2e-3

@@ -4,8 +4,9 @@
 recorded tables were computed). The lines are the sweep's grid (``hydra.sweeper.params`` of
 ``sweeps/<sweep>.yaml``, a command-line ``key=value`` replacing that key's values, e.g. ``seed=0`` for a
 pilot), seed-major so that a pilot seed of every row finishes before the next seed starts; runs already
-finished under ``outputs/sweeps/<sweep>`` are left out, and every line's config is composed first, so a
-typo fails here rather than in a stream an hour later.
+finished under ``outputs/sweeps/<sweep>``, or recorded under ``results/<sweep>`` as the sweep trains them now
+(a fresh machine has no outputs/, but its tables still have those runs), are left out, and every line's config
+is composed first, so a typo fails here rather than in a stream an hour later.
 """
 
 from __future__ import annotations
@@ -42,18 +43,34 @@ def grid(name: str, overrides: list[str]) -> list[list[str]]:
     return expand_overrides([f"{k}={axes[k]}" for k in seed_first])
 
 
-def queue_lines(name: str, overrides: list[str], sweeps_dir: Path) -> tuple[list[str], int]:
-    """One ``dfx.train`` command per run of the grid not yet finished in ``sweeps_dir/<name>``, and the grid's size."""
-    from dfx.config import compose_sweep
-    from dfx.identity import trained_otherwise
+def finished_runs(sweep_dir: Path) -> dict:
+    """The finished runs under ``sweep_dir`` by their overrides (the ``done`` marker training skips a run by)."""
     from dfx.rundir import RunDir
 
-    runs = [RunDir(h.parent) for h in (sweeps_dir / name).rglob(".hydra")]
-    finished = {frozenset(r.overrides() or []): r for r in runs if r.done}  # the marker training skips a run by
+    runs = [RunDir(h.parent) for h in sweep_dir.rglob(".hydra")]
+    return {frozenset(r.overrides() or []): r for r in runs if r.done}
+
+
+def queue_lines(name: str, overrides: list[str], sweeps_dir: Path,
+                results_dir: Path | None = None) -> tuple[list[str], int]:
+    """One ``dfx.train`` command per run of the grid neither finished in ``sweeps_dir/<name>`` nor recorded,
+    trained as the sweep trains it now, in ``results_dir/<name>``; and the grid's size."""
+    from dfx.config import compose_sweep
+    from dfx.identity import trained_otherwise
+
+    finished = finished_runs(sweeps_dir / name)
+    recorded = finished_runs(results_dir / name) if results_dir is not None else {}
     lines, combos = [], grid(name, overrides)
     for combo in combos:
         cfg = compose_sweep(name, combo)  # a bad key or value fails now, naming it
-        if frozenset(combo) in finished:
+        if frozenset(combo) not in finished and frozenset(combo) in recorded:
+            run = recorded[frozenset(combo)]
+            differ = trained_otherwise(cfg, run.config_path)
+            if not differ:
+                continue  # its record is what the tables read; training it again would only replace it
+            print(f"recorded but trained otherwise than sweeps/{name}.yaml trains it now ({'; '.join(differ)}):"
+                  f" queued, and dfx.record replaces {run.path} when it finishes", file=sys.stderr)
+        elif frozenset(combo) in finished:
             run = finished[frozenset(combo)]
             differ = trained_otherwise(cfg, run.config_path)
             if differ:  # training would skip it (done), so it is not queued; the tables list it as stale
@@ -72,12 +89,14 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("overrides", nargs="*", help="key=value replacing the grid's values, e.g. seed=0")
     parser.add_argument("--sweeps-dir", type=Path, default=Path(PROJECT_DIR) / "outputs" / "sweeps",
                         help="where the sweep's finished runs are looked for (default outputs/sweeps)")
+    parser.add_argument("--results-dir", type=Path, default=Path(PROJECT_DIR) / "results",
+                        help="where the sweep's recorded runs are looked for (default results)")
     args = parser.parse_args(argv)
-    lines, total = queue_lines(args.sweep, args.overrides, args.sweeps_dir)
+    lines, total = queue_lines(args.sweep, args.overrides, args.sweeps_dir, args.results_dir)
     if lines:
         print("\n".join(lines))
     print(f"{len(lines)} of the grid's {total} runs to train ({total - len(lines)} finished under "
-          f"{args.sweeps_dir / args.sweep})", file=sys.stderr)
+          f"{args.sweeps_dir / args.sweep} or recorded under {args.results_dir / args.sweep})", file=sys.stderr)
 
 
 if __name__ == "__main__":

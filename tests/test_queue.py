@@ -40,3 +40,24 @@ def test_a_command_line_value_replaces_the_grids_values_of_that_key(tmp_path, ca
 def test_a_bad_sweep_or_override_fails_before_any_line_is_written(tmp_path, args, message):
     with pytest.raises((ConfigError, Exception), match=message):
         queue_lines(args[0], args[1:], tmp_path)
+
+
+def test_a_run_recorded_in_results_is_left_out_unless_it_was_trained_otherwise(tmp_path, capsys):
+    """A fresh machine has no outputs/, but results/ still holds the runs its tables read: queueing them
+    again would spend their hours twice. A record the sweep now trains otherwise (a tuned lr) is queued."""
+    from omegaconf import OmegaConf
+
+    from dfx.config import compose_sweep
+
+    overrides = ["seed=0", "data.horizon=16", "model=fm_small"]
+    finish(tmp_path / "results", "latency_chunk", overrides)
+    config = tmp_path / "results" / "latency_chunk" / "_".join(overrides) / "config.yaml"
+    OmegaConf.save(compose_sweep("latency_chunk", overrides), config, resolve=True)
+    lines, total = queue_lines("latency_chunk", [], tmp_path / "outputs", tmp_path / "results")
+    assert f"{TRAIN} seed=0 data.horizon=16 model=fm_small" not in lines and len(lines) == total - 1 == 5
+
+    config.write_text(config.read_text().replace("lr: 0.0005", "lr: 0.001", 1))
+    lines, _ = queue_lines("latency_chunk", [], tmp_path / "outputs", tmp_path / "results")
+    assert f"{TRAIN} seed=0 data.horizon=16 model=fm_small" in lines and len(lines) == 6
+    assert "recorded but trained otherwise than sweeps/latency_chunk.yaml trains it now (model.lr: 0.001 there, " \
+           "0.0005 here): queued" in capsys.readouterr().err

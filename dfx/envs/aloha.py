@@ -20,7 +20,6 @@ import os
 import numpy as np
 
 from dfx.envs.adapter import Simulator, register_adapter
-from dfx.errors import ConfigError
 
 # task → (scene file, gym-aloha task class, LeRobot's gym id, instruction)
 TASKS = {
@@ -125,27 +124,22 @@ class AlohaAdapter(Simulator):
         return hold
 
     def expert_episodes(self, settings: dict, summary: dict):
-        """The scripted cube transfer (``dfx.envs.aloha_expert``) on demonstration seeds until
-        ``episodes_per_task`` succeed (at most 3× as many tries); insertion has no expert yet."""
-        from dfx.envs.aloha_expert import transfer_cube_episode
+        """The scripted cube transfer or insertion (``dfx.envs.aloha_expert``) on demonstration seeds until
+        ``episodes_per_task`` succeed per task (at most 3× as many tries)."""
+        from dfx.envs.aloha_expert import EPISODES
         from dfx.episode import Episode
 
-        tasks = self.check_tasks(settings["tasks"])
-        if tasks != ["transfer_cube"]:
-            raise ConfigError(f"task.env=aloha has a scripted expert for transfer_cube only, not {tasks}: train "
-                              "insertion on your own LeRobotDataset (data.root=...) with observation.state (14 "
-                              "joint positions), observation.environment_state (the peg's and socket's poses) "
-                              "and action (14)")
-        env, wanted = self.make("transfer_cube"), settings["episodes_per_task"]
-        kept = attempts = 0
-        while kept < wanted and attempts < 3 * wanted:
-            states, actions, success = transfer_cube_episode(env, self.episode_seed("transfer_cube", "demo", attempts))
-            attempts += 1
-            if success:
-                kept += 1
-                yield Episode(states, actions, self.instruction("transfer_cube"))
-        summary["expert_success"] = {"transfer_cube": {"success": kept / max(attempts, 1), "kept": kept,
-                                                       "attempts": attempts}}
+        wanted, success = settings["episodes_per_task"], {}
+        for task in self.check_tasks(settings["tasks"]):
+            env, kept, attempts = self.make(task), 0, 0
+            while kept < wanted and attempts < 3 * wanted:
+                states, actions, ok = EPISODES[task](env, self.episode_seed(task, "demo", attempts))
+                attempts += 1
+                if ok:
+                    kept += 1
+                    yield Episode(states, actions, self.instruction(task))
+            success[task] = {"success": kept / max(attempts, 1), "kept": kept, "attempts": attempts}
+        summary["expert_success"] = success
 
 
 register_adapter("aloha", AlohaAdapter)

@@ -65,6 +65,29 @@ def test_the_expert_transfers_the_cube_in_the_joint_scene():
     assert states[-1][16] > 0.1  # the cube is off the table (its centre rests at 0.02)
 
 
-def test_insertion_has_no_expert_yet_and_says_what_to_train_on(tmp_path):
-    out = run_main("dfx.generate", "task=aloha_insertion", f"root={tmp_path / 'x'}", check=False)
-    assert out.returncode == 1 and "transfer_cube only" in out.stderr and "data.root" in out.stderr
+def test_the_expert_inserts_the_peg_in_the_joint_scene():
+    """The scripted insertion, replayed in the joint scene, ends in the scene's own success (the peg touches the
+    pin), with the peg and the socket both off the table."""
+    from dfx.envs.aloha_expert import insertion_episode
+
+    states, actions, success = insertion_episode(adapter().make("insertion"), 0)
+    assert success and states.shape[1] == 28 and actions.shape == (len(states), 14)
+    assert states[-1][16] > 0.05 and states[-1][23] > 0.05  # peg and socket centres rest at 0.01 and 0.022
+
+
+def test_the_insertion_controller_turns_the_peg_onto_the_sockets_axis():
+    """The pieces the insertion controller steers by, against hand-computed values."""
+    from dfx.envs.aloha_expert import quat_about_y, quat_from_rotation_vector, quat_multiply, x_axis
+
+    assert np.allclose(x_axis(np.array([1.0, 0, 0, 0])), [1, 0, 0])
+    assert np.allclose(x_axis(quat_about_y(90)), [0, 0, -1])  # the left gripper's DOWN: its x axis points down
+    assert np.allclose(x_axis(quat_about_y(-90)), [0, 0, 1])
+    quarter_z = quat_from_rotation_vector(np.array([0, 0, np.pi / 2]))
+    assert np.allclose(x_axis(quarter_z), [0, 1, 0])
+    # composing two quarter turns about z is a half turn; the identity changes nothing
+    assert np.allclose(x_axis(quat_multiply(quarter_z, quarter_z)), [-1, 0, 0])
+    assert np.array_equal(quat_multiply(np.array([1.0, 0, 0, 0]), quarter_z), quarter_z)
+    # the turn the controller accumulates, cross(peg axis, socket axis), turns the peg's axis towards the socket's
+    peg, socket = np.array([1.0, 0, 0]), np.array([np.cos(0.2), 0, np.sin(0.2)])
+    step = quat_from_rotation_vector(0.5 * np.cross(peg, socket))
+    assert np.dot(x_axis(quat_multiply(step, np.array([1.0, 0, 0, 0]))), socket) > np.dot(peg, socket)

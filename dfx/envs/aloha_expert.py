@@ -47,7 +47,7 @@ PEG_GRASP = np.array([0.03, 0.0, 0.035])  # right fingers from the peg's resting
 SOCKET_GRASP = np.array([0.0, 0.0, 0.035])  # left fingers from the socket's resting centre: its middle
 SOCKET_HELD = np.array([-0.08, 0.5, 0.15])  # where the socket's centre is held
 OUTSIDE, PUSHED = 0.17, 0.08  # peg centre from the socket's centre along its axis: tip 5 cm out; on the pin
-ALIGN_FROM, PUSH_FROM, PUSH_STEPS = 190, 240, 80  # steps
+HOVER_UNTIL, ALIGN_FROM, PUSH_FROM, PUSH_STEPS = 90, 190, 240, 80  # steps
 POSITION_GAIN, TURN_GAIN = 0.03, 0.02  # per step, on the peg's position and axis errors
 
 
@@ -164,14 +164,14 @@ def insertion_waypoints(peg: np.ndarray, socket: np.ndarray, start_left: np.ndar
     socket_grasp = np.array([socket[0], socket[1], 0.022]) + SOCKET_GRASP
     peg_out = SOCKET_HELD + [OUTSIDE, 0, 0] + PEG_GRASP
     socket_held = SOCKET_HELD + SOCKET_GRASP
-    # hover above each object from 70 to 90 (the mocap-to-fingers offset is measured there, at rest), then
-    # descend, close, lift
+    # hover above each object from 70 to HOVER_UNTIL (the mocap-to-fingers offset is measured there, at rest),
+    # then descend, close, lift
     left = [(0, start_left, LEVEL, 1), (40, [-0.25, 0.5, 0.25], DOWN_LEFT, 1),
-            (70, socket_grasp + [0, 0, 0.1], DOWN_LEFT, 1), (90, socket_grasp + [0, 0, 0.1], DOWN_LEFT, 1),
+            (70, socket_grasp + [0, 0, 0.1], DOWN_LEFT, 1), (HOVER_UNTIL, socket_grasp + [0, 0, 0.1], DOWN_LEFT, 1),
             (110, socket_grasp, DOWN_LEFT, 1), (125, socket_grasp, DOWN_LEFT, 0),
             (ALIGN_FROM, socket_held, DOWN_LEFT, 0), (STEPS, socket_held, DOWN_LEFT, 0)]
     right = [(0, start_right, LEVEL, 1), (40, RIGHT_ABOVE, DOWN, 1), (70, peg_grasp + [0, 0, 0.1], DOWN, 1),
-             (90, peg_grasp + [0, 0, 0.1], DOWN, 1), (110, peg_grasp, DOWN, 1), (125, peg_grasp, DOWN, 0),
+             (HOVER_UNTIL, peg_grasp + [0, 0, 0.1], DOWN, 1), (110, peg_grasp, DOWN, 1), (125, peg_grasp, DOWN, 0),
              (ALIGN_FROM, peg_out, DOWN, 0), (STEPS, peg_out, DOWN, 0)]
     return left, right
 
@@ -187,7 +187,7 @@ def insertion_rollout(peg: np.ndarray, socket: np.ndarray) -> tuple[np.ndarray, 
     shift, turn = np.zeros(3), np.zeros(3)  # the controller's correction of the right gripper's target
     joints, grippers = [], []
     for t in range(STEPS):
-        if t <= 88:
+        if t <= HOVER_UNTIL - 2:  # at rest above the objects
             offset_left = p.data.mocap_pos[0] - fingers(p, "left")
             offset_right = p.data.mocap_pos[1] - fingers(p, "right")
         if t >= ALIGN_FROM:
@@ -206,7 +206,7 @@ def insertion_rollout(peg: np.ndarray, socket: np.ndarray) -> tuple[np.ndarray, 
     return np.array(joints), np.array(grippers)
 
 
-def replay(env, seed: int, joints: np.ndarray, grippers: np.ndarray, state_dim: int):
+def replay(env, seed: int, joints: np.ndarray, grippers: np.ndarray):
     """(states, actions, success): the end-effector scene's joint trajectory replayed as joint targets in the
     joint scene ``env`` (dfx's Aloha) on ``seed``'s layout, cut at the first success."""
     from dm_control.rl.control import PhysicsError
@@ -239,7 +239,7 @@ def transfer_cube_episode(env, seed: int):
         joints, grippers = end_effector_rollout(sample_box_pose(seed))
     except PhysicsError:  # the welded scene can go unstable on a layout: that try fails
         return failed(21)
-    return replay(env, seed, joints, grippers, 21)
+    return replay(env, seed, joints, grippers)
 
 
 def insertion_episode(env, seed: int):
@@ -251,7 +251,7 @@ def insertion_episode(env, seed: int):
         joints, grippers = insertion_rollout(*sample_insertion_pose(seed))
     except PhysicsError:
         return failed(28)
-    return replay(env, seed, joints, grippers, 28)
+    return replay(env, seed, joints, grippers)
 
 
 EPISODES = {"transfer_cube": transfer_cube_episode, "insertion": insertion_episode}

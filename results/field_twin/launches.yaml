@@ -78,3 +78,7 @@
   runs:
   - - seed=1
     - model=meanflow
+- time: '2026-12-20T13:39:22'
+  runs:
+  - - seed=2
+    - model=meanflow

@@ -20,7 +20,7 @@ model:
     layers: 2
     heads: 4
     state_tokens: 2
-  lr: 0.0005
+  lr: 0.001
   min_lr: 1.0e-05
   warmup_steps: 100
   scale: small
@@ -111,7 +111,7 @@ optim:
   optimizer:
     _target_: torch.optim.AdamW
     _partial_: true
-    lr: 0.0005
+    lr: 0.001
     betas:
     - 0.9
     - 0.95

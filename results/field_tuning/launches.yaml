@@ -50,3 +50,19 @@
   runs:
   - - model=meanflow
     - model.lr=0.001
+- time: '2026-12-20T13:39:46'
+  runs:
+  - - model=mip
+    - model.lr=0.002
+- time: '2026-12-20T14:00:30'
+  runs:
+  - - model=regression
+    - model.lr=0.002
+- time: '2026-12-20T14:05:38'
+  runs:
+  - - model=shortcut
+    - model.lr=0.002
+- time: '2026-12-20T14:10:12'
+  runs:
+  - - model=meanflow
+    - model.lr=0.002

@@ -11,7 +11,7 @@ hydra:
     max_batch_size: null
     params:
       model: regression,mip,shortcut,meanflow
-      model.lr: 2.5e-4,5e-4,1e-3
+      model.lr: 2.5e-4,5e-4,1e-3,2e-3
   help:
     app_name: python -m dfx.train
     header: '${hydra.help.app_name} is powered by Hydra.
@@ -117,11 +117,11 @@ hydra:
     hydra: []
     task:
     - model=meanflow
-    - model.lr=0.001
+    - model.lr=0.002
   job:
     name: train
     chdir: false
-    override_dirname: model.lr=0.001,model=meanflow
+    override_dirname: model.lr=0.002,model=meanflow
     id: ???
     num: ???
     config_name: field_tuning
@@ -212,7 +212,7 @@ model:
     layers: 2
     heads: 4
     state_tokens: 2
-  lr: 0.001
+  lr: 0.002
   min_lr: 1.0e-05
   warmup_steps: 100
   scale: small

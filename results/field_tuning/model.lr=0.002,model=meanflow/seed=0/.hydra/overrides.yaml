@@ -1,0 +1,2 @@
+- model=meanflow
+- model.lr=0.002

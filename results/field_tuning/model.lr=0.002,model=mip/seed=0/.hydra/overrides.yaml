@@ -1,0 +1,2 @@
+- model=mip
+- model.lr=0.002

@@ -1,0 +1,2 @@
+- model=regression
+- model.lr=0.002

@@ -1,0 +1,2 @@
+- model=shortcut
+- model.lr=0.002

@@ -36,9 +36,9 @@ def test_cli_compares_two_runs(tmp_path, capsys):
     (a / "environment.txt").write_text("python==3.12.1\ntorch==2.11.0\nnumpy==2.2.6\n")
     (b / "environment.txt").write_text("python==3.12.1\ntorch==2.11.0\nnumpy==2.3.0\n")
     main([str(a), str(a)])
-    assert capsys.readouterr().out.strip() == "same environment"
+    assert capsys.readouterr().out.splitlines() == ["same environment", "results: not both evaluated"]
     main([str(a), str(b)])
-    assert capsys.readouterr().out.strip() == "numpy: 2.2.6 -> 2.3.0"
+    assert capsys.readouterr().out.splitlines()[0] == "numpy: 2.2.6 -> 2.3.0"
     with pytest.raises(SystemExit, match="nowhere/environment.txt not found"):
         main([str(a), str(tmp_path / "nowhere")])
 
@@ -60,3 +60,30 @@ def test_the_environment_is_the_one_requirements_lock_pins():
     installed = parse("\n".join(environment_lines()))
     assert {"torch", "lightning", "lerobot", "mujoco", "metaworld"} <= pinned.keys()
     assert [f"{k}: lock {v}, installed {installed.get(k)}" for k, v in pinned.items() if installed.get(k) != v] == []
+
+
+def test_cli_compares_two_runs_outcomes_episode_by_episode(tmp_path, capsys):
+    """A run trained again (a fresh machine) against its record: losses, and per NFE the paired episodes
+    (task, evaluation seed) that ended otherwise; the record's results may be gzipped (results/)."""
+    import gzip
+    import json
+
+    def run(name, loss, outcomes, gz=False):
+        path = tmp_path / name
+        path.mkdir()
+        (path / "environment.txt").write_text("python==3.12.1\n")
+        (path / "metrics.json").write_text(json.dumps({"final": {"train/loss": loss}}))
+        detail = [{"seed": s, "success": ok} for s, ok in enumerate(outcomes)]
+        results = {"by_nfe": {"2": {"success": sum(outcomes) / len(outcomes),
+                                    "tasks": {"reach-v3": {"episodes_detail": detail}}}}}
+        if gz:
+            (path / "results.json.gz").write_bytes(gzip.compress(json.dumps(results).encode()))
+        else:
+            (path / "results.json").write_text(json.dumps(results))
+        return str(path)
+
+    record = run("record", 0.25, [True, True, False, True], gz=True)
+    main([record, run("again", 0.25, [True, False, False, True])])
+    out = capsys.readouterr().out.splitlines()
+    assert out == ["same environment", "final train/loss: 0.25 and 0.25 (identical)",
+                   "NFE 2: success 75.0 and 50.0; 1 of 4 paired episodes ended otherwise"]

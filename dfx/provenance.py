@@ -23,14 +23,31 @@ def canonical(name: str) -> str:
     return name.strip().lower().replace("_", "-")
 
 
+def cpu_description() -> str:
+    """The CPU and the kernels PyTorch dispatches to on it (e.g. ``AMD EPYC, family 25 model 17, torch AVX512``):
+    two machines with other kernels differ in the last float32 digit from the first step on."""
+    import torch
+
+    info = {}
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            key, _, value = line.partition(":")
+            info.setdefault(key.strip(), value.strip())
+    except OSError:
+        pass
+    name = info.get("model name") or platform.processor() or platform.machine()
+    model = f", family {info['cpu family']} model {info['model']}" if "cpu family" in info and "model" in info else ""
+    return f"{name}{model}, torch {torch.backends.cpu.get_cpu_capability()}"
+
+
 def environment_lines() -> list[str]:
-    """``python==X``, ``platform==X`` and ``name==version`` of every installed distribution, sorted."""
+    """``python==X``, ``platform==X``, ``cpu==X`` and ``name==version`` of every installed distribution, sorted."""
     packages = {}
     for dist in importlib.metadata.distributions():
         name = dist.metadata["Name"] or ""
         if name.strip():  # the first on sys.path is the one imported (pkg_resources appends setuptools' vendored
             packages.setdefault(canonical(name), dist.version)  # copies, e.g. an older importlib_metadata)
-    head = [f"python=={platform.python_version()}", f"platform=={platform.platform()}"]
+    head = [f"python=={platform.python_version()}", f"platform=={platform.platform()}", f"cpu=={cpu_description()}"]
     return head + [f"{name}=={version}" for name, version in sorted(packages.items())]
 
 

@@ -15,6 +15,9 @@ def test_first_start_writes_every_package_version(tmp_path):
     assert recorded["torch"] == importlib.metadata.version("torch")
     assert recorded["numpy"] == importlib.metadata.version("numpy")
     assert recorded["python"].startswith("3.12")
+    import torch
+
+    assert recorded["cpu"].endswith(f"torch {torch.backends.cpu.get_cpu_capability()}")  # the kernels dispatched
 
 
 def test_resume_keeps_the_first_record_and_names_what_changed(tmp_path, caplog):

@@ -346,7 +346,7 @@ def environment_notes(runs: list[Run]) -> list[str]:
     for run in runs:
         path = RunDir(run.path).environment_path
         if run.done and path.is_file():
-            packages = {k: v for k, v in parse(path.read_text()).items() if k != "platform"}
+            packages = {k: v for k, v in parse(path.read_text()).items() if k not in ("platform", "cpu")}
             envs.setdefault(tuple(sorted(packages.items())), []).append(run)
     if len(envs) < 2:
         return []

@@ -98,3 +98,8 @@
   - - seed=4
     - task=mt10
     - model=fm_small
+- time: '2026-12-20T14:21:20'
+  runs:
+  - - seed=0
+    - task=hard_mixed
+    - model=df_small

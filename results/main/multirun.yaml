@@ -117,13 +117,13 @@ hydra:
   overrides:
     hydra: []
     task:
-    - seed=4
-    - task=mt10
-    - model=fm_small
+    - seed=0
+    - task=hard_mixed
+    - model=df_small
   job:
     name: train
     chdir: false
-    override_dirname: model=fm_small,task=mt10
+    override_dirname: model=df_small,task=hard_mixed
     id: ???
     num: ???
     config_name: main
@@ -177,11 +177,11 @@ hydra:
       trainer: cpu
       callbacks: default
       data: lerobot
-      task: mt10
+      task: hard_mixed
       source: discrete_guided
       comm: 'off'
       order: d2c
-      model: fm_small
+      model: df_small
       hydra/env: default
       hydra/callbacks: null
       hydra/job_logging: default
@@ -193,16 +193,18 @@ hydra:
       hydra/output: default
   verbose: false
 model:
-  method: fm
+  method: df
   repeats: 2
+  w_vis: 0.0
+  lambda_1step: 0.5
+  lambda_disc: 0.1
+  p_1step: 1.0
   time_s: 0.999
+  num_bins: 255
   mlp_ratio: 4.0
   interleave: true
   eval_nfe:
-  - 10
-  - 4
   - 2
-  - 1
   betas:
   - 0.9
   - 0.95
@@ -220,7 +222,7 @@ model:
   min_lr: 1.0e-05
   warmup_steps: 100
   scale: small
-  name: fm_small
+  name: df_small
 order:
   name: d2c
 comm:
@@ -229,27 +231,23 @@ source:
   name: discrete_guided
 task:
   env: metaworld
-  expert: clean
+  expert: mixed
   episodes_per_task: 50
   state_dim: 39
   agent_state_dim: 4
   action_dim: 4
   fps: 80
   max_episode_steps: 500
-  name: mt10
+  name: hard_mixed
   tasks:
-  - reach-v3
-  - push-v3
+  - assembly-v3
+  - pick-out-of-hole-v3
   - pick-place-v3
-  - door-open-v3
-  - drawer-open-v3
-  - drawer-close-v3
-  - button-press-topdown-v3
-  - peg-insert-side-v3
-  - window-open-v3
-  - window-close-v3
+  - push-v3
+  - push-back-v3
 data:
   root: null
+  repo_id: null
   horizon: 8
   batch_size: 64
   val_fraction: 0.1
@@ -300,7 +298,7 @@ paths:
   project_dir: ${dfx_project_dir:}
   data_dir: ${.project_dir}/data
   output_dir: ${.project_dir}/outputs
-seed: 4
+seed: 0
 shared_layers: ${oc.select:model.default_shared_layers,null}
 alpha: 0.3
 train_source: gt

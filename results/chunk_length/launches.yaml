@@ -16,3 +16,15 @@
     - task=twin
     - data.horizon=16
     - model=regression
+- time: '2026-12-20T15:15:31'
+  runs:
+  - - seed=0
+    - task=twin
+    - data.horizon=32
+    - model=regression
+- time: '2026-12-20T15:30:55'
+  runs:
+  - - seed=1
+    - task=twin
+    - data.horizon=16
+    - model=regression

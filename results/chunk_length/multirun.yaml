@@ -118,7 +118,7 @@ hydra:
   overrides:
     hydra: []
     task:
-    - seed=0
+    - seed=1
     - task=twin
     - data.horizon=16
     - model=regression
@@ -293,7 +293,7 @@ paths:
   project_dir: ${dfx_project_dir:}
   data_dir: ${.project_dir}/data
   output_dir: ${.project_dir}/outputs
-seed: 0
+seed: 1
 shared_layers: ${oc.select:model.default_shared_layers,null}
 alpha: 0.3
 train_source: gt

@@ -1,0 +1,10 @@
+- time: '2026-12-20T14:39:10'
+  runs:
+  - - seed=0
+    - task=aloha_transfer_cube
+    - model=df_small
+- time: '2026-12-20T14:52:43'
+  runs:
+  - - seed=0
+    - task=aloha_transfer_cube
+    - model=fm_small

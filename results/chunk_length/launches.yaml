@@ -28,3 +28,15 @@
     - task=twin
     - data.horizon=16
     - model=regression
+- time: '2026-12-20T15:55:26'
+  runs:
+  - - seed=1
+    - task=twin
+    - data.horizon=32
+    - model=regression
+- time: '2026-12-20T15:55:44'
+  runs:
+  - - seed=1
+    - task=twin
+    - data.horizon=16
+    - model=fm_small

@@ -138,26 +138,6 @@ def end_effector_rollout(cube_pose: np.ndarray) -> tuple[np.ndarray, np.ndarray]
     return np.array(joints), np.array(grippers)
 
 
-def x_axis(quaternion: np.ndarray) -> np.ndarray:
-    """A body's x axis in the world (the peg's length, the socket's tube) from its (w, x, y, z) quaternion."""
-    w, x, y, z = quaternion
-    return np.array([1 - 2 * (y * y + z * z), 2 * (x * y + w * z), 2 * (x * z - w * y)])
-
-
-def quat_multiply(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    w1, x1, y1, z1 = a
-    w2, x2, y2, z2 = b
-    return np.array([w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2, w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
-                     w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2, w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2])
-
-
-def quat_from_rotation_vector(v: np.ndarray) -> np.ndarray:
-    angle = np.linalg.norm(v)
-    if angle < 1e-12:
-        return np.array([1.0, 0.0, 0.0, 0.0])
-    return np.concatenate([[np.cos(angle / 2)], np.sin(angle / 2) * v / angle])
-
-
 def insertion_waypoints(peg: np.ndarray, socket: np.ndarray, start_left: np.ndarray, start_right: np.ndarray):
     """(left, right) waypoints up to the meeting point; from there the controller in insertion_rollout steers."""
     peg_grasp = np.array([peg[0], peg[1], 0.01]) + PEG_GRASP
@@ -176,8 +156,16 @@ def insertion_waypoints(peg: np.ndarray, socket: np.ndarray, start_left: np.ndar
     return left, right
 
 
+def x_axis(quaternion: np.ndarray) -> np.ndarray:
+    """A body's x axis in the world (the peg's length, the socket's tube) from its (w, x, y, z) quaternion."""
+    from dm_control.utils.transformations import quat_rotate
+
+    return quat_rotate(quaternion, np.array([1.0, 0.0, 0.0]))
+
+
 def insertion_rollout(peg: np.ndarray, socket: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """The scripted insertion in the end-effector scene: (joint positions (T, 14), gripper commands (T, 2))."""
+    from dm_control.utils.transformations import axisangle_to_quat, quat_mul
     from gym_aloha.tasks.sim_end_effector import InsertionEndEffectorTask
 
     env = end_effector_scene("bimanual_viperx_end_effector_insertion.xml", InsertionEndEffectorTask,
@@ -199,7 +187,8 @@ def insertion_rollout(peg: np.ndarray, socket: np.ndarray) -> tuple[np.ndarray, 
         action = np.concatenate([at(left, t), at(right, t)])
         action[0:3] += offset_left
         action[8:11] += offset_right + shift
-        action[11:15] = quat_multiply(quat_from_rotation_vector(turn), action[11:15])
+        if t >= ALIGN_FROM:  # turn the right gripper by the accumulated correction (world frame)
+            action[11:15] = quat_mul(axisangle_to_quat(turn), action[11:15])
         step = env.step(action)
         joints.append(step.observation["qpos"])
         grippers.append(action[[7, 15]])

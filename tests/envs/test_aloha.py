@@ -77,17 +77,15 @@ def test_the_expert_inserts_the_peg_in_the_joint_scene():
 
 def test_the_insertion_controller_turns_the_peg_onto_the_sockets_axis():
     """The pieces the insertion controller steers by, against hand-computed values."""
-    from dfx.envs.aloha_expert import quat_about_y, quat_from_rotation_vector, quat_multiply, x_axis
+    from dm_control.utils.transformations import axisangle_to_quat, quat_mul
+
+    from dfx.envs.aloha_expert import quat_about_y, x_axis
 
     assert np.allclose(x_axis(np.array([1.0, 0, 0, 0])), [1, 0, 0])
     assert np.allclose(x_axis(quat_about_y(90)), [0, 0, -1])  # the left gripper's DOWN: its x axis points down
     assert np.allclose(x_axis(quat_about_y(-90)), [0, 0, 1])
-    quarter_z = quat_from_rotation_vector(np.array([0, 0, np.pi / 2]))
-    assert np.allclose(x_axis(quarter_z), [0, 1, 0])
-    # composing two quarter turns about z is a half turn; the identity changes nothing
-    assert np.allclose(x_axis(quat_multiply(quarter_z, quarter_z)), [-1, 0, 0])
-    assert np.array_equal(quat_multiply(np.array([1.0, 0, 0, 0]), quarter_z), quarter_z)
+    assert np.allclose(x_axis(axisangle_to_quat(np.array([0, 0, np.pi / 2]))), [0, 1, 0])
     # the turn the controller accumulates, cross(peg axis, socket axis), turns the peg's axis towards the socket's
     peg, socket = np.array([1.0, 0, 0]), np.array([np.cos(0.2), 0, np.sin(0.2)])
-    step = quat_from_rotation_vector(0.5 * np.cross(peg, socket))
-    assert np.dot(x_axis(quat_multiply(step, np.array([1.0, 0, 0, 0]))), socket) > np.dot(peg, socket)
+    step = axisangle_to_quat(0.5 * np.cross(peg, socket))
+    assert np.dot(x_axis(quat_mul(step, np.array([1.0, 0, 0, 0]))), socket) > np.dot(peg, socket)

@@ -63,20 +63,19 @@ def queue_lines(name: str, overrides: list[str], sweeps_dir: Path,
     lines, combos = [], grid(name, overrides)
     for combo in combos:
         cfg = compose_sweep(name, combo)  # a bad key or value fails now, naming it
-        if frozenset(combo) not in finished and frozenset(combo) in recorded:
-            run = recorded[frozenset(combo)]
-            differ = trained_otherwise(cfg, run.config_path)
-            if not differ:
-                continue  # its record is what the tables read; training it again would only replace it
-            print(f"recorded but trained otherwise than sweeps/{name}.yaml trains it now ({'; '.join(differ)}):"
-                  f" queued, and dfx.record replaces {run.path} when it finishes", file=sys.stderr)
-        elif frozenset(combo) in finished:
-            run = finished[frozenset(combo)]
-            differ = trained_otherwise(cfg, run.config_path)
-            if differ:  # training would skip it (done), so it is not queued; the tables list it as stale
+        key = frozenset(combo)
+        run = finished.get(key) or recorded.get(key)
+        differ = trained_otherwise(cfg, run.config_path) if run else []
+        if key in finished:  # training skips it (done): not queued; if trained otherwise, the tables list it stale
+            if differ:
                 print(f"finished but trained otherwise than sweeps/{name}.yaml trains it now ({'; '.join(differ)}):"
                       f" delete {run.path} to queue it again", file=sys.stderr)
             continue
+        if run:  # recorded: the tables read its record, so only a record trained otherwise is trained again
+            if not differ:
+                continue
+            print(f"recorded but trained otherwise than sweeps/{name}.yaml trains it now ({'; '.join(differ)}):"
+                  f" queued, and dfx.record replaces {run.path} when it finishes", file=sys.stderr)
         lines.append(f"{PYTHON} -m dfx.train --config-dir sweeps --config-name {name} "
                      + " ".join(shlex.quote(o) for o in combo))
     return lines, len(combos)

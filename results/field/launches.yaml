@@ -2,3 +2,11 @@
   runs:
   - - seed=0
     - model=regression
+- time: '2026-12-20T16:37:13'
+  runs:
+  - - seed=0
+    - model=mip
+- time: '2026-12-20T16:57:53'
+  runs:
+  - - seed=0
+    - model=shortcut

@@ -117,11 +117,11 @@ hydra:
     hydra: []
     task:
     - seed=0
-    - model=regression
+    - model=shortcut
   job:
     name: train
     chdir: false
-    override_dirname: model=regression
+    override_dirname: model=shortcut
     id: ???
     num: ???
     config_name: field
@@ -179,7 +179,7 @@ hydra:
       source: discrete_guided
       comm: 'off'
       order: d2c
-      model: regression
+      model: shortcut
       hydra/env: default
       hydra/callbacks: null
       hydra/job_logging: default
@@ -191,12 +191,14 @@ hydra:
       hydra/output: default
   verbose: false
 model:
-  method: regression
-  repeats: 1
+  method: shortcut
+  repeats: 2
   time_s: 0.999
   mlp_ratio: 4.0
   interleave: true
   eval_nfe:
+  - 4
+  - 2
   - 1
   betas:
   - 0.9
@@ -211,11 +213,13 @@ model:
     layers: 2
     heads: 4
     state_tokens: 2
-  lr: 0.0005
+  lr: 0.001
   min_lr: 1.0e-05
   warmup_steps: 100
   scale: small
-  name: regression
+  name: shortcut
+  bootstrap_fraction: 0.25
+  min_step_inverse: 128
 order:
   name: d2c
 comm:

@@ -103,3 +103,13 @@
   - - seed=0
     - task=hard_mixed
     - model=df_small
+- time: '2026-12-20T16:37:32'
+  runs:
+  - - seed=1
+    - task=hard_mixed
+    - model=df_small
+- time: '2026-12-20T17:03:45'
+  runs:
+  - - seed=2
+    - task=hard_mixed
+    - model=df_small

@@ -1,6 +1,7 @@
-"""What pixels cost (README, "Pixels"): one 64×64 corner-camera frame against one simulator step, and
-df_small against df_small_pixels — a training step (forward + backward at batch 64) and a policy call at
-batch 1, interleaved in one process, random weights and inputs.
+"""What pixels cost (README, "Pixels"): one 64×64 corner-camera frame (and one with shadows, as render
+version 1 drew them) against one simulator step, and df_small against df_small_pixels — a training step
+(forward + backward at batch 64) and a policy call at batch 1, interleaved in one process, random weights
+and inputs.
 
     OMP_NUM_THREADS=1 python scripts/pixel_cost.py
 """
@@ -26,17 +27,27 @@ def main() -> None:
     torch.manual_seed(0)
     env = make_env("reach-v3")
     reset(env, 0)
-    frames, steps = [], []
+    import mujoco
+
+    shadowed = mujoco.Renderer(env.model, 64, 64)  # the frames of render version 1, for comparison
+    frames, with_shadows, steps = [], [], []
     for _ in range(30):
         t = time.perf_counter()
-        render(env, 64, "corner")
+        frame = render(env, 64, "corner")
         frames.append(time.perf_counter() - t)
+        t = time.perf_counter()
+        shadowed.update_scene(env.data, camera="corner")
+        old = shadowed.render()[::-1]
+        with_shadows.append(time.perf_counter() - t)
         t = time.perf_counter()
         env.step(np.zeros(4, np.float32))
         steps.append(time.perf_counter() - t)
+    change = np.abs(frame.astype(float) - old).mean()
+    shadowed.close()
     close_renderers(env)
     env.close()
-    print(f"render 64×64: {median_ms(frames, 5):.1f} ms per frame; simulator step {median_ms(steps, 5):.2f} ms")
+    print(f"render 64×64: {median_ms(frames, 5):.1f} ms per frame ({median_ms(with_shadows, 5):.1f} ms with shadows; "
+          f"mean |change| {change:.1f} of 255); simulator step {median_ms(steps, 5):.2f} ms")
     policies = {}
     for name in ("df_small", "df_small_pixels"):
         policy = build_policy(compose_config("train", [f"model={name}", "task=reach_pixels"]))

@@ -59,6 +59,8 @@ def demo_settings(task_cfg: DictConfig, episodes_per_task: int | None = None, ex
     for optional in ("image_size", "camera", "expert_options", "env_options"):
         if t.get(optional) is not None:
             settings[optional] = t[optional]
+    if settings.get("image_size") is not None:  # frames drawn otherwise make another dataset
+        settings["render_version"] = adapter(env).render_version
     return settings
 
 

@@ -30,6 +30,7 @@ class Simulator:
     name: str
     fps: float                 # control steps per second (what latency is converted at)
     generator_version = 1      # bump when its expert writes other data for the same settings
+    render_version = 1         # bump when render() draws other frames (names the datasets that store frames)
     stores_environment_state = False  # its datasets keep the scene's state apart (task.agent_state_dim splits it)
 
     def known_tasks(self) -> tuple[str, ...]:

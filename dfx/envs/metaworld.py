@@ -14,6 +14,12 @@ class MetaWorldAdapter(Simulator):
     generator_version = 3  # bump when the experts write other data for the same settings
 
     @property
+    def render_version(self) -> int:
+        from dfx.envs.metaworld_env import RENDER_VERSION
+
+        return RENDER_VERSION
+
+    @property
     def fps(self) -> float:
         from dfx.envs.metaworld_env import FPS
 

@@ -16,6 +16,7 @@ import numpy as np
 from dfx.envs.metaworld_tasks import check_tasks
 
 STATE_DIM, ACTION_DIM, FPS, MAX_STEPS = 39, 4, 80, 500
+RENDER_VERSION = 2  # bump when render() draws other frames (1: with shadows); names datasets with frames
 # Offscreen rendering without a display: EGL (Mesa's software renderer where there is no GPU). Read by
 # MuJoCo when it is first imported, so it is set before Meta-World is; a user's own MUJOCO_GL wins.
 os.environ.setdefault("MUJOCO_GL", "egl")
@@ -57,8 +58,11 @@ def reset(env, seed: int) -> np.ndarray:
 
 
 def render(env, size: int, camera: str = "corner") -> np.ndarray:
-    """The env's current frame from ``camera``, ``(size, size, 3)`` uint8, upright. One renderer per env
-    and size, kept on the env (building one costs more than a frame)."""
+    """The env's current frame from ``camera``, ``(size, size, 3)`` uint8, upright, without shadows. One
+    renderer per env and size, kept on the env (building one costs more than a frame).
+
+    Shadows are off (``RENDER_VERSION`` 2): Mesa's software renderer spends about four fifths of a 64×64 frame
+    on Meta-World's 4096² shadow map, and at 64 px the frame barely changes (``scripts/pixel_cost.py``)."""
     import mujoco
 
     renderers = env.__dict__.setdefault("_dfx_renderers", {})
@@ -66,6 +70,7 @@ def render(env, size: int, camera: str = "corner") -> np.ndarray:
         renderers[size] = mujoco.Renderer(env.model, size, size)
     renderer = renderers[size]
     renderer.update_scene(env.data, camera=camera)
+    renderer.scene.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = 0
     return renderer.render()[::-1].copy()  # Meta-World's corner cameras render upside down
 
 

@@ -22,6 +22,30 @@ def test_a_frame_renders_upright_and_the_same_layout_renders_the_same():
     assert np.array_equal(frames[0], frames[1]) and not np.array_equal(frames[0], frames[2])
 
 
+def test_frames_are_drawn_without_shadows_and_their_render_version_names_the_dataset():
+    import mujoco
+
+    from dfx.data.demos import demo_settings
+    from dfx.envs.metaworld_env import RENDER_VERSION, close_renderers, make_env, render, reset
+
+    env = make_env("reach-v3")
+    reset(env, 0)
+    frame = render(env, 64, "corner")
+    plain = mujoco.Renderer(env.model, 64, 64)
+    drawn = {}
+    for shadows in (1, 0):
+        plain.update_scene(env.data, camera="corner")
+        plain.scene.flags[mujoco.mjtRndFlag.mjRND_SHADOW] = shadows
+        drawn[shadows] = plain.render()[::-1]
+    plain.close()
+    close_renderers(env)
+    env.close()
+    assert np.array_equal(frame, drawn[0]) and not np.array_equal(frame, drawn[1])
+    # a dataset with frames is named by how they were drawn; a state dataset keeps its name
+    assert demo_settings(make_cfg("task=reach_pixels").task)["render_version"] == RENDER_VERSION == 2
+    assert "render_version" not in demo_settings(make_cfg("task=mt10").task)
+
+
 def test_the_camera_encoder_turns_each_frame_into_tokens_and_needs_them():
     from dfx.policies.factory import build_policy
 

@@ -10,3 +10,7 @@
   runs:
   - - seed=0
     - model=shortcut
+- time: '2026-12-20T17:17:19'
+  runs:
+  - - seed=0
+    - model=meanflow

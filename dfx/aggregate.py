@@ -14,7 +14,7 @@ import json
 from pathlib import Path
 
 from dfx.config import PROJECT_DIR
-from dfx.errors import report_errors
+from dfx.errors import ConfigError, report_errors
 from dfx.report.cells import collect, paired_columns, paired_csv, pivot, reference_keys, row_key, same_row_columns
 from dfx.report.plots import nfe_plot, scaling_plot
 from dfx.report.runs import (
@@ -116,11 +116,19 @@ def aggregate(
 
         qualified = [*qualify_lines(spec["qualify"], paired, suites, lambda name: row_key(name, frame)), "",
                      rule_text(spec["qualify"], spec.get("delta_vs") or "the reference row")]
+    standing = None
+    if spec.get("standing") and paired and not vs_eval_file:  # the reading: dfx/report/standing.py
+        from dfx.report.standing import standing_lines, standing_text
+
+        if not isinstance(spec.get("delta_vs"), str):
+            raise ConfigError(f"table.standing reads the table against one reference row (table.delta_vs: "
+                              f"<row>@<nfe>), got delta_vs={spec.get('delta_vs')!r}")
+        standing = [*standing_lines(paired, spec["delta_vs"], suites), "", standing_text(spec["delta_vs"])]
     if details is not None:
         details.update(spec=spec, frame=frame, suites=suites, paired=paired)
     paired_csv(frame, paired).to_csv(paths["csv"], index=False)
     paths["md"].write_text(to_markdown(table, suites, spec["title"], problems, paired, refs, verdicts, reference,
-                                         environment_notes(runs), family, qualified))
+                                         environment_notes(runs), family, qualified, standing))
     paths["tex"].write_text(to_latex(table, suites, spec["title"]))
     paths["tasks"] = out_dir / f"{name}-tasks.md"
     paths["tasks"].write_text(to_task_markdown(cells, suites, spec["title"]))

@@ -12,6 +12,7 @@ table:
   include_rows: [model=df_small, model=fm_small]
   include_suites: [hard_mixed]
   delta_vs: model=df_small@2
+  standing: true   # the reading: where DF@2 stands against each method (dfx/report/standing.py)
   extra_eval: {rows: [model=df_small], nfe: [1], name: df_nfe_1}   # DF@1, the discrete pass alone: dfx.reevaluate extra_eval=true
   plot: nfe
   bench: results/bench/calls.json   # batch-1 call per row: python -m dfx.bench mode=calls out=results/bench

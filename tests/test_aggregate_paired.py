@@ -338,6 +338,28 @@ def test_delta_against_the_same_row_in_another_evaluation_file(tmp_path):
     assert (sweep / "tables" / "toy-slow-vs-fast.md").is_file() and "Paper vs dfx" not in md
 
 
+def test_the_reading_says_where_the_reference_row_stands_against_each_row(tmp_path):
+    sweep = tmp_path / "toy"
+    write_multirun(sweep, "toy", {"delta_vs": "variant=ref", "title": "toy table", "standing": True})
+    for seed in range(3):  # per seed, against ref's 25 of 50: +4, -6 and 0 episodes
+        ref = [1] * 25 + [0] * 25
+        write_run(sweep, "variant=ref", seed, {"a": ref})
+        write_run(sweep, "variant=up", seed, {"a": [1] * 29 + [0] * 21})
+        write_run(sweep, "variant=down", seed, {"a": [1] * 19 + [0] * 31})
+        write_run(sweep, "variant=same", seed, {"a": ref})
+    write_run(sweep, "variant=pilot", 0, {"a": [0] + [1] * 24 + [0] * 5 + [1] + [0] * 19})  # one seed: marked
+    md = aggregate(sweep)["md"].read_text()
+    line = next(x for x in md.split("#### Where the reference row stands")[1].splitlines() if x.startswith("- toy"))
+    assert line.startswith("- toy: variant=ref is **above** variant=down@10 (-12.0 [-12.0, -12.0]); **not separated "
+                           "from** variant=pilot@10 (+0.0 [-")
+    assert line.endswith("], n=1), variant=same@10 (+0.0 [+0.0, +0.0]); **below** variant=up@10 (+8.0 [+8.0, +8.0]).")
+    spec = yaml.safe_load((sweep / "multirun.yaml").read_text())
+    spec["table"]["delta_vs"] = {"variant=up": "variant=ref@10"}  # per-row references: no single reading
+    (sweep / "multirun.yaml").write_text(yaml.safe_dump(spec))
+    with pytest.raises(ConfigError, match="table.standing reads the table against one reference row"):
+        aggregate(sweep)
+
+
 def test_runs_trained_in_different_package_environments_are_noted(tmp_path):
     sweep = write_sweep(tmp_path)
     same = "python==3.12.1\nplatform==Linux-a\ntorch==2.11.0\nnumpy==2.2.6\n"

@@ -127,10 +127,11 @@ def text_rows(table, suites) -> tuple[list[str], list[list[str]], set[tuple[int,
 
 
 def to_markdown(table, suites, title, problems, paired=None, refs=None, verdicts=None, reference=None,
-                notes=None, family=None, qualified=None) -> str:
+                notes=None, family=None, qualified=None, standing=None) -> str:
     """``reference``: what Δ is taken against, when it is not a reference row (``refs``); ``notes``: lines
     about the runs in the table (e.g. trained in different package environments); ``qualified``: the lines
-    of a candidate suite's rule (``dfx.report.qualify``)."""
+    of a candidate suite's rule (``dfx.report.qualify``); ``standing``: where the reference row stands
+    against each row (``dfx.report.standing``)."""
     lines = [f"### {title}", "", markdown_table(*text_rows(table, suites))]
     lines += [
         "",
@@ -165,6 +166,8 @@ def to_markdown(table, suites, title, problems, paired=None, refs=None, verdicts
                   "wider and contains 0."]
     if qualified:
         lines += ["", "#### Does the suite qualify?", "", *qualified]
+    if standing:
+        lines += ["", "#### Where the reference row stands", "", *standing]
     if family:
         lines += ["", family]
     if problems:

@@ -1,0 +1,46 @@
+"""Where a table's reference row stands against every other row (``table.standing: true`` of a sweep).
+
+Per suite, the rows the reference is above, not separated from, and below, read off each row's paired Δ
+and its 95% interval: the table's reading, computed from the records, so it changes when they do and
+never says more than the intervals. Rows on fewer than ``FULL_SEEDS`` seeds are marked (n=k).
+
+    table:
+      delta_vs: model=df_small@2
+      standing: true
+"""
+
+from __future__ import annotations
+
+import math
+
+from dfx.report.tables import FULL_SEEDS
+
+GROUPS = ("above", "not separated from", "below")
+
+
+def side(paired) -> str:
+    """The reference's side of one row: ``above`` when the row's Δ interval lies wholly under 0."""
+    lo, hi = paired.ci
+    return "above" if hi < 0 else "below" if lo > 0 else "not separated from"
+
+
+def standing_lines(paired: dict, reference: str, suites: list[str]) -> list[str]:
+    """One Markdown bullet per suite; ``paired`` maps (row, nfe, suite) → Paired (fractions)."""
+    lines = []
+    for suite in suites:
+        groups = {word: [] for word in GROUPS}
+        measured = [(key, p) for key, p in paired.items()
+                    if key[2] == suite and not (math.isnan(p.delta) or math.isnan(p.ci[0]))]
+        for (row, nfe, _), p in sorted(measured, key=lambda kv: kv[1].delta):
+            seeds = "" if p.seeds == FULL_SEEDS else f", n={p.seeds}"
+            groups[side(p)].append(
+                f"{row}@{nfe} ({100 * p.delta:+.1f} [{100 * p.ci[0]:+.1f}, {100 * p.ci[1]:+.1f}]{seeds})")
+        parts = [f"**{word}** {', '.join(items)}" for word, items in groups.items() if items]
+        if parts:
+            lines.append(f"- {suite}: {reference} is " + "; ".join(parts) + ".")
+    return lines
+
+
+def standing_text(reference: str) -> str:
+    return (f"Above / below: the row's paired Δ against {reference} has a 95% interval wholly under / over 0; "
+            "not separated: the interval contains 0. Rows in order of Δ; (n=k): on k seeds, provisional.")

@@ -1,7 +1,7 @@
 """What pixels cost (README, "Pixels"): one 64×64 corner-camera frame (and one with shadows, as render
 version 1 drew them) against one simulator step, and df_small against df_small_pixels — a training step
 (forward + backward at batch 64) and a policy call at batch 1, interleaved in one process, random weights
-and inputs.
+and inputs — and the evaluator's rollout of each (random weights: every episode runs its 500 steps).
 
     OMP_NUM_THREADS=1 python scripts/pixel_cost.py
 """
@@ -74,6 +74,15 @@ def main() -> None:
     for name in policies:
         print(f"{name}: training step (batch {b}) {median_ms(train[name], 2):.0f} ms; "
               f"policy call (batch 1) {median_ms(calls[name], 5):.1f} ms")
+    from dfx.eval.closed_loop import evaluate_policy
+
+    for name, policy in policies.items():  # the evaluator's rollouts: 5 episodes batched, as 50 are in tables
+        image = (64, "corner") if name.endswith("_pixels") else None
+        t = time.perf_counter()
+        out = evaluate_policy(policy, ["reach-v3"], 5, nfe=2, batch_size=5, max_steps=500, image=image)
+        steps = sum(e["steps"] for e in out["tasks"]["reach-v3"]["episodes_detail"])
+        print(f"{name}: rollout at NFE 2 {(time.perf_counter() - t) / 5:.1f} s per episode ({steps / 5:.0f} steps, "
+              f"{out['policy_calls']} batched calls)")
 
 
 if __name__ == "__main__":

@@ -53,6 +53,7 @@ task:
   - push-back-v3
 data:
   root: null
+  repo_id: null
   horizon: 8
   batch_size: 64
   val_fraction: 0.1
@@ -126,6 +127,8 @@ eval:
   - 2
   batch_size: 50
   latency: none
+  latency_mode: sync
+  control_hz: null
 ckpt_path: last
 table:
   plot: nfe

@@ -59,7 +59,7 @@ def demo_settings(task_cfg: DictConfig, episodes_per_task: int | None = None, ex
     for optional in ("image_size", "camera", "expert_options", "env_options"):
         if t.get(optional) is not None:
             settings[optional] = t[optional]
-    if settings.get("image_size") is not None:  # frames drawn otherwise make another dataset
+    if env != "synthetic" and settings.get("image_size") is not None:  # frames drawn otherwise: another dataset
         settings["render_version"] = adapter(env).render_version
     return settings
 

@@ -14,3 +14,15 @@
   runs:
   - - seed=0
     - model=meanflow
+- time: '2026-12-20T17:46:54'
+  runs:
+  - - seed=1
+    - model=regression
+- time: '2026-12-20T17:56:48'
+  runs:
+  - - seed=2
+    - model=regression
+- time: '2026-12-20T18:12:04'
+  runs:
+  - - seed=1
+    - model=mip

@@ -116,12 +116,12 @@ hydra:
   overrides:
     hydra: []
     task:
-    - seed=0
-    - model=meanflow
+    - seed=1
+    - model=mip
   job:
     name: train
     chdir: false
-    override_dirname: model=meanflow
+    override_dirname: model=mip
     id: ???
     num: ???
     config_name: field
@@ -179,7 +179,7 @@ hydra:
       source: discrete_guided
       comm: 'off'
       order: d2c
-      model: meanflow
+      model: mip
       hydra/env: default
       hydra/callbacks: null
       hydra/job_logging: default
@@ -191,14 +191,13 @@ hydra:
       hydra/output: default
   verbose: false
 model:
-  method: meanflow
+  method: mip
   repeats: 2
   time_s: 0.999
   mlp_ratio: 4.0
   interleave: true
   eval_nfe:
   - 2
-  - 1
   betas:
   - 0.9
   - 0.95
@@ -216,12 +215,8 @@ model:
   min_lr: 1.0e-05
   warmup_steps: 100
   scale: small
-  name: meanflow
-  interval_fraction: 0.25
-  weight_power: 1.0
-  weight_eps: 0.001
-  time_mu: -0.4
-  time_sigma: 1.0
+  name: mip
+  t_star: 0.9
 order:
   name: d2c
 comm:
@@ -297,7 +292,7 @@ paths:
   project_dir: ${dfx_project_dir:}
   data_dir: ${.project_dir}/data
   output_dir: ${.project_dir}/outputs
-seed: 0
+seed: 1
 shared_layers: ${oc.select:model.default_shared_layers,null}
 alpha: 0.3
 train_source: gt

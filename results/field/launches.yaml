@@ -26,3 +26,7 @@
   runs:
   - - seed=1
     - model=mip
+- time: '2026-12-20T18:19:45'
+  runs:
+  - - seed=1
+    - model=shortcut

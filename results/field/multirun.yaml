@@ -117,11 +117,11 @@ hydra:
     hydra: []
     task:
     - seed=1
-    - model=mip
+    - model=shortcut
   job:
     name: train
     chdir: false
-    override_dirname: model=mip
+    override_dirname: model=shortcut
     id: ???
     num: ???
     config_name: field
@@ -179,7 +179,7 @@ hydra:
       source: discrete_guided
       comm: 'off'
       order: d2c
-      model: mip
+      model: shortcut
       hydra/env: default
       hydra/callbacks: null
       hydra/job_logging: default
@@ -191,13 +191,15 @@ hydra:
       hydra/output: default
   verbose: false
 model:
-  method: mip
+  method: shortcut
   repeats: 2
   time_s: 0.999
   mlp_ratio: 4.0
   interleave: true
   eval_nfe:
+  - 4
   - 2
+  - 1
   betas:
   - 0.9
   - 0.95
@@ -215,8 +217,9 @@ model:
   min_lr: 1.0e-05
   warmup_steps: 100
   scale: small
-  name: mip
-  t_star: 0.9
+  name: shortcut
+  bootstrap_fraction: 0.25
+  min_step_inverse: 128
 order:
   name: d2c
 comm:

@@ -40,3 +40,15 @@
     - task=twin
     - data.horizon=16
     - model=fm_small
+- time: '2026-12-20T18:48:54'
+  runs:
+  - - seed=2
+    - task=twin
+    - data.horizon=32
+    - model=regression
+- time: '2026-12-20T18:51:31'
+  runs:
+  - - seed=2
+    - task=twin
+    - data.horizon=16
+    - model=regression

@@ -22,11 +22,11 @@ lock: install ## pin every package .venv holds into requirements.lock (install.s
 train: install ## the main job: generate MT10 demos if missing, train DF, evaluate (ARGS="key=value ...")
 	$(PY) -m dfx.train $(ARGS)
 
-test: install ## the test suite CI runs: every CPU test, the slow (subprocess) ones included
-	$(PY) -m pytest --durations=15
+test: install ## the test suite CI runs: every CPU test, the slow (subprocess) ones included, on both cores (pytest-xdist)
+	$(PY) -m pytest -n 2 --durations=15
 
 test-fast: install ## the CPU tests without the slow ones (subprocess training: kill/resume, DDP, submitit, lerobot-train)
-	$(PY) -m pytest -m "not slow and not gpu"
+	$(PY) -m pytest -n 2 -m "not slow and not gpu"
 
 test-gpu: install ## the CUDA tests (on a machine with a GPU)
 	$(PY) -m pytest -m gpu

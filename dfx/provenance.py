@@ -18,6 +18,11 @@ from pathlib import Path
 log = logging.getLogger("dfx.provenance")
 
 
+# The test and lint tools (the `dev` extra and what it pulls in) never run in a training: a run recorded
+# with pytest-xdist installed and one without it (before 2026-12-20) trained in the same environment.
+TOOLING = frozenset({"pytest", "pytest-xdist", "execnet", "iniconfig", "pluggy", "ruff"})
+
+
 def canonical(name: str) -> str:
     """A distribution's name as pip compares it (``Jinja2`` = ``jinja2``, ``a_b`` = ``a-b``)."""
     return name.strip().lower().replace("_", "-")

@@ -13,7 +13,10 @@ from hydra import compose, initialize_config_dir
 
 from dfx.config import CONF_DIR, PROJECT_DIR
 
-# Two threads, like CI's machine; OMP_NUM_THREADS=1 when the suite shares the cores with other work.
+# Two threads, like CI's machine; OMP_NUM_THREADS=1 when the suite shares the cores with other work. Under
+# `pytest -n 2` (`make test`: a worker per core), one for each worker and each process it starts.
+if "PYTEST_XDIST_WORKER" in os.environ:
+    os.environ.setdefault("OMP_NUM_THREADS", "1")
 torch.set_num_threads(int(os.environ.get("OMP_NUM_THREADS", "2")))
 
 

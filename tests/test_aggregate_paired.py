@@ -364,7 +364,9 @@ def test_runs_trained_in_different_package_environments_are_noted(tmp_path):
     sweep = write_sweep(tmp_path)
     same = "python==3.12.1\nplatform==Linux-a\ntorch==2.11.0\nnumpy==2.2.6\n"
     for run in sweep.glob("variant=*/seed=*"):
-        (run / "environment.txt").write_text(same.replace("Linux-a", f"Linux-{run.name}"))  # platform is ignored
+        # platform is ignored, and so are the test tools (a run without pytest-xdist, one with it)
+        tools = "pytest-xdist==3.9.0\n" if run.name == "seed=1" else ""
+        (run / "environment.txt").write_text(same.replace("Linux-a", f"Linux-{run.name}") + tools)
     assert "package environments" not in aggregate(sweep)["md"].read_text()
     newer = sweep / "variant=new" / "seed=2"
     (newer / "environment.txt").write_text(same.replace("numpy==2.2.6", "numpy==2.3.0"))

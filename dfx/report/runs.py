@@ -340,13 +340,14 @@ def problems_of(sweep_dir: Path, runs: list[Run]) -> list[str]:
 def environment_notes(runs: list[Run]) -> list[str]:
     """One line when the table's finished runs were trained with different package versions (their
     ``environment.txt``): such runs may differ for that reason alone. Runs without the file are skipped."""
-    from dfx.provenance import differences, parse
+    from dfx.provenance import TOOLING, differences, parse
 
     envs: dict[tuple, list[Run]] = {}
     for run in runs:
         path = RunDir(run.path).environment_path
         if run.done and path.is_file():
-            packages = {k: v for k, v in parse(path.read_text()).items() if k not in ("platform", "cpu")}
+            packages = {k: v for k, v in parse(path.read_text()).items()
+                        if k not in ("platform", "cpu") and k not in TOOLING}
             envs.setdefault(tuple(sorted(packages.items())), []).append(run)
     if len(envs) < 2:
         return []

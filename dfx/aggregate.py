@@ -14,7 +14,7 @@ import json
 from pathlib import Path
 
 from dfx.config import PROJECT_DIR
-from dfx.errors import ConfigError, report_errors
+from dfx.errors import report_errors
 from dfx.report.cells import collect, paired_columns, paired_csv, pivot, reference_keys, row_key, same_row_columns
 from dfx.report.plots import nfe_plot, scaling_plot
 from dfx.report.runs import (
@@ -120,10 +120,7 @@ def aggregate(
     if spec.get("standing") and paired and not vs_eval_file:  # the reading: dfx/report/standing.py
         from dfx.report.standing import standing_lines, standing_text
 
-        if not isinstance(spec.get("delta_vs"), str):
-            raise ConfigError(f"table.standing reads the table against one reference row (table.delta_vs: "
-                              f"<row>@<nfe>), got delta_vs={spec.get('delta_vs')!r}")
-        standing = [*standing_lines(paired, spec["delta_vs"], suites), "", standing_text(spec["delta_vs"])]
+        standing = [*standing_lines(paired, refs, suites), "", standing_text()]
     if details is not None:
         details.update(spec=spec, frame=frame, suites=suites, paired=paired)
     paired_csv(frame, paired).to_csv(paths["csv"], index=False)

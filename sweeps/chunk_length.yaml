@@ -15,8 +15,20 @@ table:
     model=fm_small: data.horizon=8,model=fm_small
     model=regression: data.horizon=8,model=regression
   include_suites: [hard_mixed, twin]
-  delta_vs: data.horizon=8,model=fm_small@10
-  title: "Chunk length H (success rate, mean over seeds, 95% CI; Δ vs the baseline at NFE 10, H = 8)"
+  # Each chunk length against the baseline at NFE 10 with the same H: the few-step penalty at that H (and
+  # the reading below says, per H, which rows the baseline at 10 steps is above). Across H: the cells.
+  delta_vs:
+    data.horizon=8,model=df_small: data.horizon=8,model=fm_small@10
+    data.horizon=8,model=fm_small: data.horizon=8,model=fm_small@10
+    data.horizon=8,model=regression: data.horizon=8,model=fm_small@10
+    data.horizon=16,model=df_small: data.horizon=16,model=fm_small@10
+    data.horizon=16,model=fm_small: data.horizon=16,model=fm_small@10
+    data.horizon=16,model=regression: data.horizon=16,model=fm_small@10
+    data.horizon=32,model=df_small: data.horizon=32,model=fm_small@10
+    data.horizon=32,model=fm_small: data.horizon=32,model=fm_small@10
+    data.horizon=32,model=regression: data.horizon=32,model=fm_small@10
+  standing: true
+  title: "Chunk length H (success rate, mean over seeds, 95% CI; Δ vs the baseline at NFE 10 with the same H)"
 hydra:
   mode: MULTIRUN
   sweeper:

@@ -123,7 +123,7 @@ def test_per_row_references_and_the_paper_verdict_table(tmp_path):
     rows = {line.split(" | ")[0].strip("| "): line.split(" | ") for line in lines}
     assert rows["model=fm_a"][6] == "ref" and rows["model=fm_b"][6] == "ref"
     assert rows["model=df_a"][6].startswith("+6.0") and rows["model=df_b"][6].startswith("+0.0")
-    assert "model=df_a → model=fm_a at NFE 10" in md and "model=df_b → model=fm_b at NFE 10" in md
+    assert "model=fm_a at NFE 10 for model=df_a; model=fm_b at NFE 10 for model=df_b" in md
     verdicts = md.split("#### Paper vs dfx")[1]
     assert "| model=df_a@2 | better | +6.0 [" in verdicts and "| agrees |" in verdicts
     assert "| model=df_b@2 | -1.0 | +0.0 [+0.0, +0.0] | not separated; paper's value excluded |" in verdicts
@@ -350,14 +350,19 @@ def test_the_reading_says_where_the_reference_row_stands_against_each_row(tmp_pa
     write_run(sweep, "variant=pilot", 0, {"a": [0] + [1] * 24 + [0] * 5 + [1] + [0] * 19})  # one seed: marked
     md = aggregate(sweep)["md"].read_text()
     line = next(x for x in md.split("#### Where the reference row stands")[1].splitlines() if x.startswith("- toy"))
-    assert line.startswith("- toy: variant=ref is **above** variant=down@10 (-12.0 [-12.0, -12.0]); **not separated "
-                           "from** variant=pilot@10 (+0.0 [-")
+    assert line.startswith("- toy: variant=ref@10 is **above** variant=down@10 (-12.0 [-12.0, -12.0]); **not "
+                           "separated from** variant=pilot@10 (+0.0 [-")
     assert line.endswith("], n=1), variant=same@10 (+0.0 [+0.0, +0.0]); **below** variant=up@10 (+8.0 [+8.0, +8.0]).")
-    spec = yaml.safe_load((sweep / "multirun.yaml").read_text())
-    spec["table"]["delta_vs"] = {"variant=up": "variant=ref@10"}  # per-row references: no single reading
-    (sweep / "multirun.yaml").write_text(yaml.safe_dump(spec))
-    with pytest.raises(ConfigError, match="table.standing reads the table against one reference row"):
-        aggregate(sweep)
+    spec = yaml.safe_load((sweep / "multirun.yaml").read_text())  # per-row references: one line per reference
+    spec["table"]["delta_vs"] = {"variant=up": "variant=ref@10", "variant=down": "variant=same@10",
+                                 "variant=pilot": "variant=same@10"}
+    (sweep / "multirun.yaml").write_text(yaml.safe_dump(spec, sort_keys=False))  # lines in the order named
+    lines = [x for x in aggregate(sweep)["md"].read_text().split("#### Where the reference row stands")[1]
+             .splitlines() if x.startswith("- toy")]
+    assert lines[0] == "- toy: variant=ref@10 is **below** variant=up@10 (+8.0 [+8.0, +8.0])."
+    assert lines[1].startswith("- toy: variant=same@10 is **above** variant=down@10 (-12.0 [-12.0, -12.0]); "
+                               "**not separated from** variant=pilot@10 (+0.0 [-")
+    assert len(lines) == 2
 
 
 def test_runs_trained_in_different_package_environments_are_noted(tmp_path):

@@ -1,8 +1,10 @@
 """Where a table's reference row stands against every other row (``table.standing: true`` of a sweep).
 
-Per suite, the rows the reference is above, not separated from, and below, read off each row's paired Δ
-and its 95% interval: the table's reading, computed from the records, so it changes when they do and
-never says more than the intervals. Rows on fewer than ``FULL_SEEDS`` seeds are marked (n=k).
+Per suite and reference, the rows the reference is above, not separated from, and below, read off each
+row's paired Δ and its 95% interval: the table's reading, computed from the records, so it changes when
+they do and never says more than the intervals. With per-row references (``table.delta_vs`` a mapping,
+e.g. each chunk length's rows against the baseline at NFE 10 with the same chunk length), one line per
+reference. Rows on fewer than ``FULL_SEEDS`` seeds are marked (n=k).
 
     table:
       delta_vs: model=df_small@2
@@ -24,23 +26,25 @@ def side(paired) -> str:
     return "above" if hi < 0 else "below" if lo > 0 else "not separated from"
 
 
-def standing_lines(paired: dict, reference: str, suites: list[str]) -> list[str]:
-    """One Markdown bullet per suite; ``paired`` maps (row, nfe, suite) → Paired (fractions)."""
+def standing_lines(paired: dict, refs: dict, suites: list[str]) -> list[str]:
+    """One Markdown bullet per suite and reference; ``paired`` maps (row, nfe, suite) → Paired (fractions),
+    ``refs`` (row, nfe) → the (row, nfe) that row's Δ is taken against."""
     lines = []
     for suite in suites:
-        groups = {word: [] for word in GROUPS}
-        measured = [(key, p) for key, p in paired.items()
-                    if key[2] == suite and not (math.isnan(p.delta) or math.isnan(p.ci[0]))]
-        for (row, nfe, _), p in sorted(measured, key=lambda kv: kv[1].delta):
-            seeds = "" if p.seeds == FULL_SEEDS else f", n={p.seeds}"
-            groups[side(p)].append(
-                f"{row}@{nfe} ({100 * p.delta:+.1f} [{100 * p.ci[0]:+.1f}, {100 * p.ci[1]:+.1f}]{seeds})")
-        parts = [f"**{word}** {', '.join(items)}" for word, items in groups.items() if items]
-        if parts:
-            lines.append(f"- {suite}: {reference} is " + "; ".join(parts) + ".")
+        for ref in dict.fromkeys(refs.values()):  # in the order the table names them
+            groups = {word: [] for word in GROUPS}
+            measured = [(key, p) for key, p in paired.items() if key[2] == suite and refs.get(key[:2]) == ref
+                        and not (math.isnan(p.delta) or math.isnan(p.ci[0]))]
+            for (row, nfe, _), p in sorted(measured, key=lambda kv: kv[1].delta):
+                seeds = "" if p.seeds == FULL_SEEDS else f", n={p.seeds}"
+                groups[side(p)].append(
+                    f"{row}@{nfe} ({100 * p.delta:+.1f} [{100 * p.ci[0]:+.1f}, {100 * p.ci[1]:+.1f}]{seeds})")
+            parts = [f"**{word}** {', '.join(items)}" for word, items in groups.items() if items]
+            if parts:
+                lines.append(f"- {suite}: {ref[0]}@{ref[1]} is " + "; ".join(parts) + ".")
     return lines
 
 
-def standing_text(reference: str) -> str:
-    return (f"Above / below: the row's paired Δ against {reference} has a 95% interval wholly under / over 0; "
+def standing_text() -> str:
+    return ("Above / below: the row's paired Δ against the reference has a 95% interval wholly under / over 0; "
             "not separated: the interval contains 0. Rows in order of Δ; (n=k): on k seeds, provisional.")

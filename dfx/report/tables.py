@@ -111,8 +111,9 @@ def reference_text(refs: dict) -> str:
     targets = sorted(set(refs.values()))
     if len(targets) == 1:
         return f"the reference row ({named(targets[0])})"
-    by_row = sorted({(row, ref) for (row, _), ref in refs.items()})
-    return "each row's reference (" + "; ".join(f"{row} → {named(ref)}" for row, ref in by_row) + ")"
+    rows_of = {ref: sorted({row for (row, _), r in refs.items() if r == ref}) for ref in targets}
+    return "each row's reference (" + "; ".join(f"{named(ref)} for {', '.join(rows)}"
+                                              for ref, rows in rows_of.items()) + ")"
 
 
 def text_rows(table, suites) -> tuple[list[str], list[list[str]], set[tuple[int, int]]]:

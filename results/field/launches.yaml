@@ -30,3 +30,19 @@
   runs:
   - - seed=1
     - model=shortcut
+- time: '2026-12-20T20:25:38'
+  runs:
+  - - seed=2
+    - model=mip
+- time: '2026-12-20T20:25:58'
+  runs:
+  - - seed=2
+    - model=shortcut
+- time: '2026-12-20T20:51:59'
+  runs:
+  - - seed=1
+    - model=meanflow
+- time: '2026-12-20T20:53:09'
+  runs:
+  - - seed=2
+    - model=meanflow

@@ -116,12 +116,12 @@ hydra:
   overrides:
     hydra: []
     task:
-    - seed=1
-    - model=shortcut
+    - seed=2
+    - model=meanflow
   job:
     name: train
     chdir: false
-    override_dirname: model=shortcut
+    override_dirname: model=meanflow
     id: ???
     num: ???
     config_name: field
@@ -179,7 +179,7 @@ hydra:
       source: discrete_guided
       comm: 'off'
       order: d2c
-      model: shortcut
+      model: meanflow
       hydra/env: default
       hydra/callbacks: null
       hydra/job_logging: default
@@ -191,13 +191,12 @@ hydra:
       hydra/output: default
   verbose: false
 model:
-  method: shortcut
+  method: meanflow
   repeats: 2
   time_s: 0.999
   mlp_ratio: 4.0
   interleave: true
   eval_nfe:
-  - 4
   - 2
   - 1
   betas:
@@ -217,9 +216,12 @@ model:
   min_lr: 1.0e-05
   warmup_steps: 100
   scale: small
-  name: shortcut
-  bootstrap_fraction: 0.25
-  min_step_inverse: 128
+  name: meanflow
+  interval_fraction: 0.25
+  weight_power: 1.0
+  weight_eps: 0.001
+  time_mu: -0.4
+  time_sigma: 1.0
 order:
   name: d2c
 comm:
@@ -295,7 +297,7 @@ paths:
   project_dir: ${dfx_project_dir:}
   data_dir: ${.project_dir}/data
   output_dir: ${.project_dir}/outputs
-seed: 1
+seed: 2
 shared_layers: ${oc.select:model.default_shared_layers,null}
 alpha: 0.3
 train_source: gt

@@ -6,14 +6,19 @@ recorded tables were computed). The lines are the sweep's grid (``hydra.sweeper.
 pilot), seed-major so that a pilot seed of every row finishes before the next seed starts; runs already
 finished under ``outputs/sweeps/<sweep>``, or recorded under ``results/<sweep>`` as the sweep trains them now
 (a fresh machine has no outputs/, but its tables still have those runs), are left out, and every line's config
-is composed first, so a typo fails here rather than in a stream an hour later.
+is composed first, so a typo fails here rather than in a stream an hour later. It ends by estimating the
+training hours the lines cost: per line, the median training time of the records (any sweep's, under
+``results/``) of the same model, suite, chunk length and step budget, which ran as the streams do.
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import shlex
+import statistics
 import sys
+from collections import defaultdict
 from pathlib import Path
 
 import yaml
@@ -51,10 +56,46 @@ def finished_runs(sweep_dir: Path) -> dict:
     return {frozenset(r.overrides() or []): r for r in runs if r.done}
 
 
-def queue_lines(name: str, overrides: list[str], sweeps_dir: Path,
-                results_dir: Path | None = None) -> tuple[list[str], int]:
-    """One ``dfx.train`` command per run of the grid neither finished in ``sweeps_dir/<name>`` nor recorded,
-    trained as the sweep trains it now, in ``results_dir/<name>``; and the grid's size."""
+def shape(cfg) -> tuple:
+    """What a run's training time depends on, as far as the records can tell: model, suite, H, steps."""
+    return cfg["model"]["name"], cfg["task"]["name"], cfg["data"]["horizon"], cfg["trainer"]["max_steps"]
+
+
+def recorded_hours(results_dir: Path) -> dict[tuple, list[float]]:
+    """:func:`shape` → the training hours of each record under ``results_dir`` (metrics.json's
+    ``train_wall_s``; resumed runs left out, their clock started at the resume)."""
+    hours = defaultdict(list)
+    for metrics in sorted(Path(results_dir).glob("*/**/metrics.json")):
+        m, config = json.loads(metrics.read_text()), metrics.parent / "config.yaml"
+        if m.get("train_wall_s") and m.get("resumed_from_step") is None and config.is_file():
+            hours[shape(yaml.safe_load(config.read_text()))].append(m["train_wall_s"] / 3600)
+    return hours
+
+
+def estimate_line(configs: list, results_dir: Path) -> str:
+    """One sentence: the queued runs' training hours by the records' medians (a line with no record of its
+    chunk length takes the same model's and suite's at the longest shorter H), and how many have neither."""
+    hours, total, other_h, unknown = recorded_hours(results_dir), 0.0, 0, 0
+    for cfg in configs:
+        model, suite, horizon, steps = shape(cfg)
+        times = hours.get((model, suite, horizon, steps))
+        shorter = sorted(h for (m, s, h, n) in hours if (m, s, n) == (model, suite, steps) and h < horizon)
+        if not times and shorter:  # the longest shorter chunk's: a longer chunk trains no faster
+            times, other_h = hours[(model, suite, shorter[-1], steps)], other_h + 1
+        total += statistics.median(times) if times else 0.0
+        unknown += not times
+    text = (f"about {total:.1f} run-hours of training ({total / 2:.1f} h on two streams), by the median of "
+            f"the records under {results_dir} with each line's model, suite, chunk length and steps")
+    if other_h:
+        text += f" ({other_h} of them from a shorter chunk length's records, so the figure is a lower bound)"
+    return text + (f"; {unknown} of the {len(configs)} lines have no record to go by" if unknown else "")
+
+
+def queued(name: str, overrides: list[str], sweeps_dir: Path,
+           results_dir: Path | None = None) -> tuple[list[tuple[str, object]], int]:
+    """(``dfx.train`` command, its composed config) per run of the grid neither finished in
+    ``sweeps_dir/<name>`` nor recorded, trained as the sweep trains it now, in ``results_dir/<name>``; and
+    the grid's size."""
     from dfx.config import compose_sweep
     from dfx.identity import trained_otherwise
 
@@ -76,9 +117,16 @@ def queue_lines(name: str, overrides: list[str], sweeps_dir: Path,
                 continue
             print(f"recorded but trained otherwise than sweeps/{name}.yaml trains it now ({'; '.join(differ)}):"
                   f" queued, and dfx.record replaces {run.path} when it finishes", file=sys.stderr)
-        lines.append(f"{PYTHON} -m dfx.train --config-dir sweeps --config-name {name} "
-                     + " ".join(shlex.quote(o) for o in combo))
+        lines.append((f"{PYTHON} -m dfx.train --config-dir sweeps --config-name {name} "
+                      + " ".join(shlex.quote(o) for o in combo), cfg))
     return lines, len(combos)
+
+
+def queue_lines(name: str, overrides: list[str], sweeps_dir: Path,
+                results_dir: Path | None = None) -> tuple[list[str], int]:
+    """The commands of :func:`queued`, and the grid's size."""
+    lines, total = queued(name, overrides, sweeps_dir, results_dir)
+    return [line for line, _ in lines], total
 
 
 @report_errors
@@ -91,11 +139,13 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--results-dir", type=Path, default=Path(PROJECT_DIR) / "results",
                         help="where the sweep's recorded runs are looked for (default results)")
     args = parser.parse_args(argv)
-    lines, total = queue_lines(args.sweep, args.overrides, args.sweeps_dir, args.results_dir)
+    lines, total = queued(args.sweep, args.overrides, args.sweeps_dir, args.results_dir)
     if lines:
-        print("\n".join(lines))
+        print("\n".join(line for line, _ in lines))
     print(f"{len(lines)} of the grid's {total} runs to train ({total - len(lines)} finished under "
           f"{args.sweeps_dir / args.sweep} or recorded under {args.results_dir / args.sweep})", file=sys.stderr)
+    if lines:
+        print(estimate_line([cfg for _, cfg in lines], args.results_dir), file=sys.stderr)
 
 
 if __name__ == "__main__":

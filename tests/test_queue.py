@@ -61,3 +61,34 @@ def test_a_run_recorded_in_results_is_left_out_unless_it_was_trained_otherwise(t
     assert f"{TRAIN} seed=0 data.horizon=16 model=fm_small" in lines and len(lines) == 6
     assert "recorded but trained otherwise than sweeps/latency_chunk.yaml trains it now (model.lr: 0.001 there, " \
            "0.0005 here): queued" in capsys.readouterr().err
+
+
+def test_the_queue_ends_with_its_training_hours_by_the_records_of_the_same_shape(tmp_path, capsys):
+    """Per queued line, the median training time of the records of its model, suite, H and steps; a line with
+    no record of its H takes a shorter H's (a lower bound, and said so); a resumed run's clock is left out."""
+    import json
+
+    from omegaconf import OmegaConf
+
+    from dfx.config import compose_sweep
+
+    def record(sweep, overrides, hours, resumed=None):
+        finish(tmp_path / "results", sweep, overrides)
+        run = tmp_path / "results" / sweep / "_".join(overrides)
+        OmegaConf.save(compose_sweep("latency_chunk", overrides), run / "config.yaml", resolve=True)
+        (run / "metrics.json").write_text(json.dumps({"train_wall_s": hours * 3600, "resumed_from_step": resumed}))
+
+    record("latency_chunk", ["seed=0", "data.horizon=16", "model=fm_small"], 0.5)
+    record("latency_chunk", ["seed=1", "data.horizon=16", "model=fm_small"], 1.5)
+    record("other", ["seed=2", "data.horizon=16", "model=fm_small"], 100.0, resumed=1000)  # not a whole run
+    record("other", ["seed=0", "data.horizon=8", "model=df_small"], 0.25)
+    main(["latency_chunk", "--sweeps-dir", str(tmp_path / "outputs"), "--results-dir", str(tmp_path / "results")])
+    err = capsys.readouterr().err
+    # fm_small seed 2: median(0.5, 1.5) = 1.0; df_small seeds 0-2 at H = 16 from H = 8's 0.25 each
+    assert "4 of the grid's 6 runs to train" in err
+    assert "about 1.8 run-hours of training (0.9 h on two streams)" in err
+    assert "(3 of them from a shorter chunk length's records, so the figure is a lower bound)" in err
+
+    (tmp_path / "results" / "other" / "seed=0_data.horizon=8_model=df_small" / "metrics.json").unlink()
+    main(["latency_chunk", "--sweeps-dir", str(tmp_path / "outputs"), "--results-dir", str(tmp_path / "results")])
+    assert "about 1.0 run-hours" in (err := capsys.readouterr().err) and "3 of the 4 lines have no record" in err

@@ -68,7 +68,11 @@ def recorded_hours(results_dir: Path) -> dict[tuple, list[float]]:
     for metrics in sorted(Path(results_dir).glob("*/**/metrics.json")):
         m, config = json.loads(metrics.read_text()), metrics.parent / "config.yaml"
         if m.get("train_wall_s") and m.get("resumed_from_step") is None and config.is_file():
-            hours[shape(yaml.safe_load(config.read_text()))].append(m["train_wall_s"] / 3600)
+            try:
+                key = shape(yaml.safe_load(config.read_text()))
+            except (KeyError, TypeError):  # not a dfx.train config: nothing to go by
+                continue
+            hours[key].append(m["train_wall_s"] / 3600)
     return hours
 
 

@@ -7,8 +7,9 @@ pilot), seed-major so that a pilot seed of every row finishes before the next se
 finished under ``outputs/sweeps/<sweep>``, or recorded under ``results/<sweep>`` as the sweep trains them now
 (a fresh machine has no outputs/, but its tables still have those runs), are left out, and every line's config
 is composed first, so a typo fails here rather than in a stream an hour later. It ends by estimating the
-training hours the lines cost: per line, the median training time of the records (any sweep's, under
-``results/``) of the same model, suite, chunk length and step budget, which ran as the streams do.
+hours the lines cost: per line, the median time of the records (any sweep's, under ``results/``) of the same
+model, suite, chunk length and step budget, which ran as the streams do: training, and the evaluation after
+it where a record timed it (``eval_wall_s``, recorded since 2026-12-20).
 """
 
 from __future__ import annotations
@@ -62,8 +63,8 @@ def shape(cfg) -> tuple:
 
 
 def recorded_hours(results_dir: Path) -> dict[tuple, list[float]]:
-    """:func:`shape` → the training hours of each record under ``results_dir`` (metrics.json's
-    ``train_wall_s``; resumed runs left out, their clock started at the resume)."""
+    """:func:`shape` → the hours of each record under ``results_dir`` (metrics.json's ``train_wall_s`` and,
+    where recorded, ``eval_wall_s``; resumed runs left out, their clock started at the resume)."""
     hours = defaultdict(list)
     for metrics in sorted(Path(results_dir).glob("*/**/metrics.json")):
         m, config = json.loads(metrics.read_text()), metrics.parent / "config.yaml"
@@ -72,7 +73,7 @@ def recorded_hours(results_dir: Path) -> dict[tuple, list[float]]:
                 key = shape(yaml.safe_load(config.read_text()))
             except (KeyError, TypeError):  # not a dfx.train config: nothing to go by
                 continue
-            hours[key].append(m["train_wall_s"] / 3600)
+            hours[key].append((m["train_wall_s"] + m.get("eval_wall_s", 0.0)) / 3600)
     return hours
 
 
@@ -88,8 +89,9 @@ def estimate_line(configs: list, results_dir: Path) -> str:
             times, other_h = hours[(model, suite, shorter[-1], steps)], other_h + 1
         total += statistics.median(times) if times else 0.0
         unknown += not times
-    text = (f"about {total:.1f} run-hours of training ({total / 2:.1f} h on two streams), by the median of "
-            f"the records under {results_dir} with each line's model, suite, chunk length and steps")
+    text = (f"about {total:.1f} run-hours ({total / 2:.1f} h on two streams) of training, and of evaluation where "
+            f"a record timed it, by the median of the records under {results_dir} with each line's model, suite, "
+            "chunk length and steps")
     if other_h:
         text += f" ({other_h} of them from a shorter chunk length's records, so the figure is a lower bound)"
     return text + (f"; {unknown} of the {len(configs)} lines have no record to go by" if unknown else "")

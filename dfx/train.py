@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import logging
 import shutil
+import time
 from pathlib import Path
 
 import hydra
@@ -110,6 +111,7 @@ def run(cfg: DictConfig, run_dir: Path) -> None:
         from dfx.eval.checkpoint_eval import evaluate_checkpoint
         from dfx.eval.closed_loop import without_episode_details
 
+        started = time.time()
         results = evaluate_checkpoint(
             metrics["checkpoint"],
             cfg.task,
@@ -123,6 +125,7 @@ def run(cfg: DictConfig, run_dir: Path) -> None:
             run_state="finished",  # training has just ended in this process, which holds the run's lock
         )
         metrics["eval"] = {nfe: without_episode_details(r) for nfe, r in results["by_nfe"].items()}
+        metrics["eval_wall_s"] = time.time() - started  # with train_wall_s: what the run cost (dfx.queue)
     record.write_metrics(metrics)
     record.mark_done()
     print(summary_table(metrics))

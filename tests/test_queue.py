@@ -76,7 +76,8 @@ def test_the_queue_ends_with_its_training_hours_by_the_records_of_the_same_shape
         finish(tmp_path / "results", sweep, overrides)
         run = tmp_path / "results" / sweep / "_".join(overrides)
         OmegaConf.save(compose_sweep("latency_chunk", overrides), run / "config.yaml", resolve=True)
-        (run / "metrics.json").write_text(json.dumps({"train_wall_s": hours * 3600, "resumed_from_step": resumed}))
+        (run / "metrics.json").write_text(json.dumps({"train_wall_s": hours * 2400, "eval_wall_s": hours * 1200,
+                                                      "resumed_from_step": resumed}))  # 2/3 training, 1/3 eval
 
     record("latency_chunk", ["seed=0", "data.horizon=16", "model=fm_small"], 0.5)
     record("latency_chunk", ["seed=1", "data.horizon=16", "model=fm_small"], 1.5)
@@ -86,7 +87,7 @@ def test_the_queue_ends_with_its_training_hours_by_the_records_of_the_same_shape
     err = capsys.readouterr().err
     # fm_small seed 2: median(0.5, 1.5) = 1.0; df_small seeds 0-2 at H = 16 from H = 8's 0.25 each
     assert "4 of the grid's 6 runs to train" in err
-    assert "about 1.8 run-hours of training (0.9 h on two streams)" in err
+    assert "about 1.8 run-hours (0.9 h on two streams) of training" in err
     assert "(3 of them from a shorter chunk length's records, so the figure is a lower bound)" in err
 
     (tmp_path / "results" / "other" / "seed=0_data.horizon=8_model=df_small" / "metrics.json").unlink()

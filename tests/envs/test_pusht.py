@@ -71,7 +71,8 @@ def test_a_dfx_policy_trains_on_pusht_data_and_is_evaluated_in_gym_pusht(tmp_pat
     result = json.loads((run / "results.json").read_text())["by_nfe"]["2"]
     episodes = result["tasks"]["pusht"]["episodes_detail"]
     assert len(episodes) == 2 and all(e["steps"] == 30 for e in episodes)  # no success in 30 steps: full length
-    assert json.loads((run / "metrics.json").read_text())["suite"] == "pusht"
+    metrics = json.loads((run / "metrics.json").read_text())
+    assert metrics["suite"] == "pusht" and metrics["eval_wall_s"] > 0  # what the run cost: dfx.queue's estimate
     # under latency, sync execution aims at where the agent is while the call runs
     out = tmp_path / "latency.json"
     run_main("dfx.evaluate", f"ckpt={next(run.rglob('*.ckpt'))}", "episodes_per_task=1", "latency=250",

@@ -52,3 +52,21 @@
     - task=twin
     - data.horizon=16
     - model=regression
+- time: '2026-12-20T21:19:43'
+  runs:
+  - - seed=0
+    - task=twin
+    - data.horizon=32
+    - model=df_small
+- time: '2026-12-20T21:20:26'
+  runs:
+  - - seed=0
+    - task=twin
+    - data.horizon=32
+    - model=fm_small
+- time: '2026-12-20T21:54:31'
+  runs:
+  - - seed=2
+    - task=twin
+    - data.horizon=16
+    - model=regression

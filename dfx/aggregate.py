@@ -118,9 +118,9 @@ def aggregate(
                      rule_text(spec["qualify"], spec.get("delta_vs") or "the reference row")]
     standing = None
     if spec.get("standing") and paired and not vs_eval_file:  # the reading: dfx/report/standing.py
-        from dfx.report.standing import standing_lines, standing_text
+        from dfx.report.standing import STANDING_TEXT, standing_lines
 
-        standing = [*standing_lines(paired, refs, suites), "", standing_text()]
+        standing = [*standing_lines(paired, refs, suites), "", STANDING_TEXT]
     if details is not None:
         details.update(spec=spec, frame=frame, suites=suites, paired=paired)
     paired_csv(frame, paired).to_csv(paths["csv"], index=False)

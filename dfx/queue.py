@@ -15,7 +15,6 @@ it where a record timed it (``eval_wall_s``, recorded since 2026-12-20).
 from __future__ import annotations
 
 import argparse
-import json
 import shlex
 import statistics
 import sys
@@ -65,12 +64,15 @@ def shape(cfg) -> tuple:
 def recorded_hours(results_dir: Path) -> dict[tuple, list[float]]:
     """:func:`shape` → the hours of each record under ``results_dir`` (metrics.json's ``train_wall_s`` and,
     where recorded, ``eval_wall_s``; resumed runs left out, their clock started at the resume)."""
+    from dfx.rundir import RunDir
+
     hours = defaultdict(list)
     for metrics in sorted(Path(results_dir).glob("*/**/metrics.json")):
-        m, config = json.loads(metrics.read_text()), metrics.parent / "config.yaml"
-        if m.get("train_wall_s") and m.get("resumed_from_step") is None and config.is_file():
+        run = RunDir(metrics.parent)
+        m = run.read_metrics()
+        if m.get("train_wall_s") and m.get("resumed_from_step") is None and run.config_path.is_file():
             try:
-                key = shape(yaml.safe_load(config.read_text()))
+                key = shape(yaml.safe_load(run.config_path.read_text()))
             except (KeyError, TypeError):  # not a dfx.train config: nothing to go by
                 continue
             hours[key].append((m["train_wall_s"] + m.get("eval_wall_s", 0.0)) / 3600)
@@ -84,9 +86,9 @@ def estimate_line(configs: list, results_dir: Path) -> str:
     for cfg in configs:
         model, suite, horizon, steps = shape(cfg)
         times = hours.get((model, suite, horizon, steps))
-        shorter = sorted(h for (m, s, h, n) in hours if (m, s, n) == (model, suite, steps) and h < horizon)
-        if not times and shorter:  # the longest shorter chunk's: a longer chunk trains no faster
-            times, other_h = hours[(model, suite, shorter[-1], steps)], other_h + 1
+        if not times:  # the longest shorter chunk's: a longer chunk trains no faster
+            shorter = [h for (m, s, h, n) in hours if (m, s, n) == (model, suite, steps) and h < horizon]
+            times, other_h = (hours[(model, suite, max(shorter), steps)], other_h + 1) if shorter else ([], other_h)
         total += statistics.median(times) if times else 0.0
         unknown += not times
     text = (f"about {total:.1f} run-hours ({total / 2:.1f} h on two streams) of training, and of evaluation where "

@@ -162,7 +162,7 @@ def same_row_columns(cells: dict, base: dict) -> dict:
 
 def pivot(frame: pd.DataFrame, suites: list[str], paired: dict, refs: dict | None = None) -> pd.DataFrame:
     """Rows (row, nfe) × suites (+ each suite's paired Δ and P(improvement)), and the average over suites."""
-    rows = []
+    rows, references = [], set((refs or {}).values())
     for (row, nfe), group in frame.groupby(["row", "nfe"], sort=False):
         first = group.iloc[0]
         line = {
@@ -179,7 +179,7 @@ def pivot(frame: pd.DataFrame, suites: list[str], paired: dict, refs: dict | Non
             line[s] = tuple(hit[["success", "ci_low", "ci_high", "seeds"]].iloc[0]) if len(hit) else None
             if paired:
                 p = paired.get((row, nfe, s))
-                is_ref = (row, nfe) in set((refs or {}).values()) and len(hit) > 0  # a suite it has no cell in: —
+                is_ref = (row, nfe) in references and len(hit) > 0  # a suite it has no cell in: —
                 line[f"delta:{s}"] = "ref" if is_ref else p
                 line[f"p_imp:{s}"] = "ref" if is_ref else p.p_improvement if p is not None else math.nan
         present = [line[s][0] for s in suites if line[s] is not None]

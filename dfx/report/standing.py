@@ -45,6 +45,5 @@ def standing_lines(paired: dict, refs: dict, suites: list[str]) -> list[str]:
     return lines
 
 
-def standing_text() -> str:
-    return ("Above / below: the row's paired Δ against the reference has a 95% interval wholly under / over 0; "
-            "not separated: the interval contains 0. Rows in order of Δ; (n=k): on k seeds, provisional.")
+STANDING_TEXT = ("Above / below: the row's paired Δ against the reference has a 95% interval wholly under / over "
+                 "0; not separated: the interval contains 0. Rows in order of Δ; (n=k): on k seeds, provisional.")

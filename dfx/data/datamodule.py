@@ -20,6 +20,7 @@ import torch
 from torch.utils.data import DataLoader, Dataset, Sampler
 from torchdata.stateful_dataloader import StatefulDataLoader
 
+from dfx.data.frames import IMAGE, resize_item_frame
 from dfx.data.writer import ENV_STATE, VIDEO_BACKEND
 from dfx.errors import DfxError
 
@@ -41,16 +42,22 @@ def joined_state(item: dict) -> dict:
 
 
 class JoinedState(Dataset):
-    """A LeRobotDataset read item by item (camera datasets), its items through :func:`joined_state`."""
+    """A LeRobotDataset read item by item (camera datasets), its items through :func:`joined_state`; with
+    ``image_key``, that camera is the policy's ``observation.image``, at ``image_size``
+    (:func:`dfx.data.frames.resize_item_frame`, the evaluator's resize)."""
 
-    def __init__(self, dataset):
-        self.dataset = dataset
+    def __init__(self, dataset, image_key: str | None = None, image_size: int | None = None):
+        self.dataset, self.image_key, self.image_size = dataset, image_key, image_size
 
     def __len__(self) -> int:
         return len(self.dataset)
 
     def __getitem__(self, index):
-        return joined_state(self.dataset[index])
+        item = joined_state(self.dataset[index])
+        if self.image_key is not None:
+            frame = item.pop(self.image_key)
+            item[IMAGE] = resize_item_frame(frame, self.image_size) if self.image_size else frame
+        return item
 
 
 class DatasetNotFoundError(DfxError, FileNotFoundError):
@@ -229,9 +236,12 @@ class ChunkDataModule(L.LightningDataModule):
         num_workers: int = 0,
         seed: int = 0,
         steps: int | None = None,
+        image_key: str | None = None,
+        image_size: int | None = None,
     ):
         super().__init__()
         self.seed, self.steps = seed, steps
+        self.image_key, self.image_size = image_key, image_size
         self.root, self.horizon, self.batch_size = Path(root), horizon, batch_size
         self.val_fraction, self.num_workers = val_fraction, num_workers
         self.expected = {"observation.state": state_dim, "action": action_dim}
@@ -252,6 +262,9 @@ class ChunkDataModule(L.LightningDataModule):
                     f"({cfg_key}{joined}): "
                     "train with the task= the dataset was generated for"
                 )
+        if self.image_key is not None and self.image_key not in meta.camera_keys:
+            raise ValueError(f"dataset {self.root} has no camera '{self.image_key}' (data.image_key); its cameras: "
+                             f"{sorted(meta.camera_keys) or 'none'}")
 
     def setup(self, stage: str | None = None) -> None:
         if self.train_set is not None:
@@ -264,8 +277,10 @@ class ChunkDataModule(L.LightningDataModule):
         # One chunk table for both splits (and the normalizers); camera datasets are read per sample.
         self._frames = materialize(open_dataset(self.root, delta))
         if self.lazy:
-            self.train_set = JoinedState(open_dataset(self.root, delta, self.train_episodes))
-            self.val_set = JoinedState(open_dataset(self.root, delta, self.val_episodes)) if self.val_episodes else []
+            camera = {"image_key": self.image_key, "image_size": self.image_size}
+            self.train_set = JoinedState(open_dataset(self.root, delta, self.train_episodes), **camera)
+            self.val_set = (JoinedState(open_dataset(self.root, delta, self.val_episodes), **camera)
+                            if self.val_episodes else [])
         else:
             self.train_set = ChunkDataset(self._frames.select(self._rows(self._frames, self.train_episodes)))
             self.val_set = ChunkDataset(self._frames.select(self._rows(self._frames, self.val_episodes)))

@@ -155,6 +155,8 @@ def make_datamodule(cfg: DictConfig, root: Path) -> ChunkDataModule:
         num_workers=cfg.data.num_workers,
         seed=cfg.seed,
         steps=cfg.trainer.max_steps,
+        image_key=cfg.data.get("image_key"),
+        image_size=cfg.task.get("image_size"),
     )
     data.setup("fit")
     return data

@@ -1,0 +1,97 @@
+# LIBERO-90: 90 tasks (<suite>_<i> in LIBERO's task order; dfx/envs/libero.py), from camera frames.
+defaults:
+  - _libero
+  - _self_
+name: libero_90
+tasks:
+  - libero_90_0   # close the top drawer of the cabinet
+  - libero_90_1   # close the top drawer of the cabinet and put the black bowl on top of it
+  - libero_90_2   # put the black bowl in the top drawer of the cabinet
+  - libero_90_3   # put the butter at the back in the top drawer of the cabinet and close it
+  - libero_90_4   # put the butter at the front in the top drawer of the cabinet and close it
+  - libero_90_5   # put the chocolate pudding in the top drawer of the cabinet and close it
+  - libero_90_6   # open the bottom drawer of the cabinet
+  - libero_90_7   # open the top drawer of the cabinet
+  - libero_90_8   # open the top drawer of the cabinet and put the bowl in it
+  - libero_90_9   # put the black bowl on the plate
+  - libero_90_10   # put the black bowl on top of the cabinet
+  - libero_90_11   # open the top drawer of the cabinet
+  - libero_90_12   # put the black bowl at the back on the plate
+  - libero_90_13   # put the black bowl at the front on the plate
+  - libero_90_14   # put the middle black bowl on the plate
+  - libero_90_15   # put the middle black bowl on top of the cabinet
+  - libero_90_16   # stack the black bowl at the front on the black bowl in the middle
+  - libero_90_17   # stack the middle black bowl on the back black bowl
+  - libero_90_18   # put the frying pan on the stove
+  - libero_90_19   # put the moka pot on the stove
+  - libero_90_20   # turn on the stove
+  - libero_90_21   # turn on the stove and put the frying pan on it
+  - libero_90_22   # close the bottom drawer of the cabinet
+  - libero_90_23   # close the bottom drawer of the cabinet and open the top drawer
+  - libero_90_24   # put the black bowl in the bottom drawer of the cabinet
+  - libero_90_25   # put the black bowl on top of the cabinet
+  - libero_90_26   # put the wine bottle in the bottom drawer of the cabinet
+  - libero_90_27   # put the wine bottle on the wine rack
+  - libero_90_28   # close the top drawer of the cabinet
+  - libero_90_29   # put the black bowl in the top drawer of the cabinet
+  - libero_90_30   # put the black bowl on the plate
+  - libero_90_31   # put the black bowl on top of the cabinet
+  - libero_90_32   # put the ketchup in the top drawer of the cabinet
+  - libero_90_33   # close the microwave
+  - libero_90_34   # put the yellow and white mug to the front of the white mug
+  - libero_90_35   # open the microwave
+  - libero_90_36   # put the white bowl on the plate
+  - libero_90_37   # put the white bowl to the right of the plate
+  - libero_90_38   # put the right moka pot on the stove
+  - libero_90_39   # turn off the stove
+  - libero_90_40   # put the frying pan on the cabinet shelf
+  - libero_90_41   # put the frying pan on top of the cabinet
+  - libero_90_42   # put the frying pan under the cabinet shelf
+  - libero_90_43   # put the white bowl on top of the cabinet
+  - libero_90_44   # turn on the stove
+  - libero_90_45   # turn on the stove and put the frying pan on it
+  - libero_90_46   # pick up the alphabet soup and put it in the basket
+  - libero_90_47   # pick up the cream cheese box and put it in the basket
+  - libero_90_48   # pick up the ketchup and put it in the basket
+  - libero_90_49   # pick up the tomato sauce and put it in the basket
+  - libero_90_50   # pick up the alphabet soup and put it in the basket
+  - libero_90_51   # pick up the butter and put it in the basket
+  - libero_90_52   # pick up the milk and put it in the basket
+  - libero_90_53   # pick up the orange juice and put it in the basket
+  - libero_90_54   # pick up the tomato sauce and put it in the basket
+  - libero_90_55   # pick up the alphabet soup and put it in the tray
+  - libero_90_56   # pick up the butter and put it in the tray
+  - libero_90_57   # pick up the cream cheese and put it in the tray
+  - libero_90_58   # pick up the ketchup and put it in the tray
+  - libero_90_59   # pick up the tomato sauce and put it in the tray
+  - libero_90_60   # pick up the black bowl on the left and put it in the tray
+  - libero_90_61   # pick up the chocolate pudding and put it in the tray
+  - libero_90_62   # pick up the salad dressing and put it in the tray
+  - libero_90_63   # stack the left bowl on the right bowl and place them in the tray
+  - libero_90_64   # stack the right bowl on the left bowl and place them in the tray
+  - libero_90_65   # put the red mug on the left plate
+  - libero_90_66   # put the red mug on the right plate
+  - libero_90_67   # put the white mug on the left plate
+  - libero_90_68   # put the yellow and white mug on the right plate
+  - libero_90_69   # put the chocolate pudding to the left of the plate
+  - libero_90_70   # put the chocolate pudding to the right of the plate
+  - libero_90_71   # put the red mug on the plate
+  - libero_90_72   # put the white mug on the plate
+  - libero_90_73   # pick up the book and place it in the front compartment of the caddy
+  - libero_90_74   # pick up the book and place it in the left compartment of the caddy
+  - libero_90_75   # pick up the book and place it in the right compartment of the caddy
+  - libero_90_76   # pick up the yellow and white mug and place it to the right of the caddy
+  - libero_90_77   # pick up the book and place it in the back compartment of the caddy
+  - libero_90_78   # pick up the book and place it in the front compartment of the caddy
+  - libero_90_79   # pick up the book and place it in the left compartment of the caddy
+  - libero_90_80   # pick up the book and place it in the right compartment of the caddy
+  - libero_90_81   # pick up the book and place it in the front compartment of the caddy
+  - libero_90_82   # pick up the book and place it in the left compartment of the caddy
+  - libero_90_83   # pick up the book and place it in the right compartment of the caddy
+  - libero_90_84   # pick up the red mug and place it to the right of the caddy
+  - libero_90_85   # pick up the white mug and place it to the right of the caddy
+  - libero_90_86   # pick up the book in the middle and place it on the cabinet shelf
+  - libero_90_87   # pick up the book on the left and place it on top of the shelf
+  - libero_90_88   # pick up the book on the right and place it on the cabinet shelf
+  - libero_90_89   # pick up the book on the right and place it under the cabinet shelf
+max_episode_steps: 400   # LeRobot's episode length for the suite

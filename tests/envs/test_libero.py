@@ -1,0 +1,139 @@
+"""LeRobot's LIBERO as dfx suites, tested up to where this machine stops: hf-libero's tasks and LeRobot's
+settings behind ``task=libero_<suite>``, the state LeRobot gives a LIBERO policy, a dfx policy trained with
+``debug=smoke`` on a small dataset in LeRobot's LIBERO schema (a 256 × 256 ``observation.images.image``
+camera read as ``observation.image`` at ``task.image_size``), and the evaluation, which needs LIBERO's scene
+assets from the hub: without them it is one clear error saying how to fetch them, before LIBERO tries the
+hub itself."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+
+from tests.conftest import make_cfg
+
+SUITES = ["libero_spatial", "libero_object", "libero_goal", "libero_10", "libero_90"]
+
+
+def adapter():
+    from dfx.envs.adapter import adapter as by_name
+
+    return by_name("libero")
+
+
+@pytest.mark.parametrize("name", SUITES)
+def test_each_suite_is_libero_s_task_list_at_lerobot_s_settings(name):
+    from lerobot.envs.libero import TASK_SUITE_MAX_STEPS
+    from libero.libero import benchmark
+
+    cfg = make_cfg(f"task={name}").task
+    suite = benchmark.get_benchmark_dict()[name]()
+    assert list(cfg.tasks) == [f"{name}_{i}" for i in range(suite.n_tasks)]
+    sim = adapter()
+    assert [sim.instruction(t) for t in cfg.tasks] == [suite.get_task(i).language for i in range(suite.n_tasks)]
+    assert cfg.max_episode_steps == TASK_SUITE_MAX_STEPS[name] and cfg.fps == sim.fps == 20.0
+    assert (cfg.state_dim, cfg.action_dim) == (8, 7) and set(cfg.tasks) <= set(sim.known_tasks())
+
+
+def test_the_state_is_the_one_lerobot_gives_a_libero_policy():
+    from lerobot.processor.env_processor import LiberoProcessorStep
+
+    from dfx.envs.libero import eef_state
+
+    # by hand: a turn of 0.5 rad about z is the quaternion (0, 0, sin 0.25, cos 0.25), the axis-angle (0, 0, 0.5)
+    state = eef_state({"eef": {"pos": [0.1, 0.2, 0.3], "quat": [0.0, 0.0, np.sin(0.25), np.cos(0.25)]},
+                       "gripper": {"qpos": [0.04, -0.04]}})
+    assert np.allclose(state, [0.1, 0.2, 0.3, 0.0, 0.0, 0.5, 0.04, -0.04], atol=1e-6)
+    rng = np.random.default_rng(0)
+    quat = rng.normal(size=(6, 4))
+    quat /= np.linalg.norm(quat, axis=1, keepdims=True)
+    pos, fingers = rng.normal(size=(6, 3)), rng.normal(size=(6, 2))
+    ours = np.stack([eef_state({"eef": {"pos": p, "quat": q}, "gripper": {"qpos": g}})
+                     for p, q, g in zip(pos, quat, fingers)])
+    robot = {"eef": {"pos": torch.tensor(pos), "quat": torch.tensor(quat)}, "gripper": {"qpos": torch.tensor(fingers)}}
+    theirs = LiberoProcessorStep().observation({"observation.robot_state": robot})["observation.state"].numpy()
+    assert np.allclose(ours, theirs, atol=1e-5)
+
+
+def test_episodes_are_libero_s_initial_states_and_holding_still_keeps_the_gripper():
+    from dfx.errors import ConfigError
+
+    sim = adapter()
+    assert [sim.episode_seed("libero_goal_0", "eval", i) for i in (0, 7, 49)] == [0, 7, 49]
+    with pytest.raises(ConfigError, match="at most 50"):
+        sim.episode_seed("libero_goal_0", "eval", 50)
+    with pytest.raises(ConfigError, match="no scripted expert"):
+        sim.episode_seed("libero_goal_0", "demo", 0)
+    assert sim.hold_action(None, 7).tolist() == [0, 0, 0, 0, 0, 0, -1]  # no motion, gripper open
+    assert sim.hold_action(np.array([0.3, 0, 0, 0, 0, 0.2, 1.0]), 7).tolist() == [0, 0, 0, 0, 0, 0, 1]
+    with pytest.raises(ConfigError, match="unknown LIBERO task"):
+        sim.make("libero_goal_10")
+
+
+def test_a_camera_frame_is_resized_by_area_as_the_evaluator_resizes_it():
+    from dfx.data.frames import resize_frame, resize_item_frame
+
+    blocks = np.arange(16, dtype=np.uint8).reshape(4, 4) * 10  # each 2 × 2 block of the 8 × 8 frame one value
+    frame = np.repeat(np.repeat(blocks, 2, 0), 2, 1)[..., None].repeat(3, 2)
+    assert np.array_equal(resize_frame(frame, 4)[..., 0], blocks)
+    item = torch.from_numpy(frame).permute(2, 0, 1).float() / 255.0  # as a LeRobotDataset item holds it
+    assert torch.equal(resize_item_frame(item, 4), torch.from_numpy(resize_frame(frame, 4)).permute(2, 0, 1) / 255.0)
+
+
+def write_libero_dataset(root: Path, steps: int = 6, size: int = 256) -> Path:
+    """LeRobot's LIBERO schema: observation.state (8), a 256 × 256 agent-view camera, actions (7); one episode
+    of each libero_goal task (random frames and actions: what is tested is the data path, not learning)."""
+    from lerobot.datasets.lerobot_dataset import LeRobotDataset
+
+    feats = {
+        "observation.state": {"dtype": "float32", "shape": (8,), "names": None},
+        "observation.images.image": {"dtype": "image", "shape": (size, size, 3),
+                                     "names": ["height", "width", "channel"]},
+        "action": {"dtype": "float32", "shape": (7,), "names": None},
+    }
+    rng = np.random.default_rng(0)
+    ds = LeRobotDataset.create("local/libero_tiny", fps=20, features=feats, root=root, use_videos=False)
+    for task in make_cfg("task=libero_goal").task.tasks:
+        for _ in range(steps):
+            ds.add_frame({"observation.state": rng.normal(size=8).astype(np.float32),
+                          "observation.images.image": rng.integers(0, 256, (size, size, 3), dtype=np.uint8),
+                          "action": rng.uniform(-1, 1, 7).astype(np.float32), "task": adapter().instruction(task)})
+        ds.save_episode()
+    ds.finalize()
+    return root
+
+
+def test_a_policy_trains_on_libero_data_and_its_evaluation_says_how_to_get_the_scene_assets(tmp_path, monkeypatch):
+    import libero.libero.utils.download_utils as download
+
+    from dfx.envs.libero import ASSETS_REPO, assets_dir
+    from dfx.errors import ConfigError
+    from dfx.eval.checkpoint_eval import evaluate_checkpoint
+    from dfx.training.run import make_datamodule, train
+
+    root = write_libero_dataset(tmp_path / "libero_tiny")
+    cfg = make_cfg("model=df_tiny", "task=libero_goal", "++model.encoder.type=state_image", "debug=smoke",
+                   f"data.root={root}", "data.image_key=observation.images.image", "task.image_size=16")
+    batch = next(iter(make_datamodule(cfg, root).train_dataloader()))
+    assert batch["observation.image"].shape[1:] == (3, 16, 16) and "observation.images.image" not in batch
+    metrics = train(cfg, tmp_path / "run")
+    monkeypatch.setenv("HOME", str(tmp_path / "home"))  # LIBERO's download folder: empty here
+    if not str(assets_dir()).startswith(str(tmp_path)):
+        pytest.skip(f"hf-libero holds its own assets folder ({assets_dir()}): this machine can run LIBERO")
+    monkeypatch.setattr(download, "download_assets_from_huggingface", lambda *a, **k: pytest.fail("went to the hub"))
+    with pytest.raises(ConfigError, match=f"hf download {ASSETS_REPO} --repo-type dataset"):
+        evaluate_checkpoint(metrics["checkpoint"], episodes_per_task=1, max_steps=4, out=tmp_path / "r.json",
+                            tensorboard=False)
+    assert Path(metrics["checkpoint"]).is_file() and not (tmp_path / "r.json").exists()  # nothing written is lost
+
+
+def test_a_dataset_without_the_named_camera_is_one_clear_error(tmp_path):
+    from dfx.training.run import make_datamodule
+
+    root = write_libero_dataset(tmp_path / "libero_tiny", steps=2, size=16)
+    cfg = make_cfg("model=df_tiny", "task=libero_goal", f"data.root={root}", "data.image_key=observation.images.wrist")
+    with pytest.raises(ValueError, match=r"no camera 'observation.images.wrist' \(data.image_key\).*images.image"):
+        make_datamodule(cfg, root)

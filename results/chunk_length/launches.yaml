@@ -70,3 +70,15 @@
     - task=twin
     - data.horizon=16
     - model=regression
+- time: '2026-12-20T22:38:46'
+  runs:
+  - - seed=0
+    - task=twin
+    - data.horizon=32
+    - model=df_small
+- time: '2026-12-20T22:39:06'
+  runs:
+  - - seed=2
+    - task=twin
+    - data.horizon=16
+    - model=fm_small

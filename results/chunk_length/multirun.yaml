@@ -121,11 +121,11 @@ hydra:
     - seed=2
     - task=twin
     - data.horizon=16
-    - model=regression
+    - model=fm_small
   job:
     name: train
     chdir: false
-    override_dirname: data.horizon=16,model=regression,task=twin
+    override_dirname: data.horizon=16,model=fm_small,task=twin
     id: ???
     num: ???
     config_name: chunk_length
@@ -183,7 +183,7 @@ hydra:
       source: discrete_guided
       comm: 'off'
       order: d2c
-      model: regression
+      model: fm_small
       hydra/env: default
       hydra/callbacks: null
       hydra/job_logging: default
@@ -195,12 +195,15 @@ hydra:
       hydra/output: default
   verbose: false
 model:
-  method: regression
-  repeats: 1
+  method: fm
+  repeats: 2
   time_s: 0.999
   mlp_ratio: 4.0
   interleave: true
   eval_nfe:
+  - 10
+  - 4
+  - 2
   - 1
   betas:
   - 0.9
@@ -219,7 +222,7 @@ model:
   min_lr: 1.0e-05
   warmup_steps: 100
   scale: small
-  name: regression
+  name: fm_small
 order:
   name: d2c
 comm:
@@ -329,6 +332,16 @@ table:
   include_suites:
   - hard_mixed
   - twin
-  delta_vs: data.horizon=8,model=fm_small@10
+  delta_vs:
+    data.horizon=8,model=df_small: data.horizon=8,model=fm_small@10
+    data.horizon=8,model=fm_small: data.horizon=8,model=fm_small@10
+    data.horizon=8,model=regression: data.horizon=8,model=fm_small@10
+    data.horizon=16,model=df_small: data.horizon=16,model=fm_small@10
+    data.horizon=16,model=fm_small: data.horizon=16,model=fm_small@10
+    data.horizon=16,model=regression: data.horizon=16,model=fm_small@10
+    data.horizon=32,model=df_small: data.horizon=32,model=fm_small@10
+    data.horizon=32,model=fm_small: data.horizon=32,model=fm_small@10
+    data.horizon=32,model=regression: data.horizon=32,model=fm_small@10
+  standing: true
   title: Chunk length H (success rate, mean over seeds, 95% CI; Δ vs the baseline
-    at NFE 10, H = 8)
+    at NFE 10 with the same H)

@@ -82,3 +82,11 @@
   runs:
   - - seed=2
     - model=meanflow
+- time: '2026-12-20T23:00:59'
+  runs:
+  - - seed=3
+    - model=df_small
+- time: '2026-12-20T23:25:44'
+  runs:
+  - - seed=4
+    - model=df_small

@@ -116,12 +116,12 @@ hydra:
   overrides:
     hydra: []
     task:
-    - seed=2
-    - model=meanflow
+    - seed=4
+    - model=df_small
   job:
     name: train
     chdir: false
-    override_dirname: model=meanflow
+    override_dirname: model=df_small
     id: ???
     num: ???
     config_name: field_twin
@@ -179,7 +179,7 @@ hydra:
       source: discrete_guided
       comm: 'off'
       order: d2c
-      model: meanflow
+      model: df_small
       hydra/env: default
       hydra/callbacks: null
       hydra/job_logging: default
@@ -191,14 +191,18 @@ hydra:
       hydra/output: default
   verbose: false
 model:
-  method: meanflow
+  method: df
   repeats: 2
+  w_vis: 0.0
+  lambda_1step: 0.5
+  lambda_disc: 0.1
+  p_1step: 1.0
   time_s: 0.999
+  num_bins: 255
   mlp_ratio: 4.0
   interleave: true
   eval_nfe:
   - 2
-  - 1
   betas:
   - 0.9
   - 0.95
@@ -212,16 +216,11 @@ model:
     layers: 2
     heads: 4
     state_tokens: 2
-  lr: 0.001
+  lr: 0.0005
   min_lr: 1.0e-05
   warmup_steps: 100
   scale: small
-  name: meanflow
-  interval_fraction: 0.25
-  weight_power: 1.0
-  weight_eps: 0.001
-  time_mu: -0.4
-  time_sigma: 1.0
+  name: df_small
 order:
   name: d2c
 comm:
@@ -295,7 +294,7 @@ paths:
   project_dir: ${dfx_project_dir:}
   data_dir: ${.project_dir}/data
   output_dir: ${.project_dir}/outputs
-seed: 2
+seed: 4
 shared_layers: ${oc.select:model.default_shared_layers,null}
 alpha: 0.3
 train_source: gt
@@ -327,6 +326,7 @@ table:
   include_suites:
   - twin
   delta_vs: model=df_small@2
+  standing: true
   extra_eval:
     rows:
     - model=df_small

@@ -28,3 +28,13 @@
   - - seed=2
     - task=twin
     - model=regression
+- time: '2026-12-20T23:26:07'
+  runs:
+  - - task=twin
+    - seed=3
+    - model=fm_small
+- time: '2026-12-20T23:37:24'
+  runs:
+  - - task=twin
+    - seed=4
+    - model=fm_small

@@ -117,13 +117,13 @@ hydra:
   overrides:
     hydra: []
     task:
-    - seed=2
     - task=twin
-    - model=regression
+    - seed=4
+    - model=fm_small
   job:
     name: train
     chdir: false
-    override_dirname: model=regression,task=twin
+    override_dirname: model=fm_small,task=twin
     id: ???
     num: ???
     config_name: mode_candidates
@@ -181,7 +181,7 @@ hydra:
       source: discrete_guided
       comm: 'off'
       order: d2c
-      model: regression
+      model: fm_small
       hydra/env: default
       hydra/callbacks: null
       hydra/job_logging: default
@@ -193,12 +193,15 @@ hydra:
       hydra/output: default
   verbose: false
 model:
-  method: regression
-  repeats: 1
+  method: fm
+  repeats: 2
   time_s: 0.999
   mlp_ratio: 4.0
   interleave: true
   eval_nfe:
+  - 10
+  - 4
+  - 2
   - 1
   betas:
   - 0.9
@@ -217,7 +220,7 @@ model:
   min_lr: 1.0e-05
   warmup_steps: 100
   scale: small
-  name: regression
+  name: fm_small
 order:
   name: d2c
 comm:
@@ -291,7 +294,7 @@ paths:
   project_dir: ${dfx_project_dir:}
   data_dir: ${.project_dir}/data
   output_dir: ${.project_dir}/outputs
-seed: 2
+seed: 4
 shared_layers: ${oc.select:model.default_shared_layers,null}
 alpha: 0.3
 train_source: gt

@@ -20,8 +20,8 @@ import torch
 from torch.utils.data import DataLoader, Dataset, Sampler
 from torchdata.stateful_dataloader import StatefulDataLoader
 
-from dfx.data.frames import IMAGE, resize_item_frame
 from dfx.data.writer import ENV_STATE, VIDEO_BACKEND
+from dfx.envs.frames import IMAGE, resize_item_frame
 from dfx.errors import DfxError
 
 STATE = "observation.state"
@@ -44,7 +44,7 @@ def joined_state(item: dict) -> dict:
 class JoinedState(Dataset):
     """A LeRobotDataset read item by item (camera datasets), its items through :func:`joined_state`; with
     ``image_key``, that camera is the policy's ``observation.image``, at ``image_size``
-    (:func:`dfx.data.frames.resize_item_frame`, the evaluator's resize)."""
+    (:func:`dfx.envs.frames.resize_item_frame`, the evaluator's resize)."""
 
     def __init__(self, dataset, image_key: str | None = None, image_size: int | None = None):
         self.dataset, self.image_key, self.image_size = dataset, image_key, image_size

@@ -113,7 +113,7 @@ class Libero:
         return eef_state(self.obs["robot_state"]), reward, terminated, truncated, info
 
     def render(self, size: int, camera: str) -> np.ndarray:
-        from dfx.data.frames import resize_frame
+        from dfx.envs.frames import resize_frame
 
         if camera not in CAMERAS:
             raise ConfigError(f"task.camera={camera!r}: LIBERO's cameras are {', '.join(CAMERAS)}")

@@ -74,7 +74,7 @@ def test_episodes_are_libero_s_initial_states_and_holding_still_keeps_the_grippe
 
 
 def test_a_camera_frame_is_resized_by_area_as_the_evaluator_resizes_it():
-    from dfx.data.frames import resize_frame, resize_item_frame
+    from dfx.envs.frames import resize_frame, resize_item_frame
 
     blocks = np.arange(16, dtype=np.uint8).reshape(4, 4) * 10  # each 2 × 2 block of the 8 × 8 frame one value
     frame = np.repeat(np.repeat(blocks, 2, 0), 2, 1)[..., None].repeat(3, 2)

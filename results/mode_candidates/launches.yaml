@@ -38,3 +38,13 @@
   - - task=twin
     - seed=4
     - model=fm_small
+- time: '2026-12-20T23:48:55'
+  runs:
+  - - task=twin
+    - seed=3
+    - model=regression
+- time: '2026-12-20T23:50:10'
+  runs:
+  - - task=twin
+    - seed=4
+    - model=regression

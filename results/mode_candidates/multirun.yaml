@@ -119,11 +119,11 @@ hydra:
     task:
     - task=twin
     - seed=4
-    - model=fm_small
+    - model=regression
   job:
     name: train
     chdir: false
-    override_dirname: model=fm_small,task=twin
+    override_dirname: model=regression,task=twin
     id: ???
     num: ???
     config_name: mode_candidates
@@ -181,7 +181,7 @@ hydra:
       source: discrete_guided
       comm: 'off'
       order: d2c
-      model: fm_small
+      model: regression
       hydra/env: default
       hydra/callbacks: null
       hydra/job_logging: default
@@ -193,15 +193,12 @@ hydra:
       hydra/output: default
   verbose: false
 model:
-  method: fm
-  repeats: 2
+  method: regression
+  repeats: 1
   time_s: 0.999
   mlp_ratio: 4.0
   interleave: true
   eval_nfe:
-  - 10
-  - 4
-  - 2
   - 1
   betas:
   - 0.9
@@ -220,7 +217,7 @@ model:
   min_lr: 1.0e-05
   warmup_steps: 100
   scale: small
-  name: fm_small
+  name: regression
 order:
   name: d2c
 comm:

@@ -3,6 +3,8 @@
 # hyperparameters. The baseline and regression are mode_candidates' twin runs (not retrained); DF and the
 # rest of the field train here, the field with fm_small's recipe at the lr sweeps/field_tuning.yaml chose
 # for each method on mt10 (conf/model/<method>.yaml). `make table-field` runs this sweep, then sweeps/field.yaml (hard_mixed).
+# Five seeds, as the guide asks where a verdict hinges: at three, DF@2's leads over FM@1 and regression (the
+# paper's question) each excluded 0 but neither survived Holm over the table (RESULTS.md, 2026-12-20).
 #   make table-field_twin
 defaults:
   - train
@@ -22,5 +24,5 @@ hydra:
   mode: MULTIRUN
   sweeper:
     params:
-      seed: 0,1,2
+      seed: 0,1,2,3,4
       model: df_small,mip,shortcut,meanflow

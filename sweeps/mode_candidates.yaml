@@ -1,6 +1,8 @@
 # Candidates for the suite where the conditional mean fails (issue 33), one seed first: regression and the
 # baseline (FM@10 ... FM@1) at mt10's hyperparameters. A suite qualifies when regression and FM@1 both
-# score at least 15 points below FM@10 with a paired interval that excludes 0 at 3 seeds.
+# score at least 15 points below FM@10 with a paired interval that excludes 0 at 3 seeds. Five seeds: twin's runs
+# are also the FM and regression rows of sweeps/field_twin.yaml, whose verdicts hinge on them (`dfx.queue
+# mode_candidates` is seed-major, so a new candidate's pilot seed comes first).
 #   make table-mode_candidates
 defaults:
   - train
@@ -13,6 +15,6 @@ hydra:
   mode: MULTIRUN
   sweeper:
     params:
-      seed: 0
+      seed: 0,1,2,3,4
       task: twin,bimodal
       model: fm_small,regression

@@ -82,3 +82,21 @@
     - task=twin
     - data.horizon=16
     - model=fm_small
+- time: '2026-12-20T23:56:06'
+  runs:
+  - - seed=2
+    - task=twin
+    - data.horizon=32
+    - model=regression
+- time: '2026-12-20T23:56:43'
+  runs:
+  - - seed=1
+    - task=twin
+    - data.horizon=16
+    - model=df_small
+- time: '2026-12-21T00:11:00'
+  runs:
+  - - seed=1
+    - task=twin
+    - data.horizon=32
+    - model=fm_small

@@ -118,14 +118,14 @@ hydra:
   overrides:
     hydra: []
     task:
-    - seed=2
+    - seed=1
     - task=twin
-    - data.horizon=16
+    - data.horizon=32
     - model=fm_small
   job:
     name: train
     chdir: false
-    override_dirname: data.horizon=16,model=fm_small,task=twin
+    override_dirname: data.horizon=32,model=fm_small,task=twin
     id: ???
     num: ???
     config_name: chunk_length
@@ -246,7 +246,7 @@ task:
 data:
   root: null
   repo_id: null
-  horizon: 16
+  horizon: 32
   batch_size: 64
   val_fraction: 0.1
   num_workers: 0
@@ -296,7 +296,7 @@ paths:
   project_dir: ${dfx_project_dir:}
   data_dir: ${.project_dir}/data
   output_dir: ${.project_dir}/outputs
-seed: 2
+seed: 1
 shared_layers: ${oc.select:model.default_shared_layers,null}
 alpha: 0.3
 train_source: gt

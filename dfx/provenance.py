@@ -79,9 +79,20 @@ def record_commit(path: Path, folder: str | Path) -> None:
 
 
 def parse(text: str) -> dict[str, str]:
-    """``name==version`` lines (an environment.txt, a ``pip freeze``) → {canonical name: version}."""
+    """``name==version`` lines (an environment.txt, a ``pip freeze``) → {canonical name: normalized version}."""
     pairs = (line.split("==", 1) for line in text.splitlines() if "==" in line and not line.startswith("#"))
-    return {canonical(name): version.strip() for name, version in pairs}
+    return {canonical(name): normalized(version.strip()) for name, version in pairs}
+
+
+def normalized(version: str) -> str:
+    """PEP 440's form of a version (pip freeze writes thop's ``0.1.1-2209072238`` as ``0.1.1.post2209072238``);
+    a string that is no version (``python==``'s platform lines) as it is."""
+    from packaging.version import InvalidVersion, Version
+
+    try:
+        return str(Version(version))
+    except InvalidVersion:
+        return version
 
 
 def differences(old: dict[str, str], new: dict[str, str]) -> list[str]:

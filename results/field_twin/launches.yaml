@@ -90,3 +90,11 @@
   runs:
   - - seed=4
     - model=df_small
+- time: '2026-12-21T01:09:07'
+  runs:
+  - - seed=3
+    - model=mip
+- time: '2026-12-21T01:09:26'
+  runs:
+  - - seed=3
+    - model=shortcut

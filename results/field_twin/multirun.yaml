@@ -116,12 +116,12 @@ hydra:
   overrides:
     hydra: []
     task:
-    - seed=4
-    - model=df_small
+    - seed=3
+    - model=shortcut
   job:
     name: train
     chdir: false
-    override_dirname: model=df_small
+    override_dirname: model=shortcut
     id: ???
     num: ???
     config_name: field_twin
@@ -179,7 +179,7 @@ hydra:
       source: discrete_guided
       comm: 'off'
       order: d2c
-      model: df_small
+      model: shortcut
       hydra/env: default
       hydra/callbacks: null
       hydra/job_logging: default
@@ -191,18 +191,15 @@ hydra:
       hydra/output: default
   verbose: false
 model:
-  method: df
+  method: shortcut
   repeats: 2
-  w_vis: 0.0
-  lambda_1step: 0.5
-  lambda_disc: 0.1
-  p_1step: 1.0
   time_s: 0.999
-  num_bins: 255
   mlp_ratio: 4.0
   interleave: true
   eval_nfe:
+  - 4
   - 2
+  - 1
   betas:
   - 0.9
   - 0.95
@@ -216,11 +213,13 @@ model:
     layers: 2
     heads: 4
     state_tokens: 2
-  lr: 0.0005
+  lr: 0.001
   min_lr: 1.0e-05
   warmup_steps: 100
   scale: small
-  name: df_small
+  name: shortcut
+  bootstrap_fraction: 0.25
+  min_step_inverse: 128
 order:
   name: d2c
 comm:
@@ -294,7 +293,7 @@ paths:
   project_dir: ${dfx_project_dir:}
   data_dir: ${.project_dir}/data
   output_dir: ${.project_dir}/outputs
-seed: 4
+seed: 3
 shared_layers: ${oc.select:model.default_shared_layers,null}
 alpha: 0.3
 train_source: gt

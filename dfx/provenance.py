@@ -15,6 +15,8 @@ import platform
 import sys
 from pathlib import Path
 
+from packaging.version import InvalidVersion, Version
+
 log = logging.getLogger("dfx.provenance")
 
 
@@ -87,8 +89,6 @@ def parse(text: str) -> dict[str, str]:
 def normalized(version: str) -> str:
     """PEP 440's form of a version (pip freeze writes thop's ``0.1.1-2209072238`` as ``0.1.1.post2209072238``);
     a string that is no version (``python==``'s platform lines) as it is."""
-    from packaging.version import InvalidVersion, Version
-
     try:
         return str(Version(version))
     except InvalidVersion:

@@ -91,12 +91,15 @@ def estimate_line(configs: list, results_dir: Path) -> str:
             times, other_h = (hours[(model, suite, max(shorter), steps)], other_h + 1) if shorter else ([], other_h)
         total += statistics.median(times) if times else 0.0
         unknown += not times
+    basis = f"records under {results_dir} with each line's model, suite, chunk length and steps"
+    if unknown == len(configs):  # 0.0 hours would read as free
+        return f"no estimate of the hours: none of the {len(configs)} lines has {basis} to go by"
     text = (f"about {total:.1f} run-hours ({total / 2:.1f} h on two streams) of training, and of evaluation where "
-            f"a record timed it, by the median of the records under {results_dir} with each line's model, suite, "
-            "chunk length and steps")
+            f"a record timed it, by the median of the {basis}")
     if other_h:
         text += f" ({other_h} of them from a shorter chunk length's records, so the figure is a lower bound)"
-    return text + (f"; {unknown} of the {len(configs)} lines have no record to go by" if unknown else "")
+    return text + (f"; {unknown} of the {len(configs)} lines have no record to go by and are not counted, "
+                   "so the figure is a lower bound" if unknown else "")
 
 
 def queued(name: str, overrides: list[str], sweeps_dir: Path,

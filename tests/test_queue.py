@@ -93,3 +93,10 @@ def test_the_queue_ends_with_its_training_hours_by_the_records_of_the_same_shape
     (tmp_path / "results" / "other" / "seed=0_data.horizon=8_model=df_small" / "metrics.json").unlink()
     main(["latency_chunk", "--sweeps-dir", str(tmp_path / "outputs"), "--results-dir", str(tmp_path / "results")])
     assert "about 1.0 run-hours" in (err := capsys.readouterr().err) and "3 of the 4 lines have no record" in err
+    assert "are not counted, so the figure is a lower bound" in err
+
+    for metrics in (tmp_path / "results").glob("*/*/metrics.json"):
+        metrics.unlink()
+    main(["latency_chunk", "--sweeps-dir", str(tmp_path / "outputs"), "--results-dir", str(tmp_path / "results")])
+    err = capsys.readouterr().err
+    assert "run-hours" not in err and "no estimate of the hours: none of the 4 lines has records" in err

@@ -8,3 +8,8 @@
   - - seed=0
     - task=aloha_transfer_cube
     - model=fm_small
+- time: '2026-12-21T01:42:05'
+  runs:
+  - - seed=1
+    - task=aloha_transfer_cube
+    - model=df_small

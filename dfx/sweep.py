@@ -56,6 +56,8 @@ def measure_step_ms(cfg: DictConfig, steps: int = 4) -> float:
         "action_is_pad": torch.zeros(b, cfg.data.horizon, dtype=torch.bool),
         "task": [task_instructions(cfg.task)[0]] * b,
     }
+    size = cfg.task.get("image_size") or 224  # a VLM's processor resizes whatever it is given
+    batch |= {k: torch.rand(b, 3, size, size) for k in policy.image_keys}  # camera frames in [0, 1]
     opt = torch.optim.AdamW(policy.parameters(), lr=1e-4)
     times = []
     for _ in range(steps):

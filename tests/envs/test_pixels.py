@@ -59,6 +59,13 @@ def test_the_camera_encoder_turns_each_frame_into_tokens_and_needs_them():
         policy.encode(torch.zeros(2, 39), ["reach"] * 2)
 
 
+def test_a_sweep_plans_a_pixel_run_by_timing_its_step_on_random_frames():
+    from dfx.sweep import measure_step_ms
+
+    cfg = make_cfg("model=df_tiny", "task=reach_pixels", "++model.encoder.type=state_image", "data.batch_size=2")
+    assert measure_step_ms(cfg, steps=2) > 0  # a frame-less batch would raise "reads camera frames"
+
+
 def test_a_camera_encoder_on_a_suite_without_frames_is_refused():
     from dfx.errors import ConfigError
     from dfx.policies.factory import build_policy

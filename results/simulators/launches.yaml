@@ -13,3 +13,13 @@
   - - seed=1
     - task=aloha_transfer_cube
     - model=df_small
+- time: '2026-12-21T02:49:31'
+  runs:
+  - - seed=2
+    - task=aloha_transfer_cube
+    - model=fm_small
+- time: '2026-12-21T03:02:27'
+  runs:
+  - - seed=1
+    - task=aloha_transfer_cube
+    - model=fm_small

@@ -119,11 +119,11 @@ hydra:
     task:
     - seed=1
     - task=aloha_transfer_cube
-    - model=df_small
+    - model=fm_small
   job:
     name: train
     chdir: false
-    override_dirname: model=df_small,task=aloha_transfer_cube
+    override_dirname: model=fm_small,task=aloha_transfer_cube
     id: ???
     num: ???
     config_name: simulators
@@ -181,7 +181,7 @@ hydra:
       source: discrete_guided
       comm: 'off'
       order: d2c
-      model: df_small
+      model: fm_small
       hydra/env: default
       hydra/callbacks: null
       hydra/job_logging: default
@@ -193,18 +193,16 @@ hydra:
       hydra/output: default
   verbose: false
 model:
-  method: df
+  method: fm
   repeats: 2
-  w_vis: 0.0
-  lambda_1step: 0.5
-  lambda_disc: 0.1
-  p_1step: 1.0
   time_s: 0.999
-  num_bins: 255
   mlp_ratio: 4.0
   interleave: true
   eval_nfe:
+  - 10
+  - 4
   - 2
+  - 1
   betas:
   - 0.9
   - 0.95
@@ -222,7 +220,7 @@ model:
   min_lr: 1.0e-05
   warmup_steps: 100
   scale: small
-  name: df_small
+  name: fm_small
 order:
   name: d2c
 comm:

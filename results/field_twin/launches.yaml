@@ -98,3 +98,11 @@
   runs:
   - - seed=3
     - model=shortcut
+- time: '2026-12-21T03:15:28'
+  runs:
+  - - seed=3
+    - model=mip
+- time: '2026-12-21T03:17:36'
+  runs:
+  - - seed=3
+    - model=meanflow

@@ -10,7 +10,7 @@ hydra:
     _target_: hydra._internal.core_plugins.basic_sweeper.BasicSweeper
     max_batch_size: null
     params:
-      seed: 0,1,2
+      seed: 0,1,2,3,4
       model: df_small,mip,shortcut,meanflow
   help:
     app_name: python -m dfx.train
@@ -117,11 +117,11 @@ hydra:
     hydra: []
     task:
     - seed=3
-    - model=shortcut
+    - model=meanflow
   job:
     name: train
     chdir: false
-    override_dirname: model=shortcut
+    override_dirname: model=meanflow
     id: ???
     num: ???
     config_name: field_twin
@@ -179,7 +179,7 @@ hydra:
       source: discrete_guided
       comm: 'off'
       order: d2c
-      model: shortcut
+      model: meanflow
       hydra/env: default
       hydra/callbacks: null
       hydra/job_logging: default
@@ -191,13 +191,12 @@ hydra:
       hydra/output: default
   verbose: false
 model:
-  method: shortcut
+  method: meanflow
   repeats: 2
   time_s: 0.999
   mlp_ratio: 4.0
   interleave: true
   eval_nfe:
-  - 4
   - 2
   - 1
   betas:
@@ -217,9 +216,12 @@ model:
   min_lr: 1.0e-05
   warmup_steps: 100
   scale: small
-  name: shortcut
-  bootstrap_fraction: 0.25
-  min_step_inverse: 128
+  name: meanflow
+  interval_fraction: 0.25
+  weight_power: 1.0
+  weight_eps: 0.001
+  time_mu: -0.4
+  time_sigma: 1.0
 order:
   name: d2c
 comm:
@@ -243,6 +245,7 @@ task:
 data:
   root: null
   repo_id: null
+  image_key: null
   horizon: 8
   batch_size: 64
   val_fraction: 0.1

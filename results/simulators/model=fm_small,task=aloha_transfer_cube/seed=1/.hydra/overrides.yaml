@@ -1,0 +1,3 @@
+- seed=1
+- task=aloha_transfer_cube
+- model=fm_small

@@ -1,0 +1,10 @@
+- time: '2026-12-21T01:41:46'
+  runs:
+  - - seed=0
+    - task=reach_pixels
+    - model=df_small_pixels
+- time: '2026-12-21T02:40:42'
+  runs:
+  - - seed=0
+    - task=reach_pixels
+    - model=fm_small_pixels

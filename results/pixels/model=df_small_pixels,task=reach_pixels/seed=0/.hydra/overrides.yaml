@@ -1,0 +1,3 @@
+- seed=0
+- task=reach_pixels
+- model=df_small_pixels

@@ -106,3 +106,15 @@
   runs:
   - - seed=3
     - model=meanflow
+- time: '2026-12-21T03:36:17'
+  runs:
+  - - seed=4
+    - model=mip
+- time: '2026-12-21T03:38:47'
+  runs:
+  - - seed=4
+    - model=shortcut
+- time: '2026-12-21T03:48:58'
+  runs:
+  - - seed=4
+    - model=meanflow

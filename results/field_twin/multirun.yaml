@@ -116,7 +116,7 @@ hydra:
   overrides:
     hydra: []
     task:
-    - seed=3
+    - seed=4
     - model=meanflow
   job:
     name: train
@@ -296,7 +296,7 @@ paths:
   project_dir: ${dfx_project_dir:}
   data_dir: ${.project_dir}/data
   output_dir: ${.project_dir}/outputs
-seed: 3
+seed: 4
 shared_layers: ${oc.select:model.default_shared_layers,null}
 alpha: 0.3
 train_source: gt

@@ -152,7 +152,7 @@ def peer_bench(cfg, device) -> None:
 def calls_bench(cfg, device, models: list[str], title: str, only: dict | None = None) -> dict:
     """Whole-chunk calls (observation encoder + expert) at batch 1, interleaved, of each model at each NFE
     it evaluates (``only``: a subset for some); writes bench.md and calls.json ``{model: {nfe: P50 ms}}``."""
-    from dfx.policies.factory import build_policy, task_instructions
+    from dfx.policies.factory import build_policy, random_frames, task_instructions
 
     torch.manual_seed(0)
     state = torch.randn(1, cfg.task.state_dim, device=device)
@@ -163,10 +163,12 @@ def calls_bench(cfg, device, models: list[str], title: str, only: dict | None = 
         policy = build_policy(c)
         policy.fit_normalizers(-torch.ones(2, c.task.state_dim), torch.ones(2, c.task.action_dim))
         policy = policy.to(device).eval()
+        images = random_frames(policy, c.task, 1, device)  # a pixel preset's camera frames, else none
         wanted = (only or {}).get(name)
         for n in checked_nfes(wanted, c.model.method, key=f"calls_nfe.{name}") if wanted else c.model.eval_nfe:
             g = torch.Generator().manual_seed(0)
-            calls.append((name, int(n), policy, lambda p=policy, n=n, g=g: p.predict_chunk(state, tasks, n, g)))
+            calls.append((name, int(n), policy,
+                          lambda p=policy, n=n, g=g, i=images: p.predict_chunk(state, tasks, n, g, i)))
     timer, times = Timer(device), {i: [] for i in range(len(calls))}
     for i in range(cfg.warmup + cfg.calls):
         for j, (*_, fn) in enumerate(calls):

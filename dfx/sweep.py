@@ -45,7 +45,7 @@ def measure_step_ms(cfg: DictConfig, steps: int = 4) -> float:
     """Median wall time of a few training steps of ``cfg``'s policy on random data of its batch size."""
     import torch
 
-    from dfx.policies.factory import build_policy, task_instructions
+    from dfx.policies.factory import build_policy, random_frames, task_instructions
 
     policy = build_policy(cfg)
     b = cfg.data.batch_size
@@ -56,8 +56,7 @@ def measure_step_ms(cfg: DictConfig, steps: int = 4) -> float:
         "action_is_pad": torch.zeros(b, cfg.data.horizon, dtype=torch.bool),
         "task": [task_instructions(cfg.task)[0]] * b,
     }
-    size = cfg.task.get("image_size") or 224  # a VLM's processor resizes whatever it is given
-    batch |= {k: torch.rand(b, 3, size, size) for k in policy.image_keys}  # camera frames in [0, 1]
+    batch |= random_frames(policy, cfg.task, b)
     opt = torch.optim.AdamW(policy.parameters(), lr=1e-4)
     times = []
     for _ in range(steps):

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import torch
 from omegaconf import DictConfig
 
 from dfx.models.dit import DualBranchDiT, FlowMatchingDiT
@@ -95,6 +96,13 @@ def task_instructions(task_cfg: DictConfig) -> list[str]:
         sim = adapter(task_cfg.env)
         return [sim.instruction(name) for name in sim.check_tasks(task_cfg.tasks)]
     return list(task_cfg.tasks)
+
+
+def random_frames(policy: ActionPolicy, task_cfg: DictConfig, batch: int, device=None) -> dict:
+    """Random camera frames in [0, 1] for each camera the policy reads, at the suite's size (a VLM's processor
+    resizes whatever it is given: 224 where the suite names none), for timing a policy without a dataset."""
+    size = task_cfg.get("image_size") or 224
+    return {k: torch.rand(batch, 3, size, size, device=device) for k in policy.image_keys}
 
 
 def build_policy(cfg: DictConfig) -> ActionPolicy:

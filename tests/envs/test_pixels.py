@@ -59,11 +59,21 @@ def test_the_camera_encoder_turns_each_frame_into_tokens_and_needs_them():
         policy.encode(torch.zeros(2, 39), ["reach"] * 2)
 
 
-def test_a_sweep_plans_a_pixel_run_by_timing_its_step_on_random_frames():
+def test_a_pixel_policy_is_timed_on_random_frames_by_sweep_planning_and_the_bench(tmp_path):
+    from omegaconf import open_dict
+
+    from dfx.bench import calls_bench
+    from dfx.config import compose_config
     from dfx.sweep import measure_step_ms
 
-    cfg = make_cfg("model=df_tiny", "task=reach_pixels", "++model.encoder.type=state_image", "data.batch_size=2")
+    pixels = ["task=reach_pixels", "++model.encoder.type=state_image"]
+    cfg = make_cfg("model=df_tiny", *pixels, "data.batch_size=2")
     assert measure_step_ms(cfg, steps=2) > 0  # a frame-less batch would raise "reads camera frames"
+    bench = compose_config("bench", [*pixels, "calls=1", "warmup=0", f"out={tmp_path}"])
+    with open_dict(bench):
+        bench.bench_overrides = pixels
+    medians = calls_bench(bench, torch.device("cpu"), ["df_tiny"], "pixels")
+    assert set(medians["df_tiny"]) == {"2"} and medians["df_tiny"]["2"] > 0
 
 
 def test_a_camera_encoder_on_a_suite_without_frames_is_refused():

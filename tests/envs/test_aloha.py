@@ -9,7 +9,7 @@ import json
 import numpy as np
 import pytest
 
-from tests.conftest import run_cli, run_main
+from tests.conftest import run_cli, run_main, run_script
 
 
 def adapter():
@@ -53,6 +53,15 @@ def test_the_scripted_expert_writes_demonstrations_a_dfx_policy_trains_on_and_is
     episodes = result["tasks"]["transfer_cube"]["episodes_detail"]
     assert len(episodes) == 2 and all(e["steps"] == 24 and not e["success"] for e in episodes)
     assert json.loads((run / "metrics.json").read_text())["suite"] == "aloha_transfer_cube"
+    # The diagnostics read the same run: stages from the evaluator's own episodes (so the record's successes),
+    # and DF's passes offline on its validation chunks.
+    stages = run_script("scripts/aloha_stages.py", f"{run}@2", "--episodes", "2")
+    assert "0/2 succeed; highest stage reached ≥1:" in stages and "physics faults 0" in stages
+    passes = run_script("scripts/df_passes.py", str(run), "--fm", str(run), "--batches", "1", check=False)
+    assert "a flow-matching run is needed" in passes  # --fm names a DF run: refused, not misread
+    passes = run_script("scripts/df_passes.py", str(run), "--batches", "1")
+    assert all(f"  {name} " in passes for name in ("DF@1", "DF@2", "DF@2, oracle tokens")), passes
+    assert "pass-1 tokens:" in passes and "jitter" in passes
 
 
 def test_the_expert_transfers_the_cube_in_the_joint_scene():

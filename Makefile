@@ -4,13 +4,14 @@ PY := .venv/bin/python
 ARGS ?=
 
 LATENCY_SWEEPS := latency latency_chunk
-FIELD_SWEEPS := field field_twin
-SWEEPS := $(filter-out $(LATENCY_SWEEPS) $(FIELD_SWEEPS) peer_tuning,$(basename $(notdir $(wildcard sweeps/*.yaml))))
+# sweeps whose table evaluates some rows at more NFE settings after training (table.extra_eval: DF@1)
+EXTRA_EVAL_SWEEPS := $(basename $(notdir $(shell grep -l '^  extra_eval:' sweeps/*.yaml)))
+SWEEPS := $(filter-out $(LATENCY_SWEEPS) $(EXTRA_EVAL_SWEEPS) peer_tuning,$(basename $(notdir $(wildcard sweeps/*.yaml))))
 
-.PHONY: help install lock train test test-fast test-gpu gpu-check record results lint clean-outputs table-peer_tuning $(addprefix table-,$(LATENCY_SWEEPS) $(FIELD_SWEEPS)) $(addprefix table-,$(SWEEPS))
+.PHONY: help install lock train test test-fast test-gpu gpu-check record results lint clean-outputs table-peer_tuning $(addprefix table-,$(LATENCY_SWEEPS) $(EXTRA_EVAL_SWEEPS)) $(addprefix table-,$(SWEEPS))
 
 help: ## show this help
-	@awk 'BEGIN {FS = ":.*## "} /^[$$(a-zA-Z_%-][^:]*:.*## / {sub(/^\$$\(addprefix table-,\$$\(LATENCY.*/, "table-latency*", $$1); sub(/^\$$\(addprefix table-,\$$\(FIELD.*/, "table-field*", $$1); sub(/^\$$\(addprefix table-.*/, "table-<sweep>", $$1); \
+	@awk 'BEGIN {FS = ":.*## "} /^[$$(a-zA-Z_%-][^:]*:.*## / {sub(/^\$$\(addprefix table-,\$$\(LATENCY.*/, "table-latency*", $$1); sub(/^\$$\(addprefix table-,\$$\(EXTRA_EVAL.*/, "table-field*", $$1); sub(/^\$$\(addprefix table-.*/, "table-<sweep>", $$1); \
 		printf "  \033[36m%-16s\033[0m %s\n", $$1, $$2}' $(MAKEFILE_LIST)
 
 install: ## create the Python 3.12 environment (.venv) and install dfx into it
@@ -35,7 +36,7 @@ $(addprefix table-,$(SWEEPS)): table-%: install ## run a paper table's sweep and
 	$(PY) -m dfx.train --config-dir sweeps --config-name $* $(ARGS)
 	$(PY) -m dfx.aggregate outputs/sweeps/$*
 
-$(addprefix table-,$(FIELD_SWEEPS)): table-%: install ## the few-step field tables (table-field: twin and hard_mixed): train, add DF@1 to DF's evaluation (table.extra_eval), aggregate
+$(addprefix table-,$(EXTRA_EVAL_SWEEPS)): table-%: install ## tables whose sweep file has table.extra_eval (table-field, table-field_twin, table-simulators, table-pixels): train, add DF@1 to DF's evaluation, aggregate
 	$(PY) -m dfx.train --config-dir sweeps --config-name $* $(ARGS)
 	$(PY) -m dfx.reevaluate sweep=outputs/sweeps/$* extra_eval=true
 	$(PY) -m dfx.aggregate outputs/sweeps/$*

@@ -7,6 +7,7 @@ defaults:
   - _self_
 table:
   delta_vs: model=df_small_pixels@2
+  extra_eval: {rows: [model=df_small_pixels], nfe: [1], name: df_nfe_1}   # DF@1: dfx.reevaluate extra_eval=true
   title: "From camera frames: reach_pixels (success rate, mean over seeds, 95% CI; Δ vs DF@2)"
 hydra:
   mode: MULTIRUN

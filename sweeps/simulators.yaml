@@ -7,6 +7,7 @@ defaults:
   - _self_
 table:
   delta_vs: model=df_small@2
+  extra_eval: {rows: [model=df_small], nfe: [1], name: df_nfe_1}   # DF@1, the discrete pass alone: dfx.reevaluate extra_eval=true
   title: "Beyond Meta-World: ALOHA cube transfer from state (success rate, mean over seeds, 95% CI; Δ vs DF@2)"
 hydra:
   mode: MULTIRUN

@@ -29,7 +29,7 @@ def test_every_sweep_config_has_a_table_target():
             assert_task_signal_runs_use_the_chosen_lr(lines[train + 1 : -1])
             assert lines[-1] == ".venv/bin/python -m dfx.aggregate outputs/sweeps/peer_tuning"
             continue
-        if sweep in ("field", "field_twin"):  # DF@1 added to DF's evaluation, then the table
+        if "extra_eval" in table_spec(sweep):  # DF@1 added to DF's evaluation, then the table
             reevaluate = f".venv/bin/python -m dfx.reevaluate sweep=outputs/sweeps/{sweep} extra_eval=true"
             assert lines[train + 1] == reevaluate
             assert lines[train + 2] == f".venv/bin/python -m dfx.aggregate outputs/sweeps/{sweep}"
@@ -37,6 +37,12 @@ def test_every_sweep_config_has_a_table_target():
                 assert ".venv/bin/python -m dfx.aggregate outputs/sweeps/field_twin" in lines[:train]
             continue
         assert lines[train + 1] == f".venv/bin/python -m dfx.aggregate outputs/sweeps/{sweep}"
+
+
+def table_spec(sweep: str) -> dict:
+    import yaml
+
+    return yaml.safe_load((Path(PROJECT_DIR) / "sweeps" / f"{sweep}.yaml").read_text()).get("table") or {}
 
 
 def assert_task_signal_runs_use_the_chosen_lr(lines):

@@ -28,10 +28,12 @@ tests/test_results_page.py regenerates this page and fails on any difference. --
 Every figure on this page is computed from the compact run records committed under `results/`
 (per-episode outcomes of every evaluation, metrics, resolved config, package environment and the
 commit each run trained at; `python -m dfx.record outputs/sweeps/<sweep>` copies them in), by the
-command shown with each table. Success rates are closed-loop Meta-World v3 rollouts on evaluation
-seeds disjoint from the demonstration seeds, the same for every checkpoint, 50 per task, whole
-chunks replanned every 8 actions (evaluation protocol 2: each episode draws its sampling noise from
-its own generator, so paired episodes share noise whatever else runs beside them). Training ran on
+command shown with each table. Success rates are closed-loop rollouts in the suite's simulator
+(Meta-World v3; LeRobot's ALOHA in `simulators`) on evaluation seeds disjoint from the demonstration
+seeds, the same for every checkpoint, 50 per task, each chunk run whole before the next call (every
+H = 8 actions unless the table varies H; the latency tables say what runs during a call) (evaluation
+protocol 2: each episode draws its sampling noise from its own generator, so paired episodes share
+noise whatever else runs beside them). Training ran on
 this project's CI machine (2 CPU cores, no GPU), two single-thread runs side by side.
 """
 

@@ -8,3 +8,8 @@
   - - seed=0
     - task=reach_pixels
     - model=fm_small_pixels
+- time: '2026-12-21T04:38:19'
+  runs:
+  - - seed=1
+    - task=reach_pixels
+    - model=df_small_pixels

@@ -117,13 +117,13 @@ hydra:
   overrides:
     hydra: []
     task:
-    - seed=0
+    - seed=1
     - task=reach_pixels
-    - model=fm_small_pixels
+    - model=df_small_pixels
   job:
     name: train
     chdir: false
-    override_dirname: model=fm_small_pixels,task=reach_pixels
+    override_dirname: model=df_small_pixels,task=reach_pixels
     id: ???
     num: ???
     config_name: pixels
@@ -181,7 +181,7 @@ hydra:
       source: discrete_guided
       comm: 'off'
       order: d2c
-      model: fm_small_pixels
+      model: df_small_pixels
       hydra/env: default
       hydra/callbacks: null
       hydra/job_logging: default
@@ -193,16 +193,18 @@ hydra:
       hydra/output: default
   verbose: false
 model:
-  method: fm
+  method: df
   repeats: 2
+  w_vis: 0.0
+  lambda_1step: 0.5
+  lambda_disc: 0.1
+  p_1step: 1.0
   time_s: 0.999
+  num_bins: 255
   mlp_ratio: 4.0
   interleave: true
   eval_nfe:
-  - 10
-  - 4
   - 2
-  - 1
   betas:
   - 0.9
   - 0.95
@@ -221,7 +223,7 @@ model:
   min_lr: 1.0e-05
   warmup_steps: 100
   scale: small
-  name: fm_small_pixels
+  name: df_small_pixels
 order:
   name: d2c
 comm:
@@ -296,7 +298,7 @@ paths:
   project_dir: ${dfx_project_dir:}
   data_dir: ${.project_dir}/data
   output_dir: ${.project_dir}/outputs
-seed: 0
+seed: 1
 shared_layers: ${oc.select:model.default_shared_layers,null}
 alpha: 0.3
 train_source: gt

@@ -23,3 +23,8 @@
   - - seed=1
     - task=aloha_transfer_cube
     - model=fm_small
+- time: '2026-12-21T04:37:58'
+  runs:
+  - - seed=2
+    - task=aloha_transfer_cube
+    - model=df_small

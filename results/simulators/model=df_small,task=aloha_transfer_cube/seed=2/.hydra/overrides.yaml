@@ -1,0 +1,3 @@
+- seed=2
+- task=aloha_transfer_cube
+- model=df_small

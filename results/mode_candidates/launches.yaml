@@ -48,3 +48,13 @@
   - - task=twin
     - seed=4
     - model=regression
+- time: '2026-12-21T06:08:20'
+  runs:
+  - - seed=0
+    - task=bimodal
+    - model=fm_small
+- time: '2026-12-21T06:20:17'
+  runs:
+  - - seed=0
+    - task=bimodal
+    - model=regression

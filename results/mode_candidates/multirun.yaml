@@ -10,7 +10,7 @@ hydra:
     _target_: hydra._internal.core_plugins.basic_sweeper.BasicSweeper
     max_batch_size: null
     params:
-      seed: '0'
+      seed: 0,1,2,3,4
       task: twin,bimodal
       model: fm_small,regression
   help:
@@ -117,13 +117,13 @@ hydra:
   overrides:
     hydra: []
     task:
-    - task=twin
-    - seed=4
+    - seed=0
+    - task=bimodal
     - model=regression
   job:
     name: train
     chdir: false
-    override_dirname: model=regression,task=twin
+    override_dirname: model=regression,task=bimodal
     id: ???
     num: ???
     config_name: mode_candidates
@@ -177,7 +177,7 @@ hydra:
       trainer: cpu
       callbacks: default
       data: lerobot
-      task: twin
+      task: bimodal
       source: discrete_guided
       comm: 'off'
       order: d2c
@@ -233,14 +233,14 @@ task:
   action_dim: 4
   fps: 80
   max_episode_steps: 500
-  name: twin
+  name: bimodal
   tasks:
-  - reach-twin-v3
-  env_options:
-    min_separation: 0.16
+  - reach-wall-v3
+  - pick-place-wall-v3
 data:
   root: null
   repo_id: null
+  image_key: null
   horizon: 8
   batch_size: 64
   val_fraction: 0.1
@@ -291,7 +291,7 @@ paths:
   project_dir: ${dfx_project_dir:}
   data_dir: ${.project_dir}/data
   output_dir: ${.project_dir}/outputs
-seed: 4
+seed: 0
 shared_layers: ${oc.select:model.default_shared_layers,null}
 alpha: 0.3
 train_source: gt

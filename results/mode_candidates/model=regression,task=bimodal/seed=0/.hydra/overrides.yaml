@@ -1,0 +1,3 @@
+- seed=0
+- task=bimodal
+- model=regression

@@ -56,14 +56,20 @@ class Errors:
         self.rough: dict[str, float] = {}
         self.count = 0.0
 
+    def batch(self, target: torch.Tensor, valid: torch.Tensor) -> None:
+        """Once per batch: its valid steps and the demonstrations' own jitter."""
+        self.count += float(valid.sum())
+        self.rough["demonstrated"] = self.rough.get("demonstrated", 0.0) + self.jitter(target, valid)
+
     def add(self, name: str, pred: torch.Tensor, target: torch.Tensor, valid: torch.Tensor) -> None:
         self.sums[name] = self.sums.get(name, 0) + (((pred - target) ** 2) * valid).sum((0, 1))
-        for key, chunk in ((name, pred), ("demonstrated", target)):
-            if key == "demonstrated" and name != next(iter(self.sums)):
-                continue  # the demonstrations' own roughness once per batch
-            # Jitter within a chunk: the squared second difference of consecutive actions, over valid steps.
-            bend = (chunk[:, 2:] - 2 * chunk[:, 1:-1] + chunk[:, :-2]) ** 2 * valid[:, 2:]
-            self.rough[key] = self.rough.get(key, 0.0) + float(bend.mean(-1).sum())
+        self.rough[name] = self.rough.get(name, 0.0) + self.jitter(pred, valid)
+
+    @staticmethod
+    def jitter(chunk: torch.Tensor, valid: torch.Tensor) -> float:
+        """Squared second difference of consecutive actions (mean over dims), summed over valid centres."""
+        bend = (chunk[:, 2:] - 2 * chunk[:, 1:-1] + chunk[:, :-2]) ** 2 * valid[:, 2:]
+        return float(bend.mean(-1).sum())
 
     def mse(self, name: str) -> float:
         return float(self.sums[name].sum() / (self.count * self.sums[name].numel()))
@@ -97,7 +103,7 @@ def df_passes(run: Path, root: Path | None, limit: int) -> Errors:
             src = (1 - alpha) * eps + alpha * policy._decode(z)
             errors.add(name, policy._continuous_step(context, src, z).clamp(-1, 1), target, valid)
         errors.add("DF@1", policy._decode(predicted), target, valid)
-        errors.count += float(valid.sum())
+        errors.batch(target, valid)
     print(f"{run} (step {policy.global_step}, {int(errors.count)} valid steps × {policy.action_dim} dims)")
     for name in ("DF@1", "DF@2", "DF@2, oracle tokens"):
         print(errors.line(name))
@@ -116,7 +122,7 @@ def fm_steps(run: Path, root: Path | None, limit: int) -> None:
         for nfe in (10, 4, 2, 1):
             out = policy.sample(context, nfe=nfe, generator=torch.Generator().manual_seed(i))
             errors.add(f"FM@{nfe}", out["actions"].clamp(-1, 1), target, valid)
-        errors.count += float(valid.sum())
+        errors.batch(target, valid)
     print(f"{run} (step {policy.global_step})")
     for nfe in (10, 4, 2, 1):
         print(errors.line(f"FM@{nfe}"))

@@ -30,7 +30,7 @@ def test_errors_count_valid_steps_only_and_name_the_worst_dimension_and_the_jitt
     pred[1, 3] += 100.0
     errors = df_passes().Errors()
     errors.add("DF@2", pred, target, valid)
-    errors.count += float(valid.sum())
+    errors.batch(target, valid)
     # 7 valid steps × 0.05² on dim 0, over 7 steps × 3 dims
     assert errors.mse("DF@2") == pytest.approx(7 * 0.0025 / 21)
     # jitter: the demonstrations' 0.2² per dim at centres t = 1, 2 (chunk 1: t = 1 only, t = 2 reaches the pad)

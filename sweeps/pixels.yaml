@@ -8,6 +8,8 @@ defaults:
 table:
   delta_vs: model=df_small_pixels@2
   extra_eval: {rows: [model=df_small_pixels], nfe: [1], name: df_nfe_1}   # DF@1: dfx.reevaluate extra_eval=true
+  # batch-1 call per row: python -m dfx.bench mode=calls task=reach_pixels 'models=[df_small_pixels,fm_small_pixels]' out=results/bench/reach_pixels
+  bench: results/bench/reach_pixels/calls.json
   title: "From camera frames: reach_pixels (success rate, mean over seeds, 95% CI; Δ vs DF@2)"
 hydra:
   mode: MULTIRUN

@@ -8,6 +8,8 @@ defaults:
 table:
   delta_vs: model=df_small@2
   extra_eval: {rows: [model=df_small], nfe: [1], name: df_nfe_1}   # DF@1, the discrete pass alone: dfx.reevaluate extra_eval=true
+  # batch-1 call per row: python -m dfx.bench mode=calls task=aloha_transfer_cube 'models=[df_small,fm_small]' out=results/bench/aloha_transfer_cube
+  bench: results/bench/aloha_transfer_cube/calls.json
   title: "Beyond Meta-World: ALOHA cube transfer from state (success rate, mean over seeds, 95% CI; Δ vs DF@2)"
 hydra:
   mode: MULTIRUN

@@ -13,3 +13,8 @@
   - - seed=1
     - task=reach_pixels
     - model=df_small_pixels
+- time: '2026-12-21T06:32:40'
+  runs:
+  - - seed=1
+    - task=reach_pixels
+    - model=fm_small_pixels

@@ -119,11 +119,11 @@ hydra:
     task:
     - seed=1
     - task=reach_pixels
-    - model=df_small_pixels
+    - model=fm_small_pixels
   job:
     name: train
     chdir: false
-    override_dirname: model=df_small_pixels,task=reach_pixels
+    override_dirname: model=fm_small_pixels,task=reach_pixels
     id: ???
     num: ???
     config_name: pixels
@@ -181,7 +181,7 @@ hydra:
       source: discrete_guided
       comm: 'off'
       order: d2c
-      model: df_small_pixels
+      model: fm_small_pixels
       hydra/env: default
       hydra/callbacks: null
       hydra/job_logging: default
@@ -193,18 +193,16 @@ hydra:
       hydra/output: default
   verbose: false
 model:
-  method: df
+  method: fm
   repeats: 2
-  w_vis: 0.0
-  lambda_1step: 0.5
-  lambda_disc: 0.1
-  p_1step: 1.0
   time_s: 0.999
-  num_bins: 255
   mlp_ratio: 4.0
   interleave: true
   eval_nfe:
+  - 10
+  - 4
   - 2
+  - 1
   betas:
   - 0.9
   - 0.95
@@ -223,7 +221,7 @@ model:
   min_lr: 1.0e-05
   warmup_steps: 100
   scale: small
-  name: df_small_pixels
+  name: fm_small_pixels
 order:
   name: d2c
 comm:

@@ -31,10 +31,10 @@ commit each run trained at; `python -m dfx.record outputs/sweeps/<sweep>` copies
 command shown with each table. Success rates are closed-loop rollouts in the suite's simulator
 (Meta-World v3; LeRobot's ALOHA in `simulators`) on evaluation seeds disjoint from the demonstration
 seeds, the same for every checkpoint, 50 per task, each chunk run whole before the next call (every
-H = 8 actions unless the table varies H; the latency tables say what runs during a call) (evaluation
+H = 8 actions unless the table varies H; the latency tables say what runs during a call). Evaluation
 protocol 2: each episode draws its sampling noise from its own generator, so paired episodes share
-noise whatever else runs beside them). Training ran on
-this project's CI machine (2 CPU cores, no GPU), two single-thread runs side by side.
+noise whatever else runs beside them. Training ran on this project's CI machine (2 CPU cores, no
+GPU), two single-thread runs side by side.
 """
 
 

@@ -23,21 +23,19 @@ import argparse
 from pathlib import Path
 
 import torch
+from omegaconf import OmegaConf
 
 from dfx.data.root import dataset_root
 from dfx.policies.checkpoint import load_policy
 from dfx.training.run import make_datamodule
 
 
-def batches(cfg, root: Path | None, limit: int):
-    """The first ``limit`` validation batches of the run's data split."""
+def validation_batches(cfg, root: Path | None, limit: int) -> list[dict]:
+    """The first ``limit`` validation batches of the run's data split, read once for every policy compared."""
     if root is not None:
         cfg.data.root = str(root)
     data = make_datamodule(cfg, dataset_root(cfg))
-    for i, batch in enumerate(data.val_dataloader()):
-        if i == limit:
-            return
-        yield i, batch
+    return [batch for _, batch in zip(range(limit), data.val_dataloader())]
 
 
 def normalized(policy, batch) -> tuple:
@@ -83,47 +81,47 @@ class Errors:
                 f"jitter {rough:.1f}× the demonstrations'")
 
 
-@torch.inference_mode()
-def df_passes(run: Path, root: Path | None, limit: int) -> Errors:
+def load_run(run: Path, method: str, what: str):
     policy, cfg = load_policy(run / "checkpoints" / "last.ckpt")
-    if policy.method != "df" or policy.config.order != "d2c":
-        raise SystemExit(f"{run}: a Discrete Forcing run (order d2c) is needed, it is {policy.method}")
+    if policy.method != method or (method == "df" and policy.config.order != "d2c"):
+        raise SystemExit(f"{run}: {what} is needed, it is a {policy.method} run")
+    return policy, cfg
+
+
+@torch.inference_mode()
+def df_passes(policy, batches: list[dict]) -> None:
     errors, exact, near, tokens = Errors(), 0.0, 0.0, 0.0
-    for i, batch in batches(cfg, root, limit):
+    for i, batch in enumerate(batches):
         context, target, valid = normalized(policy, batch)
-        eps = policy.noise(len(target), target.device, torch.Generator().manual_seed(i))
-        predicted = policy._predict_tokens(context, eps)
-        truth = policy.tokens(target)
+        out = policy.sample(context, nfe=2, generator=torch.Generator().manual_seed(i))  # DF@2, and DF@1 (coarse)
+        predicted, truth = policy.tokens(out["coarse"]), policy.tokens(target)  # bin centres encode to their bin
         step_valid = valid.expand_as(target).flatten(1)
         exact += float(((predicted == truth).float() * step_valid).sum())
         near += float((((predicted - truth).abs() <= 4).float() * step_valid).sum())
         tokens += float(step_valid.sum())
-        alpha = policy.config.alpha
-        for name, z in (("DF@2", predicted), ("DF@2, oracle tokens", truth)):
-            src = (1 - alpha) * eps + alpha * policy._decode(z)
-            errors.add(name, policy._continuous_step(context, src, z).clamp(-1, 1), target, valid)
-        errors.add("DF@1", policy._decode(predicted), target, valid)
+        # The same ε (same generator) and step as DF@2, from the demonstration's own tokens.
+        eps = policy.noise(len(target), target.device, torch.Generator().manual_seed(i))
+        src = (1 - policy.config.alpha) * eps + policy.config.alpha * policy._decode(truth)
+        errors.add("DF@2", out["actions"].clamp(-1, 1), target, valid)
+        errors.add("DF@2, oracle tokens", policy._continuous_step(context, src, truth).clamp(-1, 1), target, valid)
+        errors.add("DF@1", out["coarse"], target, valid)
         errors.batch(target, valid)
-    print(f"{run} (step {policy.global_step}, {int(errors.count)} valid steps × {policy.action_dim} dims)")
+    print(f"(step {policy.global_step}, {int(errors.count)} valid steps × {policy.action_dim} dims)")
     for name in ("DF@1", "DF@2", "DF@2, oracle tokens"):
         print(errors.line(name))
     print(f"  pass-1 tokens: {exact / tokens:.3f} exact, {near / tokens:.3f} within ±4 bins")
-    return errors
 
 
 @torch.inference_mode()
-def fm_steps(run: Path, root: Path | None, limit: int) -> None:
-    policy, cfg = load_policy(run / "checkpoints" / "last.ckpt")
-    if policy.method != "fm":
-        raise SystemExit(f"{run}: a flow-matching run is needed for --fm, it is {policy.method}")
+def fm_steps(policy, batches: list[dict]) -> None:
     errors = Errors()
-    for i, batch in batches(cfg, root, limit):
+    for i, batch in enumerate(batches):
         context, target, valid = normalized(policy, batch)
         for nfe in (10, 4, 2, 1):
             out = policy.sample(context, nfe=nfe, generator=torch.Generator().manual_seed(i))
             errors.add(f"FM@{nfe}", out["actions"].clamp(-1, 1), target, valid)
         errors.batch(target, valid)
-    print(f"{run} (step {policy.global_step})")
+    print(f"(step {policy.global_step})")
     for nfe in (10, 4, 2, 1):
         print(errors.line(f"FM@{nfe}"))
 
@@ -136,9 +134,20 @@ def main() -> None:
     parser.add_argument("--batches", type=int, default=8, help="validation batches to read (default 8)")
     args = parser.parse_args()
     torch.manual_seed(0)
-    df_passes(args.run, args.root, args.batches)
+    df, cfg = load_run(args.run, "df", "a Discrete Forcing run (order d2c)")
+    fm = None
     if args.fm is not None:
-        fm_steps(args.fm, args.root, args.batches)
+        fm, fm_cfg = load_run(args.fm, "fm", "a flow-matching run for --fm")
+        for key in ("task.name", "data.horizon", "data.root", "data.repo_id"):
+            if OmegaConf.select(fm_cfg, key) != OmegaConf.select(cfg, key):
+                raise SystemExit(f"--fm {args.fm} has {key}={OmegaConf.select(fm_cfg, key)}, {args.run} "
+                                 f"{OmegaConf.select(cfg, key)}: the two must be compared on the same chunks")
+    batches = validation_batches(cfg, args.root, args.batches)
+    print(args.run, end=" ")
+    df_passes(df, batches)
+    if fm is not None:
+        print(args.fm, end=" ")
+        fm_steps(fm, batches)
 
 
 if __name__ == "__main__":

@@ -58,7 +58,7 @@ def test_the_scripted_expert_writes_demonstrations_a_dfx_policy_trains_on_and_is
     stages = run_script("scripts/aloha_stages.py", f"{run}@2", "--episodes", "2")
     assert "0/2 succeed; highest stage reached ≥1:" in stages and "physics faults 0" in stages
     passes = run_script("scripts/df_passes.py", str(run), "--fm", str(run), "--batches", "1", check=False)
-    assert "a flow-matching run is needed" in passes  # --fm names a DF run: refused, not misread
+    assert "a flow-matching run for --fm is needed" in passes  # --fm names a DF run: refused, not misread
     passes = run_script("scripts/df_passes.py", str(run), "--batches", "1")
     assert all(f"  {name} " in passes for name in ("DF@1", "DF@2", "DF@2, oracle tokens")), passes
     assert "pass-1 tokens:" in passes and "jitter" in passes

@@ -266,6 +266,27 @@ def test_included_runs_are_filtered_by_suite_and_checked_against_the_sweep_that_
         sweep_runs(scaling, spec)
 
 
+def test_a_rows_config_composed_once_gives_each_seed_what_composing_with_its_seed_gives():
+    """The results page composes a row once and sets each seed: the whole resolved config (the callbacks'
+    ${seed} interpolation included) must equal a compose with seed=<s>, for the sweep and for conf/train.yaml."""
+    from omegaconf import OmegaConf
+
+    from dfx.config import compose_config, compose_sweep
+    from dfx.report.runs import composed_row, row_overrides, with_seed
+
+    def plain(cfg):
+        return OmegaConf.to_container(cfg, resolve=True)
+
+    for name in ("main", None):
+        once = composed_row(name, "model=df_small", "hard_mixed")
+        for seed in ("0", "3"):
+            overrides = row_overrides("model=df_small", seed, "hard_mixed")
+            direct = compose_sweep(name, overrides) if name else compose_config("train", overrides)
+            assert plain(with_seed(once, seed)) == plain(direct)
+    assert plain(with_seed(once, "3"))["callbacks"]["rank_seed"]["seed"] == 3
+    assert once.seed == 0  # the cached config itself is not changed
+
+
 def test_a_run_its_own_sweep_now_trains_otherwise_is_listed_as_stale_not_averaged(tmp_path):
     """A preset changed after a sweep's run finished (e.g. a tuned lr): the table must not average the old
     training into the row it now names; it lists the run with what changed, and dfx.queue says to retrain it."""

@@ -168,17 +168,36 @@ def grid_seeds(sweep_dir: Path) -> set[str] | None:
 def row_training(name: str, row: str, seed: str, suite: str) -> dict:
     """``training_of`` the run ``sweeps/<name>.yaml`` trains for that row, seed and suite; cached: a results
     page asks for each run several times."""
-    from dfx.config import compose_sweep
-
-    return training_of(compose_sweep(name, row_overrides(row, seed, suite)))
+    return training_of(with_seed(composed_row(name, row, suite), seed))
 
 
 @functools.cache
 def default_training(row: str, seed: str, suite: str) -> dict:
     """``training_of`` the plain ``conf/train.yaml`` for that row: what a key did before a sweep set it."""
-    from dfx.config import compose_config
+    return training_of(with_seed(composed_row(None, row, suite), seed))
 
-    return training_of(compose_config("train", row_overrides(row, seed, suite)))
+
+@functools.cache
+def composed_row(name: str | None, row: str, suite: str):
+    """The row's config from ``sweeps/<name>.yaml`` (``conf/train.yaml`` for None), composed once for all its
+    seeds (a Hydra compose is most of a results page's time), unresolved."""
+    from dfx.config import compose_config, compose_sweep
+
+    overrides = row_overrides(row, "0", suite)
+    return compose_sweep(name, overrides) if name else compose_config("train", overrides)
+
+
+def with_seed(cfg, seed: str):
+    """``cfg`` with the value Hydra parses from ``seed=<seed>``: what composing with that override gives, since
+    it sets one plain value and a defaults list can only interpolate group choices; anything that reads
+    the seed does so by interpolation, resolved afterwards."""
+    import copy
+
+    from hydra.core.override_parser.overrides_parser import OverridesParser
+
+    cfg = copy.deepcopy(cfg)
+    cfg.seed = OverridesParser.create().parse_override(f"seed={seed}").value()
+    return cfg
 
 
 def row_overrides(row: str, seed: str, suite: str) -> list[str]:

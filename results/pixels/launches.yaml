@@ -18,3 +18,18 @@
   - - seed=1
     - task=reach_pixels
     - model=fm_small_pixels
+- time: '2026-12-21T07:23:58'
+  runs:
+  - - seed=1
+    - task=reach_pixels
+    - model=fm_small_pixels
+- time: '2026-12-21T07:24:18'
+  runs:
+  - - seed=2
+    - task=reach_pixels
+    - model=df_small_pixels
+- time: '2026-12-21T08:30:10'
+  runs:
+  - - seed=2
+    - task=reach_pixels
+    - model=fm_small_pixels

@@ -117,7 +117,7 @@ hydra:
   overrides:
     hydra: []
     task:
-    - seed=1
+    - seed=2
     - task=reach_pixels
     - model=fm_small_pixels
   job:
@@ -296,7 +296,7 @@ paths:
   project_dir: ${dfx_project_dir:}
   data_dir: ${.project_dir}/data
   output_dir: ${.project_dir}/outputs
-seed: 1
+seed: 2
 shared_layers: ${oc.select:model.default_shared_layers,null}
 alpha: 0.3
 train_source: gt
@@ -321,5 +321,12 @@ eval:
 ckpt_path: last
 table:
   delta_vs: model=df_small_pixels@2
+  extra_eval:
+    rows:
+    - model=df_small_pixels
+    nfe:
+    - 1
+    name: df_nfe_1
+  bench: results/bench/reach_pixels/calls.json
   title: 'From camera frames: reach_pixels (success rate, mean over seeds, 95% CI;
     Δ vs DF@2)'

@@ -1,0 +1,3 @@
+- seed=1
+- task=reach_pixels
+- model=fm_small_pixels

@@ -1,0 +1,3 @@
+- seed=2
+- task=reach_pixels
+- model=df_small_pixels

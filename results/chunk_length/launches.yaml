@@ -100,3 +100,21 @@
     - task=twin
     - data.horizon=32
     - model=fm_small
+- time: '2026-12-21T08:45:30'
+  runs:
+  - - seed=2
+    - task=twin
+    - data.horizon=32
+    - model=fm_small
+- time: '2026-12-21T09:11:27'
+  runs:
+  - - seed=2
+    - task=twin
+    - data.horizon=16
+    - model=df_small
+- time: '2026-12-21T09:16:41'
+  runs:
+  - - seed=1
+    - task=twin
+    - data.horizon=32
+    - model=df_small

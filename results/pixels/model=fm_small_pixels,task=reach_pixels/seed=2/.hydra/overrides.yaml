@@ -1,0 +1,3 @@
+- seed=2
+- task=reach_pixels
+- model=fm_small_pixels

@@ -283,8 +283,8 @@ def test_a_rows_config_composed_once_gives_each_seed_what_composing_with_its_see
             overrides = row_overrides("model=df_small", seed, "hard_mixed")
             direct = compose_sweep(name, overrides) if name else compose_config("train", overrides)
             assert plain(with_seed(once, seed)) == plain(direct)
-    assert plain(with_seed(once, "3"))["callbacks"]["rank_seed"]["seed"] == 3
-    assert once.seed == 0  # the cached config itself is not changed
+        assert plain(with_seed(once, "3"))["callbacks"]["rank_seed"]["seed"] == 3
+        assert once.seed == 0  # the cached config itself is not changed
 
 
 def test_a_run_its_own_sweep_now_trains_otherwise_is_listed_as_stale_not_averaged(tmp_path):

@@ -120,7 +120,13 @@ def aggregate(
     if spec.get("standing") and paired and not vs_eval_file:  # the reading: dfx/report/standing.py
         from dfx.report.standing import STANDING_TEXT, standing_lines
 
-        standing = [*standing_lines(paired, refs, suites), "", STANDING_TEXT]
+        standing = standing_lines(paired, refs, suites)
+        if spec.get("standing_vs"):  # more readings, against rows the cells' Δ are not taken against
+            more = reference_keys(spec["standing_vs"], frame)
+            also = paired_columns(cells, more)
+            family_also = holm_line(also, list(also), "the readings the Δ columns do not show")
+            standing += [*standing_lines(also, more, suites), "", family_also]
+        standing += ["", STANDING_TEXT]
     if details is not None:
         details.update(spec=spec, frame=frame, suites=suites, paired=paired)
     paired_csv(frame, paired).to_csv(paths["csv"], index=False)

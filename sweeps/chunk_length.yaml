@@ -28,6 +28,14 @@ table:
     data.horizon=32,model=fm_small: data.horizon=32,model=fm_small@10
     data.horizon=32,model=regression: data.horizon=32,model=fm_small@10
   standing: true
+  # and where DF@2 stands against the other rows of its own H (in the reading only; the cells' Δ stay FM@10's)
+  standing_vs:
+    data.horizon=8,model=fm_small: data.horizon=8,model=df_small@2
+    data.horizon=8,model=regression: data.horizon=8,model=df_small@2
+    data.horizon=16,model=fm_small: data.horizon=16,model=df_small@2
+    data.horizon=16,model=regression: data.horizon=16,model=df_small@2
+    data.horizon=32,model=fm_small: data.horizon=32,model=df_small@2
+    data.horizon=32,model=regression: data.horizon=32,model=df_small@2
   title: "Chunk length H (success rate, mean over seeds, 95% CI; Δ vs the baseline at NFE 10 with the same H)"
 hydra:
   mode: MULTIRUN

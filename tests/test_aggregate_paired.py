@@ -386,6 +386,30 @@ def test_the_reading_says_where_the_reference_row_stands_against_each_row(tmp_pa
     assert len(lines) == 2
 
 
+def test_standing_vs_adds_readings_against_rows_the_cells_delta_is_not_taken_against(tmp_path):
+    # The cells' Δ stay against ref; the reading adds where `up` stands against down and same (per seed, up
+    # has 4 and 10 more successes of 50: +8 and +20 points), with its own Holm line over those two.
+    sweep = tmp_path / "toy"
+    write_multirun(sweep, "toy", {"delta_vs": "variant=ref", "title": "toy table", "standing": True,
+                                  "standing_vs": {"variant=down": "variant=up@10", "variant=same": "variant=up@10"}})
+    for seed in range(3):
+        write_run(sweep, "variant=ref", seed, {"a": [1] * 25 + [0] * 25})
+        write_run(sweep, "variant=up", seed, {"a": [1] * 29 + [0] * 21})
+        write_run(sweep, "variant=down", seed, {"a": [1] * 19 + [0] * 31})
+        write_run(sweep, "variant=same", seed, {"a": [1] * 25 + [0] * 25})
+    md = aggregate(sweep)["md"].read_text()
+    reading = md.split("#### Where the reference row stands")[1]
+    lines = [x for x in reading.splitlines() if x.startswith("- toy")]
+    assert lines[0].startswith("- toy: variant=ref@10 is **above** variant=down@10 (-12.0")
+    assert lines[1] == ("- toy: variant=up@10 is **above** variant=down@10 (-20.0 [-20.0, -20.0]), "
+                        "variant=same@10 (-8.0 [-8.0, -8.0]).")
+    assert len(lines) == 2
+    assert "Holm over the 2 comparisons of the readings the Δ columns do not show" in reading
+    header = next(line for line in md.splitlines() if line.startswith("| run")).split(" | ")
+    down = next(line for line in md.splitlines() if line.startswith("| variant=down")).split(" | ")
+    assert down[header.index("Δ toy [95% CI]")].startswith("-12.0")  # the column is still against ref
+
+
 def test_runs_trained_in_different_package_environments_are_noted(tmp_path):
     sweep = write_sweep(tmp_path)
     same = "python==3.12.1\nplatform==Linux-a\ntorch==2.11.0\nnumpy==2.2.6\n"

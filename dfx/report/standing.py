@@ -4,7 +4,9 @@ Per suite and reference, the rows the reference is above, not separated from, an
 row's paired Δ and its 95% interval: the table's reading, computed from the records, so it changes when
 they do and never says more than the intervals. With per-row references (``table.delta_vs`` a mapping,
 e.g. each chunk length's rows against the baseline at NFE 10 with the same chunk length), one line per
-reference. Rows on fewer than ``FULL_SEEDS`` seeds are marked (n=k).
+reference. Rows on fewer than ``FULL_SEEDS`` seeds are marked (n=k). ``table.standing_vs`` (a mapping like
+``delta_vs``) adds readings against other references that the table's Δ columns do not show, e.g. DF@2 of
+each chunk length against the other rows of that chunk length, with their own Holm line.
 
     table:
       delta_vs: model=df_small@2

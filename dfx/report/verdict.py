@@ -80,7 +80,7 @@ def verdict(claim, paired) -> str:
     return f"agrees, {size}" if size else "agrees"
 
 
-def holm_line(paired: dict, keys: list, alpha: float = 0.05) -> str:
+def holm_line(paired: dict, keys: list, family: str = "this table", alpha: float = 0.05) -> str:
     """One line: which of the table's compared rows stay separated under Holm's correction."""
     from dfx.eval.paired import holm
 
@@ -92,7 +92,7 @@ def holm_line(paired: dict, keys: list, alpha: float = 0.05) -> str:
     kept = sorted(k for k, p in adjusted.items() if p < alpha)
     name = lambda k: f"{k[0]}@{k[1]} {k[2]}"  # noqa: E731
     lost = [name(k) for k in raw if k not in kept]
-    return (f"Family-wise (Holm over the {len(pvals)} comparisons of this table, 5%): {len(kept)} of the "
+    return (f"Family-wise (Holm over the {len(pvals)} comparisons of {family}, 5%): {len(kept)} of the "
             f"{len(raw)} separated at 5% each stay separated"
             + (f"; no longer separated: {', '.join(lost)}" if lost else "") + ".")
 

@@ -65,8 +65,8 @@ def aggregate(
     sweep_dir = Path(sweep_dir)
     check_sweep_folder(sweep_dir, "dfx.aggregate")
     out_dir = Path(out_dir) if out_dir else default_tables_dir(sweep_dir)
-    out_dir.mkdir(parents=True, exist_ok=True)
     spec = sweep_table_spec(sweep_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
     runs = [r for r in sweep_runs(sweep_dir, spec) if all(o in r.overrides for o in only or [])]
     extra = None if eval_file else checked_extra_eval(spec.get("extra_eval"))  # more NFE settings for some rows (DF@1)
     frame, suites, cells = collect(runs, eval_file, extra)

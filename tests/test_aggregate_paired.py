@@ -410,6 +410,16 @@ def test_standing_vs_adds_readings_against_rows_the_cells_delta_is_not_taken_aga
     assert down[header.index("Δ toy [95% CI]")].startswith("-12.0")  # the column is still against ref
 
 
+def test_a_misspelt_table_setting_is_refused_with_the_one_meant(tmp_path):
+    sweep = write_sweep(tmp_path)
+    spec = yaml.safe_load((sweep / "multirun.yaml").read_text())
+    spec["table"]["standings"] = True
+    (sweep / "multirun.yaml").write_text(yaml.safe_dump(spec))
+    with pytest.raises(ConfigError, match=r"table.standings is not a table setting; did you mean table.standing\?"):
+        aggregate(sweep)
+    assert not (sweep / "tables").exists()  # refused before anything is written
+
+
 def test_runs_trained_in_different_package_environments_are_noted(tmp_path):
     sweep = write_sweep(tmp_path)
     same = "python==3.12.1\nplatform==Linux-a\ntorch==2.11.0\nnumpy==2.2.6\n"

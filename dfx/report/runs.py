@@ -266,10 +266,16 @@ def launched_config_name(sweep_dir: Path) -> str | None:
     return (hydra.get("job") or {}).get("config_name")
 
 
+# what a sweep's ``table`` block may say (dfx.aggregate, dfx.report.*, dfx.results read them)
+TABLE_KEYS = ("title", "include", "include_rows", "include_suites", "delta_vs", "standing", "standing_vs",
+              "qualify", "paper", "paper_source", "extra_eval", "bench", "plot", "evaluations")
+
+
 def sweep_table_spec(sweep_dir: Path) -> dict:
     """How to present the sweep: the ``table`` block of the sweep config it was launched from
     (``sweeps/<config name>.yaml``, the current source), else of the ``multirun.yaml`` it wrote. A
-    folder is never taken for a sweep because of its name alone."""
+    folder is never taken for a sweep because of its name alone. A key no table reads is refused, so a
+    misspelt one does not silently drop a column or a reading."""
     name = launched_config_name(sweep_dir)
     candidates = [sweep_dir / MULTIRUN]
     if name:
@@ -278,8 +284,20 @@ def sweep_table_spec(sweep_dir: Path) -> dict:
         if path.is_file():
             spec = (yaml.safe_load(path.read_text()) or {}).get("table")
             if spec:
+                check_table_keys(spec, path)
                 return spec
     return {"title": f"sweep {sweep_dir.name}"}
+
+
+def check_table_keys(spec: dict, path: Path) -> None:
+    import difflib
+
+    for key in spec:
+        if key not in TABLE_KEYS:
+            close = difflib.get_close_matches(str(key), TABLE_KEYS, n=1)
+            hint = f"did you mean table.{close[0]}? " if close else ""
+            raise ConfigError(f"{path}: table.{key} is not a table setting; {hint}"
+                              f"the settings are {', '.join(TABLE_KEYS)}")
 
 
 def evaluations(run: Run, eval_file: str | None, extra_file: str | None = None) -> dict:

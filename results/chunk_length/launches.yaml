@@ -118,3 +118,21 @@
     - task=twin
     - data.horizon=32
     - model=df_small
+- time: '2026-12-21T10:16:45'
+  runs:
+  - - seed=2
+    - task=twin
+    - data.horizon=16
+    - model=df_small
+- time: '2026-12-21T10:17:06'
+  runs:
+  - - seed=1
+    - task=twin
+    - data.horizon=32
+    - model=df_small
+- time: '2026-12-21T10:35:28'
+  runs:
+  - - seed=2
+    - task=twin
+    - data.horizon=32
+    - model=df_small

@@ -125,7 +125,7 @@ def aggregate(
             more = reference_keys(spec["standing_vs"], frame)
             also = paired_columns(cells, more)
             family_also = holm_line(also, list(also), "the readings the Δ columns do not show")
-            standing += [*standing_lines(also, more, suites), "", family_also]
+            standing += [*standing_lines(also, more, suites), *(["", family_also] if family_also else [])]
         standing += ["", STANDING_TEXT]
     if details is not None:
         details.update(spec=spec, frame=frame, suites=suites, paired=paired)

@@ -136,3 +136,9 @@
     - task=twin
     - data.horizon=32
     - model=df_small
+- time: '2026-12-21T11:40:41'
+  runs:
+  - - seed=0
+    - task=hard_mixed
+    - data.horizon=16
+    - model=fm_small

@@ -118,14 +118,14 @@ hydra:
   overrides:
     hydra: []
     task:
-    - seed=2
-    - task=twin
-    - data.horizon=32
-    - model=df_small
+    - seed=0
+    - task=hard_mixed
+    - data.horizon=16
+    - model=fm_small
   job:
     name: train
     chdir: false
-    override_dirname: data.horizon=32,model=df_small,task=twin
+    override_dirname: data.horizon=16,model=fm_small,task=hard_mixed
     id: ???
     num: ???
     config_name: chunk_length
@@ -179,11 +179,11 @@ hydra:
       trainer: cpu
       callbacks: default
       data: lerobot
-      task: twin
+      task: hard_mixed
       source: discrete_guided
       comm: 'off'
       order: d2c
-      model: df_small
+      model: fm_small
       hydra/env: default
       hydra/callbacks: null
       hydra/job_logging: default
@@ -195,18 +195,16 @@ hydra:
       hydra/output: default
   verbose: false
 model:
-  method: df
+  method: fm
   repeats: 2
-  w_vis: 0.0
-  lambda_1step: 0.5
-  lambda_disc: 0.1
-  p_1step: 1.0
   time_s: 0.999
-  num_bins: 255
   mlp_ratio: 4.0
   interleave: true
   eval_nfe:
+  - 10
+  - 4
   - 2
+  - 1
   betas:
   - 0.9
   - 0.95
@@ -224,7 +222,7 @@ model:
   min_lr: 1.0e-05
   warmup_steps: 100
   scale: small
-  name: df_small
+  name: fm_small
 order:
   name: d2c
 comm:
@@ -233,23 +231,25 @@ source:
   name: discrete_guided
 task:
   env: metaworld
-  expert: bimodal
-  episodes_per_task: 100
+  expert: mixed
+  episodes_per_task: 50
   state_dim: 39
   agent_state_dim: 4
   action_dim: 4
   fps: 80
   max_episode_steps: 500
-  name: twin
+  name: hard_mixed
   tasks:
-  - reach-twin-v3
-  env_options:
-    min_separation: 0.16
+  - assembly-v3
+  - pick-out-of-hole-v3
+  - pick-place-v3
+  - push-v3
+  - push-back-v3
 data:
   root: null
   repo_id: null
   image_key: null
-  horizon: 32
+  horizon: 16
   batch_size: 64
   val_fraction: 0.1
   num_workers: 0
@@ -299,7 +299,7 @@ paths:
   project_dir: ${dfx_project_dir:}
   data_dir: ${.project_dir}/data
   output_dir: ${.project_dir}/outputs
-seed: 2
+seed: 0
 shared_layers: ${oc.select:model.default_shared_layers,null}
 alpha: 0.3
 train_source: gt

@@ -1,0 +1,4 @@
+- seed=2
+- task=twin
+- data.horizon=32
+- model=df_small

@@ -418,6 +418,10 @@ def test_a_misspelt_table_setting_is_refused_with_the_one_meant(tmp_path):
     with pytest.raises(ConfigError, match=r"table.standings is not a table setting; did you mean table.standing\?"):
         aggregate(sweep)
     assert not (sweep / "tables").exists()  # refused before anything is written
+    spec["table"] = ["title", "standing"]  # a list, not a mapping of settings
+    (sweep / "multirun.yaml").write_text(yaml.safe_dump(spec))
+    with pytest.raises(ConfigError, match="it must be a mapping of settings"):
+        aggregate(sweep)
 
 
 def test_runs_trained_in_different_package_environments_are_noted(tmp_path):

@@ -292,6 +292,8 @@ def sweep_table_spec(sweep_dir: Path) -> dict:
 def check_table_keys(spec: dict, path: Path) -> None:
     import difflib
 
+    if not isinstance(spec, dict):
+        raise ConfigError(f"{path}: table is {spec!r}; it must be a mapping of settings, e.g. `table: {{title: ...}}`")
     for key in spec:
         if key not in TABLE_KEYS:
             close = difflib.get_close_matches(str(key), TABLE_KEYS, n=1)

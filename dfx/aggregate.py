@@ -15,7 +15,16 @@ from pathlib import Path
 
 from dfx.config import PROJECT_DIR
 from dfx.errors import report_errors
-from dfx.report.cells import collect, paired_columns, paired_csv, pivot, reference_keys, row_key, same_row_columns
+from dfx.report.cells import (
+    collect,
+    paired_columns,
+    paired_csv,
+    pivot,
+    reference_keys,
+    row_key,
+    same_row_columns,
+    unmatched_references,
+)
 from dfx.report.plots import nfe_plot, scaling_plot
 from dfx.report.runs import (
     check_sweep_folder,
@@ -97,6 +106,8 @@ def aggregate(
         paired = same_row_columns(cells, collect(runs, vs_eval_file)[2])
     else:
         refs = reference_keys(spec.get("delta_vs"), frame)
+        problems += [*unmatched_references("delta_vs", spec.get("delta_vs"), frame),
+                     *unmatched_references("standing_vs", spec.get("standing_vs"), frame)]
         paired = paired_columns(cells, refs)
     table = pivot(frame, suites, paired, refs)
     if spec.get("bench"):  # batch-1 latency per call, measured by `python -m dfx.bench mode=calls`

@@ -410,6 +410,22 @@ def test_standing_vs_adds_readings_against_rows_the_cells_delta_is_not_taken_aga
     assert down[header.index("Δ toy [95% CI]")].startswith("-12.0")  # the column is still against ref
 
 
+def test_a_reference_no_finished_run_matches_is_listed_not_silently_dropped(tmp_path):
+    sweep = tmp_path / "toy"
+    write_multirun(sweep, "toy", {"delta_vs": "variant=rf", "title": "toy table", "standing": True,
+                                  "standing_vs": {"variant=down": "variant=up@4", "variant=later": "variant=up"}})
+    for seed in range(2):
+        write_run(sweep, "variant=ref", seed, {"a": [1] * 25 + [0] * 25})
+        write_run(sweep, "variant=up", seed, {"a": [1] * 29 + [0] * 21})
+        write_run(sweep, "variant=down", seed, {"a": [1] * 19 + [0] * 31})
+    md = aggregate(sweep)["md"].read_text()
+    rows = "(rows so far: variant=down, variant=ref, variant=up)"
+    assert f"- table.delta_vs names variant=rf, but no finished run has the row variant=rf {rows}" in md
+    assert "- table.standing_vs names variant=up@4, but variant=up is evaluated at NFE 10 only" in md
+    assert f"- table.standing_vs names variant=later, but no finished run has the row variant=later {rows}" in md
+    assert "Δ toy" not in md  # no reference matched: no Δ column, and the table says why
+
+
 def test_a_misspelt_table_setting_is_refused_with_the_one_meant(tmp_path):
     sweep = write_sweep(tmp_path)
     spec = yaml.safe_load((sweep / "multirun.yaml").read_text())

@@ -138,6 +138,25 @@ def reference_keys(delta_vs, frame: pd.DataFrame) -> dict[tuple[str, int], tuple
     return out
 
 
+def unmatched_references(setting: str, delta_vs, frame: pd.DataFrame) -> list[str]:
+    """Problem lines for names in ``table.<setting>`` that match no (row, NFE) of the finished runs: a
+    reference row not trained yet, or a misspelt one, would otherwise drop its Δ or reading silently."""
+    if not delta_vs:
+        return []
+    rows = sorted(frame["row"].unique())
+    pairs = delta_vs.items() if isinstance(delta_vs, dict) else [(None, delta_vs)]
+    out = []
+    for name in [n for pair in pairs for n in pair if n is not None]:
+        row, _, nfe = str(name).partition("@")
+        if row not in rows:
+            out.append(f"table.{setting} names {name}, but no finished run has the row {row} "
+                       f"(rows so far: {', '.join(rows)})")
+        elif nfe and int(nfe) not in (have := sorted(frame[frame["row"] == row]["nfe"].unique())):
+            out.append(f"table.{setting} names {name}, but {row} is evaluated at NFE "
+                       f"{', '.join(map(str, have))} only")
+    return out
+
+
 def paired_columns(cells: dict, refs: dict) -> dict:
     """(row, nfe, suite) → Paired against the row's reference in the same suite (same seeds, same episodes)."""
     from dfx.eval.paired import paired_delta

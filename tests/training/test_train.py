@@ -150,6 +150,26 @@ def test_killed_run_resumes_exactly_from_last_checkpoint(synthetic_root, tmp_pat
         torch.testing.assert_close(resumed[key], uninterrupted[key], rtol=0, atol=0, msg=key)
 
 
+@pytest.mark.slow  # starts a training subprocess
+def test_a_terminated_run_exits_non_zero_and_is_not_taken_for_finished(synthetic_root, tmp_path):
+    # Lightning stops a SIGTERM'd fit with exit status 0; a queue reading the status must see 143.
+    args = tiny_overrides(synthetic_root, tmp_path, "model=df_tiny", "trainer.max_steps=5000",
+                          "callbacks.checkpoint.every_n_train_steps=5")
+    with open(tmp_path / "run.log", "w") as log:
+        proc = _launch(args, log, {"OMP_NUM_THREADS": "1", "HYDRA_FULL_ERROR": "0"})
+        deadline = time.time() + 600
+        while not list(tmp_path.glob("runs/*/seed=0/checkpoints/last.ckpt")) and time.time() < deadline:
+            assert proc.poll() is None, (tmp_path / "run.log").read_text()[-2000:]
+            time.sleep(0.2)
+        proc.send_signal(signal.SIGTERM)
+        assert proc.wait(timeout=120) == 143
+    text = (tmp_path / "run.log").read_text()
+    assert "terminated (SIGTERM): the run is not finished" in text and "Traceback" not in text
+    (run_dir,) = tmp_path.glob("runs/*/seed=0")
+    assert not (run_dir / "done").exists() and not (run_dir / "metrics.json").exists()
+    assert (run_dir / "checkpoints" / "last.ckpt").exists()  # the same command resumes from it
+
+
 def test_corrupted_checkpoint_fails_clearly_and_is_kept(synthetic_root, tmp_path):
     from dfx.config import run_name
 

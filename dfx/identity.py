@@ -56,9 +56,11 @@ def training_of(cfg) -> dict:
             return {k: v for key, sub in node.items() for k, v in leaves(f"{prefix}.{key}", sub).items()}
         return {} if prefix in NOT_TRAINING else {prefix: node}
 
+    absent = object()  # a key the config does not have (one added since it was written) is left out, not None
     flat = {}
     for key in TRAINING_KEYS:
-        flat |= leaves(key, to_plain(OmegaConf.select(cfg, key)))
+        if (node := OmegaConf.select(cfg, key, default=absent)) is not absent:
+            flat |= leaves(key, to_plain(node))
     return flat
 
 
@@ -68,13 +70,42 @@ def differences(theirs: dict, ours: dict) -> list[str]:
             for k in sorted(ours.keys() | theirs.keys()) if ours.get(k) != theirs.get(k)]
 
 
+def with_added_keys(theirs: dict, ours: dict, defaults) -> dict:
+    """A finished run's training (``theirs``) with each key added to dfx since it trained (``ours`` has it,
+    ``theirs`` not) at its default, ``defaults()`` (called only then): keys are added at the value that
+    keeps older runs' numbers, so that is what the run's code did."""
+    missing = ours.keys() - theirs.keys()
+    if not missing:
+        return theirs
+    filled = defaults()
+    return {**{k: filled[k] for k in missing if k in filled}, **theirs}
+
+
+def run_defaults(config: Path) -> dict:
+    """``training_of`` plain ``conf/train.yaml`` composed with the finished run's own overrides (its
+    ``.hydra/overrides.yaml``) on its suite: what a key no sweep had set yet did when that run trained."""
+    from omegaconf import OmegaConf
+
+    from dfx.config import compose_config
+    from dfx.rundir import RunDir
+
+    overrides = RunDir(Path(config).parent).overrides() or []
+    suite = OmegaConf.select(OmegaConf.load(config), "task.name")
+    if suite and not any(o.startswith("task=") for o in overrides):
+        overrides = [*overrides, f"task={suite}"]  # a sweep that sets its suite in its defaults list
+    return training_of(compose_config("train", overrides))
+
+
 def trained_otherwise(cfg, config: Path, skip: tuple[str, ...] = ()) -> list[str]:
     """How the finished run whose resolved config is ``config`` was trained otherwise than ``cfg`` (a launch's
-    config) trains it: keys both know, minus those under ``skip``; nothing where ``config`` is missing."""
+    config) trains it, minus keys under ``skip``; nothing where ``config`` is missing. The same comparison the
+    tables make (``dfx.report.runs.training_differences``): a key added since counts at its default."""
     from omegaconf import OmegaConf
 
     if not Path(config).is_file():
         return []
-    ours, theirs = training_of(cfg), training_of(OmegaConf.load(config))
-    shared = [k for k in theirs.keys() & ours.keys() if not k.startswith(tuple(f"{p}." for p in skip))]
-    return differences({k: theirs[k] for k in shared}, {k: ours[k] for k in shared})
+    ours = training_of(cfg)
+    theirs = with_added_keys(training_of(OmegaConf.load(config)), ours, lambda: run_defaults(config))
+    kept = tuple(f"{p}." for p in skip)
+    return differences({k: v for k, v in theirs.items() if not k.startswith(kept)},
+                       {k: v for k, v in ours.items() if not k.startswith(kept)})

@@ -63,6 +63,30 @@ def test_a_run_recorded_in_results_is_left_out_unless_it_was_trained_otherwise(t
            "0.0005 here): queued" in capsys.readouterr().err
 
 
+def test_a_key_added_since_a_record_was_trained_counts_at_its_default_as_the_tables_count_it(tmp_path, capsys):
+    """A record from before a key existed did what the key's default does: where the sweep sets it otherwise
+    (field_tuning evaluates only a method's first NFE), the queue trains it again, as the tables list it stale."""
+    from omegaconf import OmegaConf
+
+    from dfx.config import compose_sweep
+    from dfx.report.runs import Run, training_differences
+
+    line = ".venv/bin/python -m dfx.train --config-dir sweeps --config-name field_tuning model=shortcut model.lr=0.001"
+    overrides = ["model=shortcut", "model.lr=0.001"]
+    finish(tmp_path / "results", "field_tuning", overrides)
+    config = tmp_path / "results" / "field_tuning" / "_".join(overrides) / "config.yaml"
+    full = OmegaConf.to_container(compose_sweep("field_tuning", overrides), resolve=True)
+    del full["trainer"]["gradient_clip_val"]  # added since, and this sweep leaves it at its default
+    OmegaConf.save(full, config)
+    assert line not in queue_lines("field_tuning", [], tmp_path / "outputs", tmp_path / "results")[0]
+    del full["eval"]["nfe"]  # added since, and this sweep sets it away from its default
+    OmegaConf.save(full, config)
+    assert line in queue_lines("field_tuning", [], tmp_path / "outputs", tmp_path / "results")[0]
+    assert "(eval.nfe: [4, 2, 1] there, 4 here): queued" in capsys.readouterr().err
+    run = Run(config.parent, ["model.lr=0.001", "model=shortcut", "seed=0"], done=True)
+    assert training_differences(run, "field_tuning") == ["eval.nfe: [4, 2, 1] there, 4 here"]  # the tables agree
+
+
 def test_the_queue_ends_with_its_training_hours_by_the_records_of_the_same_shape(tmp_path, capsys):
     """Per queued line, the median training time of the records of its model, suite, H and steps; a line with
     no record of its H takes a shorter H's (a lower bound, and said so); a resumed run's clock is left out."""

@@ -16,7 +16,7 @@ import yaml
 
 from dfx.config import PROJECT_DIR
 from dfx.errors import ConfigError
-from dfx.identity import NOT_IDENTITY, default_suite, differences, training_of
+from dfx.identity import NOT_IDENTITY, default_suite, differences, training_of, with_added_keys
 from dfx.rundir import MULTIRUN, RunDir, has_json, multirun_config, read_json, read_launches
 
 
@@ -210,10 +210,8 @@ def training_differences(run: Run, name: str) -> list[str]:
     from omegaconf import OmegaConf
 
     ours = row_training(name, run.row, run.seed, run.suite)
-    theirs = training_of(OmegaConf.load(RunDir(run.path).config_path))
-    if ours.keys() - theirs.keys():  # a key added after that run was trained did what its default does
-        defaults = default_training(run.row, run.seed, run.suite)
-        theirs = {**{k: v for k, v in defaults.items() if k not in theirs}, **theirs}
+    theirs = with_added_keys(training_of(OmegaConf.load(RunDir(run.path).config_path)), ours,
+                             lambda: default_training(run.row, run.seed, run.suite))
     return differences(theirs, ours)
 
 

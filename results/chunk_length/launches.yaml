@@ -142,3 +142,27 @@
     - task=hard_mixed
     - data.horizon=16
     - model=fm_small
+- time: '2026-12-21T13:09:37'
+  runs:
+  - - seed=0
+    - task=hard_mixed
+    - data.horizon=32
+    - model=fm_small
+- time: '2026-12-21T13:09:57'
+  runs:
+  - - seed=0
+    - task=hard_mixed
+    - data.horizon=16
+    - model=df_small
+- time: '2026-12-21T13:10:49'
+  runs:
+  - - seed=0
+    - task=hard_mixed
+    - data.horizon=32
+    - model=df_small
+- time: '2026-12-21T14:07:55'
+  runs:
+  - - seed=0
+    - task=hard_mixed
+    - data.horizon=32
+    - model=fm_small

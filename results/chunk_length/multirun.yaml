@@ -120,12 +120,12 @@ hydra:
     task:
     - seed=0
     - task=hard_mixed
-    - data.horizon=16
+    - data.horizon=32
     - model=fm_small
   job:
     name: train
     chdir: false
-    override_dirname: data.horizon=16,model=fm_small,task=hard_mixed
+    override_dirname: data.horizon=32,model=fm_small,task=hard_mixed
     id: ???
     num: ???
     config_name: chunk_length
@@ -249,7 +249,7 @@ data:
   root: null
   repo_id: null
   image_key: null
-  horizon: 16
+  horizon: 32
   batch_size: 64
   val_fraction: 0.1
   num_workers: 0
@@ -346,5 +346,12 @@ table:
     data.horizon=32,model=fm_small: data.horizon=32,model=fm_small@10
     data.horizon=32,model=regression: data.horizon=32,model=fm_small@10
   standing: true
+  standing_vs:
+    data.horizon=8,model=fm_small: data.horizon=8,model=df_small@2
+    data.horizon=8,model=regression: data.horizon=8,model=df_small@2
+    data.horizon=16,model=fm_small: data.horizon=16,model=df_small@2
+    data.horizon=16,model=regression: data.horizon=16,model=df_small@2
+    data.horizon=32,model=fm_small: data.horizon=32,model=df_small@2
+    data.horizon=32,model=regression: data.horizon=32,model=df_small@2
   title: Chunk length H (success rate, mean over seeds, 95% CI; Δ vs the baseline
     at NFE 10 with the same H)

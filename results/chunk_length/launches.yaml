@@ -166,3 +166,15 @@
     - task=hard_mixed
     - data.horizon=32
     - model=fm_small
+- time: '2026-12-21T14:56:12'
+  runs:
+  - - seed=0
+    - task=hard_mixed
+    - data.horizon=16
+    - model=regression
+- time: '2026-12-21T14:56:22'
+  runs:
+  - - seed=0
+    - task=hard_mixed
+    - data.horizon=32
+    - model=regression

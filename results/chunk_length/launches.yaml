@@ -178,3 +178,15 @@
     - task=hard_mixed
     - data.horizon=32
     - model=regression
+- time: '2026-12-21T15:10:48'
+  runs:
+  - - seed=1
+    - task=hard_mixed
+    - data.horizon=16
+    - model=df_small
+- time: '2026-12-21T15:18:23'
+  runs:
+  - - seed=1
+    - task=hard_mixed
+    - data.horizon=16
+    - model=fm_small

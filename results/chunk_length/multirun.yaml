@@ -118,14 +118,14 @@ hydra:
   overrides:
     hydra: []
     task:
-    - seed=0
+    - seed=1
     - task=hard_mixed
-    - data.horizon=32
-    - model=regression
+    - data.horizon=16
+    - model=fm_small
   job:
     name: train
     chdir: false
-    override_dirname: data.horizon=32,model=regression,task=hard_mixed
+    override_dirname: data.horizon=16,model=fm_small,task=hard_mixed
     id: ???
     num: ???
     config_name: chunk_length
@@ -183,7 +183,7 @@ hydra:
       source: discrete_guided
       comm: 'off'
       order: d2c
-      model: regression
+      model: fm_small
       hydra/env: default
       hydra/callbacks: null
       hydra/job_logging: default
@@ -195,12 +195,15 @@ hydra:
       hydra/output: default
   verbose: false
 model:
-  method: regression
-  repeats: 1
+  method: fm
+  repeats: 2
   time_s: 0.999
   mlp_ratio: 4.0
   interleave: true
   eval_nfe:
+  - 10
+  - 4
+  - 2
   - 1
   betas:
   - 0.9
@@ -219,7 +222,7 @@ model:
   min_lr: 1.0e-05
   warmup_steps: 100
   scale: small
-  name: regression
+  name: fm_small
 order:
   name: d2c
 comm:
@@ -246,7 +249,7 @@ data:
   root: null
   repo_id: null
   image_key: null
-  horizon: 32
+  horizon: 16
   batch_size: 64
   val_fraction: 0.1
   num_workers: 0
@@ -296,7 +299,7 @@ paths:
   project_dir: ${dfx_project_dir:}
   data_dir: ${.project_dir}/data
   output_dir: ${.project_dir}/outputs
-seed: 0
+seed: 1
 shared_layers: ${oc.select:model.default_shared_layers,null}
 alpha: 0.3
 train_source: gt

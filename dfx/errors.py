@@ -62,14 +62,6 @@ def report_errors(func):
             print("interrupted: nothing partial was written; run the same command again to start over "
                   "(training resumes from its last checkpoint)", file=sys.stderr, flush=True)
             raise SystemExit(130) from None
-        except SystemExit as stop:
-            # Lightning ends a fit that got SIGTERM (a cluster's preemption, `kill`) with SystemExit()
-            # (status 0): a queue or scheduler would take the unfinished run for a finished one
-            if type(stop).__name__ != "SIGTERMException":
-                raise
-            print("terminated (SIGTERM): the run is not finished and was not evaluated; run the same "
-                  "command again to resume it from its last checkpoint", file=sys.stderr, flush=True)
-            raise SystemExit(143) from None
         except Exception as err:
             if full_errors() or not is_user_error(err):
                 raise

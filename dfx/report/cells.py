@@ -119,16 +119,20 @@ def row_key(name: str, frame: pd.DataFrame) -> tuple[str, int] | None:
     return row, int(nfe) if nfe else int(hit["nfe"].max())
 
 
+def reference_pairs(delta_vs) -> list[tuple[str | None, str]]:
+    """``table.delta_vs`` (or ``standing_vs``) as (row or None for every row, reference name) pairs."""
+    if not delta_vs:
+        return []
+    return list(delta_vs.items()) if isinstance(delta_vs, dict) else [(None, delta_vs)]
+
+
 def reference_keys(delta_vs, frame: pd.DataFrame) -> dict[tuple[str, int], tuple[str, int]]:
     """(row, nfe) → the (row, nfe) its Δ is taken against. ``delta_vs`` is one reference for every row
     (``"model=fm_small@10"``) or one per row (``{model=df_tiny: model=fm_tiny@10, ...}``: DF of each
     scale against the baseline of that scale); rows without a reference get no Δ."""
-    if not delta_vs:
-        return {}
-    pairs = delta_vs.items() if isinstance(delta_vs, dict) else [(None, delta_vs)]
     keys = [tuple(k) for k in frame[["row", "nfe"]].drop_duplicates().itertuples(index=False)]
     out = {}
-    for row, ref_name in pairs:
+    for row, ref_name in reference_pairs(delta_vs):
         ref = row_key(ref_name, frame)
         if ref is None:
             continue
@@ -141,12 +145,9 @@ def reference_keys(delta_vs, frame: pd.DataFrame) -> dict[tuple[str, int], tuple
 def unmatched_references(setting: str, delta_vs, frame: pd.DataFrame) -> list[str]:
     """Problem lines for names in ``table.<setting>`` that match no (row, NFE) of the finished runs: a
     reference row not trained yet, or a misspelt one, would otherwise drop its Δ or reading silently."""
-    if not delta_vs:
-        return []
     rows = sorted(frame["row"].unique())
-    pairs = delta_vs.items() if isinstance(delta_vs, dict) else [(None, delta_vs)]
     out = []
-    for name in [n for pair in pairs for n in pair if n is not None]:
+    for name in [n for pair in reference_pairs(delta_vs) for n in pair if n is not None]:
         row, _, nfe = str(name).partition("@")
         if row not in rows:
             out.append(f"table.{setting} names {name}, but no finished run has the row {row} "

@@ -8,10 +8,12 @@ from __future__ import annotations
 
 import logging
 import os
+import sys
 import time
 from pathlib import Path
 
 import lightning as L
+from lightning.pytorch.utilities.exceptions import SIGTERMException
 from omegaconf import DictConfig, OmegaConf
 
 from dfx.data.datamodule import ChunkDataModule
@@ -198,7 +200,14 @@ def train(cfg: DictConfig, run_dir: Path) -> dict:
     callbacks = make_callbacks(cfg, run_dir)
     quiet_lightning()
     trainer = make_trainer(cfg, run_dir, list(callbacks.values()))
-    trainer.fit(module, datamodule=data, ckpt_path=ckpt)
+    try:
+        trainer.fit(module, datamodule=data, ckpt_path=ckpt)
+    except SIGTERMException:
+        # Lightning ends a fit that got SIGTERM (`kill`, a cluster's preemption) with SystemExit() (status 0):
+        # a queue or scheduler would take the unfinished run for a finished one
+        print("terminated (SIGTERM): the run is not finished and was not evaluated; run the same "
+              "command again to resume it from its last checkpoint", file=sys.stderr, flush=True)
+        raise SystemExit(143) from None
     last = RunDir(run_dir).last_checkpoint
     trainer.save_checkpoint(str(last), weights_only=False)
     final = {k: float(v) for k, v in trainer.callback_metrics.items()}

@@ -386,17 +386,21 @@ def test_the_reading_says_where_the_reference_row_stands_against_each_row(tmp_pa
     assert len(lines) == 2
 
 
+def write_ref_up_down(sweep: Path, seeds: int, same: bool = False) -> None:
+    """Rows with the same successes at every seed: ref 25, up 29, down 19 (and same 25) of 50 episodes."""
+    rows = {"variant=ref": 25, "variant=up": 29, "variant=down": 19} | ({"variant=same": 25} if same else {})
+    for seed in range(seeds):
+        for row, successes in rows.items():
+            write_run(sweep, row, seed, {"a": [1] * successes + [0] * (50 - successes)})
+
+
 def test_standing_vs_adds_readings_against_rows_the_cells_delta_is_not_taken_against(tmp_path):
     # The cells' Δ stay against ref; the reading adds where `up` stands against down and same (per seed, up
     # has 4 and 10 more successes of 50: +8 and +20 points), with its own Holm line over those two.
     sweep = tmp_path / "toy"
     write_multirun(sweep, "toy", {"delta_vs": "variant=ref", "title": "toy table", "standing": True,
                                   "standing_vs": {"variant=down": "variant=up@10", "variant=same": "variant=up@10"}})
-    for seed in range(3):
-        write_run(sweep, "variant=ref", seed, {"a": [1] * 25 + [0] * 25})
-        write_run(sweep, "variant=up", seed, {"a": [1] * 29 + [0] * 21})
-        write_run(sweep, "variant=down", seed, {"a": [1] * 19 + [0] * 31})
-        write_run(sweep, "variant=same", seed, {"a": [1] * 25 + [0] * 25})
+    write_ref_up_down(sweep, seeds=3, same=True)
     md = aggregate(sweep)["md"].read_text()
     reading = md.split("#### Where the reference row stands")[1]
     lines = [x for x in reading.splitlines() if x.startswith("- toy")]
@@ -414,10 +418,7 @@ def test_a_reference_no_finished_run_matches_is_listed_not_silently_dropped(tmp_
     sweep = tmp_path / "toy"
     write_multirun(sweep, "toy", {"delta_vs": "variant=rf", "title": "toy table", "standing": True,
                                   "standing_vs": {"variant=down": "variant=up@4", "variant=later": "variant=up"}})
-    for seed in range(2):
-        write_run(sweep, "variant=ref", seed, {"a": [1] * 25 + [0] * 25})
-        write_run(sweep, "variant=up", seed, {"a": [1] * 29 + [0] * 21})
-        write_run(sweep, "variant=down", seed, {"a": [1] * 19 + [0] * 31})
+    write_ref_up_down(sweep, seeds=2)
     md = aggregate(sweep)["md"].read_text()
     rows = "(rows so far: variant=down, variant=ref, variant=up)"
     assert f"- table.delta_vs names variant=rf, but no finished run has the row variant=rf {rows}" in md

@@ -190,3 +190,27 @@
     - task=hard_mixed
     - data.horizon=16
     - model=fm_small
+- time: '2026-12-21T16:13:26'
+  runs:
+  - - seed=1
+    - task=hard_mixed
+    - data.horizon=16
+    - model=df_small
+- time: '2026-12-21T16:13:46'
+  runs:
+  - - seed=2
+    - task=hard_mixed
+    - data.horizon=16
+    - model=df_small
+- time: '2026-12-21T17:01:20'
+  runs:
+  - - seed=1
+    - task=hard_mixed
+    - data.horizon=16
+    - model=fm_small
+- time: '2026-12-21T17:01:38'
+  runs:
+  - - seed=2
+    - task=hard_mixed
+    - data.horizon=16
+    - model=fm_small

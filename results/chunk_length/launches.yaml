@@ -214,3 +214,9 @@
     - task=hard_mixed
     - data.horizon=16
     - model=fm_small
+- time: '2026-12-21T17:25:11'
+  runs:
+  - - seed=1
+    - task=hard_mixed
+    - data.horizon=16
+    - model=regression

@@ -118,14 +118,14 @@ hydra:
   overrides:
     hydra: []
     task:
-    - seed=2
+    - seed=1
     - task=hard_mixed
     - data.horizon=16
-    - model=fm_small
+    - model=regression
   job:
     name: train
     chdir: false
-    override_dirname: data.horizon=16,model=fm_small,task=hard_mixed
+    override_dirname: data.horizon=16,model=regression,task=hard_mixed
     id: ???
     num: ???
     config_name: chunk_length
@@ -183,7 +183,7 @@ hydra:
       source: discrete_guided
       comm: 'off'
       order: d2c
-      model: fm_small
+      model: regression
       hydra/env: default
       hydra/callbacks: null
       hydra/job_logging: default
@@ -195,15 +195,12 @@ hydra:
       hydra/output: default
   verbose: false
 model:
-  method: fm
-  repeats: 2
+  method: regression
+  repeats: 1
   time_s: 0.999
   mlp_ratio: 4.0
   interleave: true
   eval_nfe:
-  - 10
-  - 4
-  - 2
   - 1
   betas:
   - 0.9
@@ -222,7 +219,7 @@ model:
   min_lr: 1.0e-05
   warmup_steps: 100
   scale: small
-  name: fm_small
+  name: regression
 order:
   name: d2c
 comm:
@@ -299,7 +296,7 @@ paths:
   project_dir: ${dfx_project_dir:}
   data_dir: ${.project_dir}/data
   output_dir: ${.project_dir}/outputs
-seed: 2
+seed: 1
 shared_layers: ${oc.select:model.default_shared_layers,null}
 alpha: 0.3
 train_source: gt

@@ -220,3 +220,9 @@
     - task=hard_mixed
     - data.horizon=16
     - model=regression
+- time: '2026-12-21T17:26:40'
+  runs:
+  - - seed=2
+    - task=hard_mixed
+    - data.horizon=16
+    - model=regression

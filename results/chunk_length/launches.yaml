@@ -226,3 +226,15 @@
     - task=hard_mixed
     - data.horizon=16
     - model=regression
+- time: '2026-12-21T17:38:55'
+  runs:
+  - - seed=1
+    - task=hard_mixed
+    - data.horizon=32
+    - model=regression
+- time: '2026-12-21T17:40:47'
+  runs:
+  - - seed=2
+    - task=hard_mixed
+    - data.horizon=32
+    - model=regression

@@ -120,12 +120,12 @@ hydra:
     task:
     - seed=2
     - task=hard_mixed
-    - data.horizon=16
+    - data.horizon=32
     - model=regression
   job:
     name: train
     chdir: false
-    override_dirname: data.horizon=16,model=regression,task=hard_mixed
+    override_dirname: data.horizon=32,model=regression,task=hard_mixed
     id: ???
     num: ???
     config_name: chunk_length
@@ -246,7 +246,7 @@ data:
   root: null
   repo_id: null
   image_key: null
-  horizon: 16
+  horizon: 32
   batch_size: 64
   val_fraction: 0.1
   num_workers: 0

@@ -238,3 +238,15 @@
     - task=hard_mixed
     - data.horizon=32
     - model=regression
+- time: '2026-12-21T17:57:54'
+  runs:
+  - - seed=1
+    - task=hard_mixed
+    - data.horizon=32
+    - model=fm_small
+- time: '2026-12-21T17:59:15'
+  runs:
+  - - seed=2
+    - task=hard_mixed
+    - data.horizon=32
+    - model=fm_small

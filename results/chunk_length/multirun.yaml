@@ -121,11 +121,11 @@ hydra:
     - seed=2
     - task=hard_mixed
     - data.horizon=32
-    - model=regression
+    - model=fm_small
   job:
     name: train
     chdir: false
-    override_dirname: data.horizon=32,model=regression,task=hard_mixed
+    override_dirname: data.horizon=32,model=fm_small,task=hard_mixed
     id: ???
     num: ???
     config_name: chunk_length
@@ -183,7 +183,7 @@ hydra:
       source: discrete_guided
       comm: 'off'
       order: d2c
-      model: regression
+      model: fm_small
       hydra/env: default
       hydra/callbacks: null
       hydra/job_logging: default
@@ -195,12 +195,15 @@ hydra:
       hydra/output: default
   verbose: false
 model:
-  method: regression
-  repeats: 1
+  method: fm
+  repeats: 2
   time_s: 0.999
   mlp_ratio: 4.0
   interleave: true
   eval_nfe:
+  - 10
+  - 4
+  - 2
   - 1
   betas:
   - 0.9
@@ -219,7 +222,7 @@ model:
   min_lr: 1.0e-05
   warmup_steps: 100
   scale: small
-  name: regression
+  name: fm_small
 order:
   name: d2c
 comm:

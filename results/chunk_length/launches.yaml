@@ -250,3 +250,15 @@
     - task=hard_mixed
     - data.horizon=32
     - model=fm_small
+- time: '2026-12-21T19:05:03'
+  runs:
+  - - seed=1
+    - task=hard_mixed
+    - data.horizon=32
+    - model=df_small
+- time: '2026-12-21T19:05:23'
+  runs:
+  - - seed=2
+    - task=hard_mixed
+    - data.horizon=32
+    - model=df_small

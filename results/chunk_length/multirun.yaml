@@ -121,11 +121,11 @@ hydra:
     - seed=2
     - task=hard_mixed
     - data.horizon=32
-    - model=fm_small
+    - model=df_small
   job:
     name: train
     chdir: false
-    override_dirname: data.horizon=32,model=fm_small,task=hard_mixed
+    override_dirname: data.horizon=32,model=df_small,task=hard_mixed
     id: ???
     num: ???
     config_name: chunk_length
@@ -183,7 +183,7 @@ hydra:
       source: discrete_guided
       comm: 'off'
       order: d2c
-      model: fm_small
+      model: df_small
       hydra/env: default
       hydra/callbacks: null
       hydra/job_logging: default
@@ -195,16 +195,18 @@ hydra:
       hydra/output: default
   verbose: false
 model:
-  method: fm
+  method: df
   repeats: 2
+  w_vis: 0.0
+  lambda_1step: 0.5
+  lambda_disc: 0.1
+  p_1step: 1.0
   time_s: 0.999
+  num_bins: 255
   mlp_ratio: 4.0
   interleave: true
   eval_nfe:
-  - 10
-  - 4
   - 2
-  - 1
   betas:
   - 0.9
   - 0.95
@@ -222,7 +224,7 @@ model:
   min_lr: 1.0e-05
   warmup_steps: 100
   scale: small
-  name: fm_small
+  name: df_small
 order:
   name: d2c
 comm:

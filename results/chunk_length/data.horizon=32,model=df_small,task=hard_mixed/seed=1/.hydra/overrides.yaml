@@ -1,0 +1,4 @@
+- seed=1
+- task=hard_mixed
+- data.horizon=32
+- model=df_small

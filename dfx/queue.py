@@ -49,11 +49,23 @@ def grid(name: str, overrides: list[str]) -> list[list[str]]:
 
 
 def finished_runs(sweep_dir: Path) -> dict:
-    """The finished runs under ``sweep_dir`` by their overrides (the ``done`` marker training skips a run by)."""
+    """The finished runs under ``sweep_dir`` by ``run_key`` (the ``done`` marker training skips a run by)."""
     from dfx.rundir import RunDir
 
     runs = [RunDir(h.parent) for h in sweep_dir.rglob(".hydra")]
-    return {frozenset(r.overrides() or []): r for r in runs if r.done}
+    finished = {}
+    for run in runs:
+        if run.done and run.config_path.is_file():
+            suite = ((yaml.safe_load(run.config_path.read_text()) or {}).get("task") or {}).get("name")
+            finished[run_key(run.overrides() or [], suite)] = run
+    return finished
+
+
+def run_key(overrides: list[str], suite: str | None) -> tuple:
+    """A run's identity for the queue: its overrides without ``task=``, and the suite it trained on. A sweep
+    that later lists ``task`` in its grid (``task: twin,hard_mixed``) thus finds the runs it trained on its
+    default suite before, whose overrides name no task."""
+    return frozenset(o for o in overrides if not o.startswith("task=")), suite
 
 
 def shape(cfg) -> tuple:
@@ -115,7 +127,7 @@ def queued(name: str, overrides: list[str], sweeps_dir: Path,
     lines, combos = [], grid(name, overrides)
     for combo in combos:
         cfg = compose_sweep(name, combo)  # a bad key or value fails now, naming it
-        key = frozenset(combo)
+        key = run_key(combo, cfg.task.name)
         run = finished.get(key) or recorded.get(key)
         differ = trained_otherwise(cfg, run.config_path) if run else []
         if key in finished:  # training skips it (done): not queued; if trained otherwise, the tables list it stale

@@ -85,6 +85,10 @@ def not_yet_recorded(sweep: Path) -> list[str]:
     recorded = set()
     for done in sweep.rglob("done"):
         overrides = yaml.safe_load((done.parent / ".hydra" / "overrides.yaml").read_text()) or []
+        config = done.parent / "config.yaml"
+        if "task" in keys and not any(o.startswith("task=") for o in overrides) and config.is_file():
+            # trained on the sweep's default suite before its grid listed the suites: that suite's run
+            overrides = [*overrides, f"task={(yaml.safe_load(config.read_text()) or {})['task']['name']}"]
         recorded.add(frozenset(o for o in overrides if o.split("=", 1)[0] in keys))
     missing: dict[tuple, list[str]] = {}
     for pairs in expand_overrides([f"{k}={v}" for k, v in grid.items()]):

@@ -1,5 +1,5 @@
-# Paper Table 4 shape: ablations of DF, with the difference to DF, on the reporting suite.
-# DF itself is df_small's default, i.e. the main sweep's df_small on hard_mixed: those runs stand for
+# Paper Table 4 shape: ablations of DF, with the difference to DF, on twin (the suite where the conditional mean fails) and the reporting suite.
+# DF itself is df_small's default, i.e. the main sweep's df_small on hard_mixed and field_twin's on twin: those runs stand for
 # it here (checked to train identically; run `make table-main` first), so the sweep trains the six
 # ablations only.
 #   make table-ablation
@@ -8,9 +8,9 @@ defaults:
   - override task: hard_mixed   # the reporting suite (RESULTS.md): mt10 is saturated
   - _self_
 table:
-  include: [main]
+  include: [main, field_twin]   # DF's reference row: main's df_small (hard_mixed), field_twin's (twin)
   include_rows: {model=df_small: variant=df}
-  include_suites: [hard_mixed]
+  include_suites: [hard_mixed, twin]
   delta_vs: variant=df
   title: "Ablations (success rate, mean over seeds, 95% CI; delta vs DF)"
   paper_source: "Table 4, LIBERO-Long"
@@ -26,4 +26,5 @@ hydra:
   sweeper:
     params:
       seed: 0,1,2           # first: early runs already cover every row (a one-seed pilot)
+      task: twin,hard_mixed # twin: where the conditional mean fails (issue 53); hard_mixed: the reporting suite
       variant: d2d,c2c,no_guided_source,no_one_step,branch_comm,predicted_source  # and df: main's df_small

@@ -7,8 +7,9 @@ defaults:
   - train
   - _self_
 table:
-  include: [main]                     # df_small and fm_small rows from outputs/sweeps/main
+  include: [main, field_twin, mode_candidates]   # df_small and fm_small: main's (mt10, hard_mixed), field_twin's DF and mode_candidates' FM (twin)
   include_rows: [model=df_small, model=fm_small]
+  include_suites: [twin, mt10, hard_mixed]
   delta_vs:                           # every peer against DF@2 of the same suite
     model=lerobot_diffusion: model=df_small@2
     model=lerobot_act: model=df_small@2
@@ -19,5 +20,5 @@ hydra:
   sweeper:
     params:
       seed: 0,1,2
-      task: mt10,hard_mixed
+      task: twin,mt10,hard_mixed   # twin first: where the conditional mean fails (issue 53)
       model: lerobot_diffusion,lerobot_act

@@ -1,7 +1,7 @@
-# Paper Table 6 shape: number of shared layers, on the reporting suite. The paper sweeps
+# Paper Table 6 shape: number of shared layers, on twin (the suite where the conditional mean fails) and the reporting suite. The paper sweeps
 # 0,2,4,6,8,10,22 of L=24 (best: 2); the same fractions of df_small's L=4, rounded, are
 # 0,0,1,1,1,2,4 → we sweep 0,1,2,4 (plus 3), with L_s=1 (1/4, like the paper's 4-6 of 24) as reference.
-# L_s=1 is df_small's default, i.e. the main sweep's df_small on hard_mixed: those runs stand for it
+# L_s=1 is df_small's default, i.e. the main sweep's df_small on hard_mixed and field_twin's on twin: those runs stand for it
 # here (checked to train identically; run `make table-main` first), so the sweep trains 0,2,3,4 only.
 #   make table-shared_layers
 defaults:
@@ -9,9 +9,9 @@ defaults:
   - override task: hard_mixed   # the reporting suite (RESULTS.md): mt10 is saturated
   - _self_
 table:
-  include: [main]
+  include: [main, field_twin]   # DF's reference row: main's df_small (hard_mixed), field_twin's (twin)
   include_rows: {model=df_small: shared_layers=1}
-  include_suites: [hard_mixed]
+  include_suites: [hard_mixed, twin]
   delta_vs: shared_layers=1 # df_small's default L_s
   title: "Shared layers L_s of L=4 (success rate, mean over seeds, 95% CI)"
   paper_source: "Table 6, LIBERO-Long, vs 2 of 24"
@@ -25,4 +25,5 @@ hydra:
   sweeper:
     params:
       seed: 0,1,2           # first: early runs already cover every row (a one-seed pilot)
+      task: twin,hard_mixed # twin: where the conditional mean fails (issue 53); hard_mixed: the reporting suite
       shared_layers: 0,2,3,4  # and 1: the main sweep's df_small (table.include_rows)

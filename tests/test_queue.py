@@ -9,10 +9,11 @@ from dfx.queue import main, queue_lines
 TRAIN = ".venv/bin/python -m dfx.train --config-dir sweeps --config-name latency_chunk"
 
 
-def finish(sweeps, name, overrides):
+def finish(sweeps, name, overrides, suite="mt10"):
     run = sweeps / name / "_".join(overrides)
     (run / ".hydra").mkdir(parents=True)
     (run / ".hydra" / "overrides.yaml").write_text(yaml.safe_dump(overrides))
+    (run / "config.yaml").write_text(yaml.safe_dump({"task": {"name": suite}}))
     (run / "done").write_text("")
 
 
@@ -22,7 +23,7 @@ def test_the_grid_comes_seed_major_and_finished_runs_are_left_out(tmp_path):
                          f"{TRAIN} seed=0 data.horizon=16 model=fm_small",
                          f"{TRAIN} seed=1 data.horizon=16 model=df_small"]
     assert len(lines) == total == 6
-    finish(tmp_path, "latency_chunk", ["seed=0", "data.horizon=16", "model=fm_small"])
+    finish(tmp_path, "latency_chunk", ["seed=0", "data.horizon=16", "model=fm_small"], suite="moving")
     assert f"{TRAIN} seed=0 data.horizon=16 model=fm_small" not in queue_lines("latency_chunk", [], tmp_path)[0]
     assert len(queue_lines("latency_chunk", [], tmp_path)[0]) == 5
 
@@ -124,3 +125,20 @@ def test_the_queue_ends_with_its_training_hours_by_the_records_of_the_same_shape
     main(["latency_chunk", "--sweeps-dir", str(tmp_path / "outputs"), "--results-dir", str(tmp_path / "results")])
     err = capsys.readouterr().err
     assert "run-hours" not in err and "no estimate of the hours: none of the 4 lines has records" in err
+
+
+def test_a_record_of_the_default_suite_is_found_when_the_grid_later_lists_the_suite(tmp_path):
+    """alpha.yaml trained on its default suite (hard_mixed, no task= override) before its grid listed
+    ``task: twin,hard_mixed``: those records are the grid's task=hard_mixed runs, not runs to train again,
+    and a record of another suite stands for nothing."""
+    from omegaconf import OmegaConf
+
+    from dfx.config import compose_sweep
+
+    overrides = ["seed=0", "alpha=0.5"]
+    finish(tmp_path / "results", "alpha", overrides)
+    config = tmp_path / "results" / "alpha" / "_".join(overrides) / "config.yaml"
+    OmegaConf.save(compose_sweep("alpha", overrides), config, resolve=True)
+    lines, _ = queue_lines("alpha", ["seed=0", "alpha=0.5"], tmp_path / "outputs", tmp_path / "results")
+    train = ".venv/bin/python -m dfx.train --config-dir sweeps --config-name alpha seed=0"
+    assert lines == [f"{train} task=twin alpha=0.5"]

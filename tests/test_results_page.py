@@ -73,3 +73,21 @@ def test_a_sweeps_reevaluations_get_a_table_each_and_their_cost_against_the_trai
     new = [line for line in slow_tables.splitlines() if line.startswith("| variant=new")]
     assert len(new) == 2  # Δ vs the reference row, then vs the same row's own evaluation
     assert "-12.0" in new[0] and "-12.0" in new[1]  # ref loses nothing: both Δ are the new row's loss
+
+
+def test_a_record_of_the_default_suite_counts_as_the_grids_run_of_that_suite(tmp_path):
+    """alpha.yaml's hard_mixed seed-0 runs were recorded before its grid listed ``task``: they are its
+    ``task=hard_mixed`` runs, not "not yet recorded"; the twin runs are."""
+    import yaml
+
+    from dfx.results import not_yet_recorded
+
+    for alpha in ("0.15", "0.5", "0.7"):
+        run = tmp_path / "alpha" / f"alpha={alpha}" / "seed=0"
+        (run / ".hydra").mkdir(parents=True)
+        (run / ".hydra" / "overrides.yaml").write_text(yaml.safe_dump(["seed=0", f"alpha={alpha}"]))
+        (run / "config.yaml").write_text(yaml.safe_dump({"task": {"name": "hard_mixed"}}))
+        (run / "done").write_text("")
+    missing = not_yet_recorded(tmp_path / "alpha")
+    assert "- task=hard_mixed alpha=0.5: seed 1, 2" in missing
+    assert "- task=twin alpha=0.5: seed 0, 1, 2" in missing

@@ -10,7 +10,7 @@ defaults:
   - _self_
 mode: latency         # latency (inference, batch 1) | train (training step throughput) | passes (one pass of each kind) | calls
 models: [df_small, fm_small, regression, mip, shortcut, meanflow]  # mode=calls: the presets timed
-calls_nfe: {df_small: [2, 1], df_small_pixels: [2, 1]}  # mode=calls: a model's NFE settings where not its eval_nfe (DF@1, the tables' extra_eval)
+calls_nfe: {df_small: [2, 1, 3, 5], df_small_pixels: [2, 1]}  # mode=calls: a model's NFE settings where not its eval_nfe (DF@1, the tables' extra_eval; DF@3, DF@5: df_steps)
 train_steps: 40       # mode=train: steps per timed block
 train_rounds: 3       # mode=train: Lightning and bare blocks, alternating
 train_skip: 5         # mode=train: warm-up steps dropped at the start of each block

@@ -27,6 +27,8 @@ class Method:
     builder: str                    # "module:function" building the policy from a composed config
     nfe_text: str                   # what an NFE is for this method (error messages, --help)
     fixed_nfes: tuple[int, ...] | None = None  # the NFE values it allows; None: any integer >= 1
+    own_nfes: tuple[int, ...] | None = None  # of those, the ones a sweep-wide baseline list ([10, 4, 2]) applies
+    #                                         to (others keep their own); None: fixed_nfes
     df_knobs: bool = False          # reads DF's table knobs (alpha, shared_layers, comm, order, source, ...)
     peer: bool = False              # a LeRobot policy (one network, counts its own parameters)
     paths: int = 1                  # execution paths whose activations a training step keeps (memory estimate)
@@ -58,7 +60,9 @@ METHODS: dict[str, Method] = {
     m.name: m
     for m in (
         Method("df", "Discrete Forcing", "dfx.policies.factory:build_discrete_forcing",
-               "1 or 2 (DF: 2 = discrete pass + refinement, 1 = the coarse pass alone)", fixed_nfes=(1, 2),
+               "integers >= 1 (DF: 2 = discrete pass + one continuous step, 1 = the discrete pass alone, "
+               "k = discrete pass + k - 1 Euler steps of the continuous branch; d2d and c2c: 1 or 2)",
+               own_nfes=(1, 2),
                df_knobs=True, paths=2, config="dfx.policies.configuration:DiscreteForcingConfig", short="DF",
                paper_ms={"action": {2: 24.91}, "e2e": {2: 78.95}}),
         Method("fm", "flow matching", "dfx.policies.factory:build_flow_matching",

@@ -16,7 +16,7 @@ from pathlib import Path
 from omegaconf import OmegaConf
 
 from dfx.cli import compose_cli
-from dfx.config import checked_nfes, to_plain
+from dfx.config import checked_nfes, df_order, to_plain
 from dfx.errors import ConfigError, report_errors
 from dfx.rundir import RunDir
 
@@ -58,7 +58,7 @@ def own_nfes(nfe, method: str) -> list[int] | None:
     wanted = [nfe] if isinstance(nfe, int) else list(nfe)
     from dfx.methods import method as entry
 
-    fixed = entry(method).fixed_nfes
+    fixed = entry(method).own_nfes or entry(method).fixed_nfes
     if fixed:
         wanted = [n for n in wanted if n in fixed]
     return checked_nfes(wanted, method, key="nfe") if wanted else None
@@ -66,10 +66,13 @@ def own_nfes(nfe, method: str) -> list[int] | None:
 
 def reevaluate(sweep: Path, latency=None, nfe=None, episodes_per_task: int | None = None, batch_size: int = 50,
                name: str | None = None, overwrite: bool = False, latency_mode: str = "sync",
-               control_hz=None, where: dict | None = None, rows: list[str] | None = None) -> list[Path]:
+               control_hz=None, where: dict | None = None, rows: list[str] | None = None,
+               exact_nfe: bool = False) -> list[Path]:
     """Every finished run of ``sweep`` into ``evals/<name>.json``. A run whose file already answers this
     request (same settings) is skipped, so an interrupted re-evaluation resumes; a file made with other
-    settings is refused, naming both, before any rollout (``overwrite=True`` redoes it)."""
+    settings is refused, naming both, before any rollout (``overwrite=True`` redoes it). ``nfe`` is a
+    baseline's list that other methods keep their own NFE for (:func:`own_nfes`), or with ``exact_nfe``
+    (a table's ``extra_eval``, e.g. DF@1, 3 and 5) the settings every run is evaluated at."""
     from dfx.eval.checkpoint_eval import describe_settings, evaluate_checkpoint, evaluation_settings, request_header
     from dfx.eval.closed_loop import nfe_list
 
@@ -77,7 +80,8 @@ def reevaluate(sweep: Path, latency=None, nfe=None, episodes_per_task: int | Non
     for run in sweep_runs(Path(sweep), where, rows):
         record = RunDir(run.path)
         cfg = OmegaConf.load(record.config_path)
-        nfes = own_nfes(nfe, cfg.model.method) or nfe_list(to_plain(cfg.eval.nfe), cfg.model.eval_nfe[0])
+        wanted = checked_nfes(nfe, cfg.model.method, "nfe", df_order(cfg)) if exact_nfe else own_nfes(nfe, cfg.model.method)
+        nfes = wanted or nfe_list(to_plain(cfg.eval.nfe), cfg.model.eval_nfe[0])
         episodes = episodes_per_task or cfg.eval.episodes_per_task  # None: the training evaluation's
         out = record.eval_path(results_name(latency, name, latency_mode, control_hz))
         if out.is_file() and not overwrite:
@@ -125,7 +129,7 @@ def main(argv: list[str] | None = None) -> None:
         nfe, name, rows = extra_eval_request(Path(cfg.sweep), cfg)
     written = reevaluate(Path(cfg.sweep), latency, nfe, cfg.episodes_per_task, cfg.batch_size, name,
                          bool(cfg.get("overwrite", False)), cfg.latency_mode, cfg.control_hz,
-                         to_plain(cfg.get("where")), rows)
+                         to_plain(cfg.get("where")), rows, exact_nfe=rows is not None)
     if rows is not None:
         print(f"wrote {len(written)} results files; `python -m dfx.aggregate {cfg.sweep}` adds them to its table")
         return

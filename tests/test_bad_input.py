@@ -22,7 +22,8 @@ def one_clear_line(proc, *fragments):
 @pytest.mark.parametrize(
     ("overrides", "fragments"),
     [
-        (["eval.nfe=[3]"], ["eval.nfe=[3]", "1 or 2"]),
+        (["eval.nfe=[0]"], ["eval.nfe=[0]", "integers >= 1"]),
+        (["variant=d2d", "eval.nfe=[1,3]"], ["eval.nfe=[1, 3] has [3]", "order d2d runs 1 or 2"]),
         (["eval.nfe=[]"], ["eval.nfe=[] is empty"]),
         (["shared_layers=9"], ["shared_layers=9", "0..4"]),
         (["model=_tiny"], ["model=_tiny is not a model preset"]),
@@ -43,7 +44,7 @@ def test_invalid_training_values_name_the_key(overrides, fragments):
         assert fragment in str(err.value)
 
 
-@pytest.mark.parametrize("overrides", [["eval.nfe=[3]"], ["model=_tiny"]])
+@pytest.mark.parametrize("overrides", [["eval.nfe=[0]"], ["model=_tiny"]])
 def test_invalid_values_fail_with_one_line_before_any_directory_is_made(tmp_path, overrides):
     proc = run_cli("dfx.train", *overrides, f"paths.output_dir={tmp_path}", check=False)
     one_clear_line(proc, overrides[0].split("[")[0])
@@ -103,7 +104,7 @@ def test_evaluate_refuses_bad_settings_and_keeps_the_results_file(reach):
     _, ckpts = reach
     results = RunDir.of_checkpoint(ckpts["df_tiny"]).results_path
     results.write_text('{"kept": true}')
-    for kwargs, match in (({"nfe": []}, r"nfe=\[\] is empty"), ({"nfe": [3]}, "1 or 2"),
+    for kwargs, match in (({"nfe": []}, r"nfe=\[\] is empty"), ({"nfe": [0]}, "integers >= 1"),
                           ({"episodes_per_task": 0}, "episodes_per_task=0")):
         with pytest.raises(ConfigError, match=match):
             evaluate_checkpoint(ckpts["df_tiny"], **kwargs)

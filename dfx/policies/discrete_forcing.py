@@ -170,13 +170,15 @@ class DiscreteForcingPolicy(ActionPolicy):
         return self.quantizer.decode(tokens, check=False).view(tokens.shape[0], self.horizon, self.action_dim)
 
     def sample(self, context: LayerwiseContext, nfe: int | None = None, generator=None, use_cache: bool = True):
-        """2 function evaluations in the configured ``order``; ``nfe=1`` stops after the first pass.
+        """2 function evaluations in the configured ``order``; ``nfe=1`` stops after the first pass, and
+        d2c's ``nfe=k > 2`` (DF@k [dfx]) integrates the continuous branch from S in k − 1 Euler steps.
 
         Returns ``actions`` (executed), ``coarse`` (pass-1 output: ``Q⁻¹(Ẑ)`` for d2c = DF@1) and ``nfe``.
         """
         nfe = self.default_nfe if nfe is None else nfe
-        if nfe not in (1, 2):
-            raise ValueError(f"Discrete Forcing runs 2 function evaluations (or 1 for its coarse pass), got nfe={nfe}")
+        if isinstance(nfe, bool) or not isinstance(nfe, int) or nfe < 1 or (nfe > 2 and self.config.order != "d2c"):
+            raise ValueError(f"Discrete Forcing runs 1 or 2 function evaluations (d2c: any k >= 1), got nfe={nfe} "
+                             f"for order {self.config.order}")
         eps = self.noise(context.batch_size, context.layers[0].device, generator)
         # Only the paths this order runs (d2d never runs the continuous branch, c2c never the discrete).
         paths = {"discrete": self.config.order != "c2c", "continuous": self.config.order != "d2d"}
@@ -192,7 +194,22 @@ class DiscreteForcingPolicy(ActionPolicy):
             return {"actions": coarse, "coarse": coarse, "nfe": 1}
         alpha = self.config.alpha
         src = eps if self.config.source == "gaussian" else (1 - alpha) * eps + alpha * coarse
-        return {"actions": self._continuous_step(context, src, tokens, kv), "coarse": coarse, "nfe": 2}
+        if nfe == 2:
+            return {"actions": self._continuous_step(context, src, tokens, kv), "coarse": coarse, "nfe": 2}
+        return {"actions": self._euler_from_source(context, src, tokens, kv, nfe - 1), "coarse": coarse, "nfe": nfe}
+
+    def _euler_from_source(self, context, src, tokens, kv_cache, steps: int) -> torch.Tensor:
+        """DF@k [dfx]: ``steps`` uniform Euler steps of the continuous branch from ``S`` along γ = 1 → 0,
+        ``x ← x − Δγ · f_c(x, γ)``. L_FM trains f_c at every γ of the path from S to A, so the finer path is
+        defined; one step of Δγ = 1 is DF@2's ``S − f_c(S, 1)``."""
+        b = src.shape[0]
+        companion = {"z": tokens, "rho": torch.zeros(b, device=src.device)} if self.model.branch_comm else {}
+        x, dt = src, 1.0 / steps
+        for i in range(steps):
+            gamma = torch.full((b,), 1.0 - i * dt, device=src.device)
+            _, v = self.model(context, x=x, gamma=gamma, kv_cache=kv_cache, **companion)
+            x = x - dt * v
+        return x
 
     def _sample_d2d(self, context, eps, kv, nfe: int, generator) -> dict:
         """Discrete → discrete (SPEC §6): pass 2 keeps pass 1's most confident half and re-predicts the rest."""

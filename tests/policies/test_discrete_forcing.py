@@ -181,3 +181,42 @@ def test_phase_split_per_order():
 def test_invalid_arguments_fail_clearly(kw, match):
     with pytest.raises(ValueError, match=match):
         df_policy(**kw)
+
+
+@pytest.mark.parametrize("k", [3, 5])
+def test_df_at_k_is_the_discrete_pass_then_k_minus_1_euler_steps_from_the_source(k):
+    """DF@k [dfx]: one discrete pass, then k − 1 uniform Euler steps of the continuous branch from
+    S = (1 − α)ε + α·Q⁻¹(Ẑ) along γ = 1 → 0, recomputed here by hand from the network's own velocities."""
+    torch.manual_seed(0)
+    policy = df_policy()
+    calls, gammas = count_calls(policy.model), []
+    policy.model.register_forward_pre_hook(
+        lambda m, a, kw: gammas.append(kw["gamma"][0].item()) if kw.get("gamma") is not None else None,
+        with_kwargs=True)
+    out = policy.sample(ctx(), nfe=k, generator=torch.Generator().manual_seed(0), use_cache=False)
+    assert len(calls) == k and out["nfe"] == k
+    assert gammas == pytest.approx([1 - i / (k - 1) for i in range(k - 1)])
+
+    two = policy.sample(ctx(), nfe=1, generator=torch.Generator().manual_seed(0), use_cache=False)
+    eps = policy.noise(4, "cpu", torch.Generator().manual_seed(0))
+    x = (1 - policy.config.alpha) * eps + policy.config.alpha * two["coarse"]
+    for i in range(k - 1):
+        _, v = policy.model(ctx(), x=x, gamma=torch.full((4,), 1 - i / (k - 1)))
+        x = x - v / (k - 1)
+    assert torch.allclose(out["actions"], x, atol=1e-6) and torch.equal(out["coarse"], two["coarse"])
+
+
+def test_one_euler_step_of_df_at_k_is_df_at_2_bit_for_bit():
+    """k = 2 is today's DF@2: the Euler path with one step of Δγ = 1 gives the same bits."""
+    policy = df_policy()
+    out = policy.sample(ctx(), nfe=2, generator=torch.Generator().manual_seed(0), use_cache=False)
+    eps = policy.noise(4, "cpu", torch.Generator().manual_seed(0))
+    src = (1 - policy.config.alpha) * eps + policy.config.alpha * out["coarse"]
+    tokens = policy.quantizer.encode(out["coarse"]).view(4, -1)
+    assert torch.equal(policy._euler_from_source(ctx(), src, tokens, None, 1), out["actions"])
+
+
+@pytest.mark.parametrize("order", ["d2d", "c2c"])
+def test_df_at_k_beyond_2_is_refused_for_orders_without_a_continuous_path(order):
+    with pytest.raises(ValueError, match="order " + order):
+        df_policy(order=order).sample(ctx(), nfe=3)

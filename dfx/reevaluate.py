@@ -80,7 +80,8 @@ def reevaluate(sweep: Path, latency=None, nfe=None, episodes_per_task: int | Non
     for run in sweep_runs(Path(sweep), where, rows):
         record = RunDir(run.path)
         cfg = OmegaConf.load(record.config_path)
-        wanted = checked_nfes(nfe, cfg.model.method, "nfe", df_order(cfg)) if exact_nfe else own_nfes(nfe, cfg.model.method)
+        method = cfg.model.method
+        wanted = checked_nfes(nfe, method, "nfe", df_order(cfg)) if exact_nfe else own_nfes(nfe, method)
         nfes = wanted or nfe_list(to_plain(cfg.eval.nfe), cfg.model.eval_nfe[0])
         episodes = episodes_per_task or cfg.eval.episodes_per_task  # None: the training evaluation's
         out = record.eval_path(results_name(latency, name, latency_mode, control_hz))

@@ -312,3 +312,23 @@ class ChunkDataModule(L.LightningDataModule):
 
     def val_dataloader(self) -> DataLoader:
         return self._loader(self.val_set, shuffle=False)
+
+
+def make_datamodule(cfg, root: Path) -> ChunkDataModule:
+    """A run's chunk data from its composed config, set up for fitting (one batch stream of ``max_steps``
+    batches): training builds it so, and so does anything that reads the run's split (dfx.diagnose)."""
+    data = ChunkDataModule(
+        root,
+        horizon=cfg.data.horizon,
+        batch_size=cfg.data.batch_size,
+        val_fraction=cfg.data.val_fraction,
+        state_dim=cfg.task.state_dim,
+        action_dim=cfg.task.action_dim,
+        num_workers=cfg.data.num_workers,
+        seed=cfg.seed,
+        steps=cfg.trainer.max_steps,
+        image_key=cfg.data.get("image_key"),
+        image_size=cfg.task.get("image_size"),
+    )
+    data.setup("fit")
+    return data

@@ -61,3 +61,12 @@ class TwinGoal:
 
     def close(self) -> None:
         self.env.close()
+
+
+def position_between(obs: np.ndarray) -> float:
+    """Where the hand (state[:3]) is along the axis through the two goals: f = (hand − midpoint) · axis /
+    (half the separation), 0 midway (where the demonstrations' mean heads and neither goal counts), ±1 at
+    reach-v3's goal (+1, state[-3:]) or its twin (−1, state[11:14])."""
+    goal, twin = obs[-3:], obs[TWIN_SLOTS]
+    half = (goal - twin) / 2
+    return float((obs[:3] - (goal + twin) / 2) @ half / (half @ half))

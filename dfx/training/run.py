@@ -16,7 +16,7 @@ import lightning as L
 from lightning.pytorch.utilities.exceptions import SIGTERMException
 from omegaconf import DictConfig, OmegaConf
 
-from dfx.data.datamodule import ChunkDataModule
+from dfx.data.datamodule import ChunkDataModule, make_datamodule  # noqa: F401 - make_datamodule re-exported
 from dfx.data.root import dataset_root  # noqa: F401 - re-exported (tests, older callers)
 from dfx.errors import ConfigError
 from dfx.identity import ARCHITECTURE_KEYS
@@ -143,25 +143,6 @@ def make_trainer(cfg: DictConfig, run_dir: Path, callbacks: list) -> L.Trainer:
         enable_progress_bar=True,  # the progress callback draws a bar or, with enable_progress_bar=false, a log line
         default_root_dir=str(run_dir),
     )
-
-
-def make_datamodule(cfg: DictConfig, root: Path) -> ChunkDataModule:
-    """The run's chunk data, set up for fitting (one batch stream of ``max_steps`` batches)."""
-    data = ChunkDataModule(
-        root,
-        horizon=cfg.data.horizon,
-        batch_size=cfg.data.batch_size,
-        val_fraction=cfg.data.val_fraction,
-        state_dim=cfg.task.state_dim,
-        action_dim=cfg.task.action_dim,
-        num_workers=cfg.data.num_workers,
-        seed=cfg.seed,
-        steps=cfg.trainer.max_steps,
-        image_key=cfg.data.get("image_key"),
-        image_size=cfg.task.get("image_size"),
-    )
-    data.setup("fit")
-    return data
 
 
 def make_module(cfg: DictConfig, data: ChunkDataModule) -> PolicyModule:

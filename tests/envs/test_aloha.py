@@ -57,11 +57,9 @@ def test_the_scripted_expert_writes_demonstrations_a_dfx_policy_trains_on_and_is
     # and DF's passes offline on its validation chunks.
     stages = run_script("scripts/aloha_stages.py", f"{run}@2", "--episodes", "2")
     assert "0/2 succeed; highest stage reached ≥1:" in stages and "physics faults 0" in stages
-    passes = run_script("scripts/df_passes.py", str(run), "--fm", str(run), "--batches", "1", check=False)
-    assert "a flow-matching run for --fm is needed" in passes  # --fm names a DF run: refused, not misread
-    passes = run_script("scripts/df_passes.py", str(run), "--batches", "1")
-    assert all(f"  {name} " in passes for name in ("DF@1", "DF@2", "DF@2, oracle tokens")), passes
-    assert "pass-1 tokens:" in passes and "jitter" in passes
+    passes = run_main("dfx.diagnose", f"run={run}", "nfe=[1,2]", "rollouts=false", "val_batches=1").stdout
+    assert "DF@1 on validation chunks: MSE" in passes and "DF@2 on validation chunks: MSE" in passes, passes
+    assert "pass-1 tokens" in passes and "DF@2 from oracle tokens MSE" in passes and "jitter" in passes
 
 
 def test_the_expert_transfers_the_cube_in_the_joint_scene():

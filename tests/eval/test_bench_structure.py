@@ -28,8 +28,8 @@ def test_calls_mode_times_each_model_at_each_nfe_into_calls_json(tmp_path):
     medians = json.loads((tmp_path / "calls.json").read_text())["p50_ms"]
     assert {m: sorted(n) for m, n in medians.items()} == {"df_tiny": ["1", "2"], "fm_tiny": ["1", "10", "2", "4"]}
     assert all(ms > 0 for nfes in medians.values() for ms in nfes.values())
-    bad = run_main("dfx.bench", "mode=calls", "models=[df_tiny]", "+calls_nfe.df_tiny=[3]", check=False)
-    assert bad.returncode == 1 and "calls_nfe.df_tiny=[3] has [3]" in bad.stderr
+    bad = run_main("dfx.bench", "mode=calls", "models=[df_tiny]", "+calls_nfe.df_tiny=[0]", check=False)
+    assert bad.returncode == 1 and "calls_nfe.df_tiny=[0] has [0]" in bad.stderr
 
 
 def test_passes_mode_times_each_pass_at_each_batch_size():

@@ -138,11 +138,26 @@ def aggregate(
             family_also = holm_line(also, list(also), "the readings the Δ columns do not show")
             standing += [*standing_lines(also, more, suites), *(["", family_also] if family_also else [])]
         standing += ["", STANDING_TEXT]
+    if spec.get("across") and paired and not vs_eval_file:  # differences between settings of one knob
+        from dfx.report.standing import ACROSS_TEXT, STANDING_TEXT, standing_lines
+
+        more = reference_keys(spec["across"], frame)
+        problems += unmatched_references("across", spec["across"], frame)
+        across = paired_columns(cells, more)
+        family_across = holm_line(across, list(across), "the readings across settings")
+        standing = [*(standing + [""] if standing else []), ACROSS_TEXT, "", *standing_lines(across, more, suites),
+                    *(["", family_across] if family_across else []), *([] if standing else ["", STANDING_TEXT])]
     if details is not None:
         details.update(spec=spec, frame=frame, suites=suites, paired=paired)
     paired_csv(frame, paired).to_csv(paths["csv"], index=False)
-    paths["md"].write_text(to_markdown(table, suites, spec["title"], problems, paired, refs, verdicts, reference,
-                                         environment_notes(runs), family, qualified, standing))
+    md = to_markdown(table, suites, spec["title"], problems, paired, refs, verdicts, reference,
+                     environment_notes(runs), family, qualified, standing)
+    if not eval_file and not vs_eval_file:  # how each row fails, where its runs were diagnosed
+        from dfx.report.diagnoses import diagnosis_lines
+
+        diagnosis = diagnosis_lines([r for r in runs if r.done])
+        md += "\n" + "\n".join(diagnosis) + "\n" if diagnosis else ""
+    paths["md"].write_text(md)
     paths["tex"].write_text(to_latex(table, suites, spec["title"]))
     paths["tasks"] = out_dir / f"{name}-tasks.md"
     paths["tasks"].write_text(to_task_markdown(cells, suites, spec["title"]))

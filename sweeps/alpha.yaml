@@ -11,6 +11,8 @@ table:
   include_rows: {model=df_small: alpha=0.3}
   include_suites: [hard_mixed, twin]
   delta_vs: alpha=0.3       # the paper's default
+  across:                   # the step the Δ columns do not show: does success fall on from 0.5 to 0.7?
+    alpha=0.7@2: alpha=0.5@2
   paper_source: "Table 7, LIBERO-Long"
   paper:
     alpha=0.5: -2.0

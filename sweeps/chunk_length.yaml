@@ -36,6 +36,20 @@ table:
     data.horizon=16,model=regression: data.horizon=16,model=df_small@2
     data.horizon=32,model=fm_small: data.horizon=32,model=df_small@2
     data.horizon=32,model=regression: data.horizon=32,model=df_small@2
+  # across H: each row against the same row and NFE at the next shorter H (does it grow or fall with H?)
+  across:
+    data.horizon=16,model=df_small@2: data.horizon=8,model=df_small@2
+    data.horizon=16,model=fm_small@10: data.horizon=8,model=fm_small@10
+    data.horizon=16,model=fm_small@4: data.horizon=8,model=fm_small@4
+    data.horizon=16,model=fm_small@2: data.horizon=8,model=fm_small@2
+    data.horizon=16,model=fm_small@1: data.horizon=8,model=fm_small@1
+    data.horizon=16,model=regression@1: data.horizon=8,model=regression@1
+    data.horizon=32,model=df_small@2: data.horizon=16,model=df_small@2
+    data.horizon=32,model=fm_small@10: data.horizon=16,model=fm_small@10
+    data.horizon=32,model=fm_small@4: data.horizon=16,model=fm_small@4
+    data.horizon=32,model=fm_small@2: data.horizon=16,model=fm_small@2
+    data.horizon=32,model=fm_small@1: data.horizon=16,model=fm_small@1
+    data.horizon=32,model=regression@1: data.horizon=16,model=regression@1
   title: "Chunk length H (success rate, mean over seeds, 95% CI; Δ vs the baseline at NFE 10 with the same H)"
 hydra:
   mode: MULTIRUN

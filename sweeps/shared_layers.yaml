@@ -13,6 +13,9 @@ table:
   include_rows: {model=df_small: shared_layers=1}
   include_suites: [hard_mixed, twin]
   delta_vs: shared_layers=1 # df_small's default L_s
+  across:                   # the steps the Δ columns do not show
+    shared_layers=3@2: shared_layers=2@2
+    shared_layers=4@2: shared_layers=3@2
   title: "Shared layers L_s of L=4 (success rate, mean over seeds, 95% CI)"
   paper_source: "Table 6, LIBERO-Long, vs 2 of 24"
   paper:                        # each of our L_s against the paper's row of the nearest fraction of L

@@ -210,7 +210,7 @@ def test_a_row_may_stand_in_for_another_sweeps_identical_runs_and_is_refused_whe
     rows = {line.split(" | ")[0].strip("| "): line for line in table}
     assert set(rows) == {"shared_layers=0", "shared_layers=1"}
     assert "| ref |" in rows["shared_layers=1"] and "-5.0 [" in rows["shared_layers=0"]
-    assert "missing" not in md
+    assert "missing:" not in md  # (field_twin, twin's reference, is not in this fixture: named as not included)
 
     # a run trained before a key existed (its config lacks eval.latency_mode) did what the default does
     older = main / "hard_mixed" / "model=df_small" / "seed=0" / "config.yaml"
@@ -255,7 +255,7 @@ def test_included_runs_are_filtered_by_suite_and_checked_against_the_sweep_that_
             (run / ".hydra" / "overrides.yaml").write_text(yaml.safe_dump(overrides))
             OmegaConf.save(compose_sweep("main", overrides), run / "config.yaml", resolve=True)
     spec = sweep_table_spec(scaling)
-    assert spec["include_suites"] == ["hard_mixed"]
+    assert spec["include_suites"] == ["hard_mixed", "twin"]
     taken = [(r.row, r.suite) for r in sweep_runs(scaling, spec)]
     assert taken == [("model=df_small", "hard_mixed")]  # not mt10's, not a row scaling does not take
 
@@ -370,18 +370,20 @@ def test_the_reading_says_where_the_reference_row_stands_against_each_row(tmp_pa
         write_run(sweep, "variant=same", seed, {"a": ref})
     write_run(sweep, "variant=pilot", 0, {"a": [0] + [1] * 24 + [0] * 5 + [1] + [0] * 19})  # one seed: marked
     md = aggregate(sweep)["md"].read_text()
-    line = next(x for x in md.split("#### Where the reference row stands")[1].splitlines() if x.startswith("- toy"))
-    assert line.startswith("- toy: variant=ref@10 is **above** variant=down@10 (-12.0 [-12.0, -12.0]); **not "
-                           "separated from** variant=pilot@10 (+0.0 [-")
-    assert line.endswith("], n=1), variant=same@10 (+0.0 [+0.0, +0.0]); **below** variant=up@10 (+8.0 [+8.0, +8.0]).")
+    line = next(x for x in md.split("#### Readings")[1].splitlines() if x.startswith("- toy"))
+    assert line.startswith("- toy: variant=ref@10 is **above** variant=down@10 (-12.0 [-12.0, -12.0]; Holm: holds); "
+                           "**not separated from** variant=pilot@10 (+0.0 [-")
+    assert line.endswith("], n=1), variant=same@10 (+0.0 [+0.0, +0.0]); **below** variant=up@10 (+8.0 [+8.0, +8.0]; "
+                         "Holm: holds).")
     spec = yaml.safe_load((sweep / "multirun.yaml").read_text())  # per-row references: one line per reference
     spec["table"]["delta_vs"] = {"variant=up": "variant=ref@10", "variant=down": "variant=same@10",
                                  "variant=pilot": "variant=same@10"}
     (sweep / "multirun.yaml").write_text(yaml.safe_dump(spec, sort_keys=False))  # lines in the order named
-    lines = [x for x in aggregate(sweep)["md"].read_text().split("#### Where the reference row stands")[1]
+    lines = [x for x in aggregate(sweep)["md"].read_text().split("#### Readings")[1]
              .splitlines() if x.startswith("- toy")]
-    assert lines[0] == "- toy: variant=ref@10 is **below** variant=up@10 (+8.0 [+8.0, +8.0])."
-    assert lines[1].startswith("- toy: variant=same@10 is **above** variant=down@10 (-12.0 [-12.0, -12.0]); "
+    assert lines[0] == "- toy: variant=ref@10 is **below** variant=up@10 (+8.0 [+8.0, +8.0]; Holm: holds)."
+    assert lines[1].startswith("- toy: variant=same@10 is **above** variant=down@10 (-12.0 [-12.0, -12.0]; "
+                               "Holm: holds); "
                                "**not separated from** variant=pilot@10 (+0.0 [-")
     assert len(lines) == 2
 
@@ -402,11 +404,11 @@ def test_standing_vs_adds_readings_against_rows_the_cells_delta_is_not_taken_aga
                                   "standing_vs": {"variant=down": "variant=up@10", "variant=same": "variant=up@10"}})
     write_ref_up_down(sweep, seeds=3, same=True)
     md = aggregate(sweep)["md"].read_text()
-    reading = md.split("#### Where the reference row stands")[1]
+    reading = md.split("#### Readings")[1]
     lines = [x for x in reading.splitlines() if x.startswith("- toy")]
     assert lines[0].startswith("- toy: variant=ref@10 is **above** variant=down@10 (-12.0")
-    assert lines[1] == ("- toy: variant=up@10 is **above** variant=down@10 (-20.0 [-20.0, -20.0]), "
-                        "variant=same@10 (-8.0 [-8.0, -8.0]).")
+    assert lines[1] == ("- toy: variant=up@10 is **above** variant=down@10 (-20.0 [-20.0, -20.0]; Holm: holds), "
+                        "variant=same@10 (-8.0 [-8.0, -8.0]; Holm: holds).")
     assert len(lines) == 2
     assert "Holm over the 2 comparisons of the readings the Δ columns do not show" in reading
     header = next(line for line in md.splitlines() if line.startswith("| run")).split(" | ")
@@ -510,3 +512,37 @@ def test_a_table_with_a_bench_file_shows_each_rows_batch_1_call(tmp_path, monkey
     header = [c.strip() for c in next(line for line in md.splitlines() if line.startswith("| run")).split("|")]
     row = [c.strip() for c in next(line for line in md.splitlines() if "variant=new" in line).split("|")]
     assert row[header.index("batch-1 call ms")] == "12.5" and "Batch-1 call:" in md
+
+
+def test_a_difference_between_settings_of_a_knob_is_read_as_their_paired_delta(tmp_path):
+    """``table.across``: α = 0.7 against α = 0.5 (not two cells side by side), a row named with @nfe pairing
+    that NFE only, with its own Holm line; the cells' Δ stay against the table's reference."""
+    sweep = tmp_path / "toy"
+    write_multirun(sweep, "toy", {"delta_vs": "variant=ref", "title": "toy table",
+                                  "across": {"variant=down@10": "variant=up@10"}})
+    write_ref_up_down(sweep, seeds=3)
+    md = aggregate(sweep)["md"].read_text()
+    reading = md.split("#### Readings")[1]
+    assert "Across a knob's settings" in reading
+    lines = [x for x in reading.splitlines() if x.startswith("- toy")]
+    assert lines == ["- toy: variant=up@10 is **above** variant=down@10 (-20.0 [-20.0, -20.0]; Holm: holds)."]
+    assert "Holm over the 1 comparisons of the readings across settings" in reading
+
+
+def test_a_tables_diagnosed_runs_say_how_each_row_fails(tmp_path):
+    """Runs with ``evals/diagnose.json`` (dfx.diagnose) add a block per row and NFE: successes replayed, goal
+    choice summed over seeds, chunk figures averaged; rows without the file are left out of it."""
+    sweep = tmp_path / "toy"
+    write_multirun(sweep, "toy", {"delta_vs": "variant=ref", "title": "toy table"})
+    write_ref_up_down(sweep, seeds=2)
+    for seed, (picks, median, between, mse) in enumerate([(40, 10.0, 3, 0.01), (30, 14.0, 1, 0.03)]):
+        rollouts = {"episodes": 50, "successes": 25, "differs_from_record": seed, "picks_a_goal": picks,
+                    "median_pick_step": median, "failures": 25, "failures_between_goals": between}
+        chunks = {"mse": mse, "jitter_vs_demos": 2.0 + seed, "token_exact": 0.5}
+        (sweep / "variant=ref" / f"seed={seed}" / "evals").mkdir()
+        (sweep / "variant=ref" / f"seed={seed}" / "evals" / "diagnose.json").write_text(
+            json.dumps({"by_nfe": {"10": {"rollouts": rollouts, "chunks": chunks}}}))
+    md = aggregate(sweep)["md"].read_text()
+    block = md.split("#### How each row fails")[1]
+    rows = [line for line in block.splitlines() if line.startswith("| variant=")]
+    assert rows == ["| variant=ref | 10 | toy | 2 | 50/100 | 1 | 70% | 12 | 4/50 | 0.0200 | 2.5 | 0.500 |"]

@@ -120,7 +120,7 @@ def row_key(name: str, frame: pd.DataFrame) -> tuple[str, int] | None:
 
 
 def reference_pairs(delta_vs) -> list[tuple[str | None, str]]:
-    """``table.delta_vs`` (or ``standing_vs``) as (row or None for every row, reference name) pairs."""
+    """``table.delta_vs`` (or ``standing_vs``, ``across``) as (row or None for every row, reference name) pairs."""
     if not delta_vs:
         return []
     return list(delta_vs.items()) if isinstance(delta_vs, dict) else [(None, delta_vs)]
@@ -136,8 +136,9 @@ def reference_keys(delta_vs, frame: pd.DataFrame) -> dict[tuple[str, int], tuple
         ref = row_key(ref_name, frame)
         if ref is None:
             continue
-        for key in keys:
-            if key != ref and (row is None or key[0] == row):
+        name, _, nfe = str(row).partition("@") if row is not None else (None, "", "")
+        for key in keys:  # a row named with @nfe (``alpha=0.7@2``) is that NFE's only
+            if key != ref and (row is None or (key[0] == name and (not nfe or key[1] == int(nfe)))):
                 out[key] = ref
     return out
 

@@ -265,7 +265,7 @@ def launched_config_name(sweep_dir: Path) -> str | None:
 
 
 # what a sweep's ``table`` block may say (dfx.aggregate, dfx.report.*, dfx.results read them)
-TABLE_KEYS = ("title", "include", "include_rows", "include_suites", "delta_vs", "standing", "standing_vs",
+TABLE_KEYS = ("title", "include", "include_rows", "include_suites", "delta_vs", "standing", "standing_vs", "across",
               "qualify", "paper", "paper_source", "extra_eval", "bench", "plot", "evaluations")
 
 

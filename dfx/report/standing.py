@@ -28,9 +28,20 @@ def side(paired) -> str:
     return "above" if hi < 0 else "below" if lo > 0 else "not separated from"
 
 
+def survives_holm(paired: dict, alpha: float = 0.05) -> dict:
+    """(row, nfe, suite) → whether that Δ stays separated under Holm's correction over every comparison in
+    ``paired`` (the family its Holm line counts)."""
+    from dfx.eval.paired import holm
+
+    adjusted = holm({k: p.p_value for k, p in paired.items() if not math.isnan(p.p_value)})
+    return {k: p < alpha for k, p in adjusted.items()}
+
+
 def standing_lines(paired: dict, refs: dict, suites: list[str]) -> list[str]:
     """One Markdown bullet per suite and reference; ``paired`` maps (row, nfe, suite) → Paired (fractions),
-    ``refs`` (row, nfe) → the (row, nfe) that row's Δ is taken against."""
+    ``refs`` (row, nfe) → the (row, nfe) that row's Δ is taken against. Every row the reference is above or
+    below says whether that separation holds under Holm over ``paired``."""
+    holds = survives_holm(paired)
     lines = []
     for suite in suites:
         for ref in dict.fromkeys(refs.values()):  # in the order the table names them
@@ -39,8 +50,10 @@ def standing_lines(paired: dict, refs: dict, suites: list[str]) -> list[str]:
                         and not (math.isnan(p.delta) or math.isnan(p.ci[0]))]
             for (row, nfe, _), p in sorted(measured, key=lambda kv: kv[1].delta):
                 seeds = "" if p.seeds == FULL_SEEDS else f", n={p.seeds}"
-                groups[side(p)].append(
-                    f"{row}@{nfe} ({100 * p.delta:+.1f} [{100 * p.ci[0]:+.1f}, {100 * p.ci[1]:+.1f}]{seeds})")
+                word = side(p)
+                holm = "" if word == GROUPS[1] else "; Holm: holds" if holds.get((row, nfe, suite)) else "; Holm: lost"
+                groups[word].append(
+                    f"{row}@{nfe} ({100 * p.delta:+.1f} [{100 * p.ci[0]:+.1f}, {100 * p.ci[1]:+.1f}]{seeds}{holm})")
             parts = [f"**{word}** {', '.join(items)}" for word, items in groups.items() if items]
             if parts:
                 lines.append(f"- {suite}: {ref[0]}@{ref[1]} is " + "; ".join(parts) + ".")
@@ -48,4 +61,9 @@ def standing_lines(paired: dict, refs: dict, suites: list[str]) -> list[str]:
 
 
 STANDING_TEXT = ("Above / below: the row's paired Δ against the reference has a 95% interval wholly under / over "
-                 "0; not separated: the interval contains 0. Rows in order of Δ; (n=k): on k seeds, provisional.")
+                 "0; not separated: the interval contains 0. Holm: holds / lost: whether that separation stays "
+                 "under Holm's correction over the comparisons its Holm line counts. Rows in order of Δ; (n=k): "
+                 "on k seeds, provisional.")
+ACROSS_TEXT = ("Across a knob's settings (`table.across`): each row against the same row at another setting of the "
+               "knob, paired by training seed and evaluation episode: a difference between settings is this Δ, "
+               "never two cells side by side.")

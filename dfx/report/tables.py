@@ -168,7 +168,8 @@ def to_markdown(table, suites, title, problems, paired=None, refs=None, verdicts
     if qualified:
         lines += ["", "#### Does the suite qualify?", "", *qualified]
     if standing:
-        lines += ["", "#### Where the reference row stands", "", *standing]
+        lines += ["", "#### Readings", "",
+                  *standing]
     if family:
         lines += ["", family]
     if problems:

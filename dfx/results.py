@@ -55,8 +55,10 @@ def pct(x: float) -> str:
 def glance_rows(name: str, details: dict) -> list[list[str]]:
     """One line per (paper claim, suite) of a sweep: the paper's Δ, dfx's, its seeds and the verdict."""
     from dfx.report.cells import row_key
+    from dfx.report.standing import survives_holm
     from dfx.report.verdict import show_claim, verdict
 
+    holds = survives_holm(details["paired"])  # over the table's comparisons, as its Holm line
     rows = []
     for claim_name, claim in (details["spec"].get("paper") or {}).items():
         key = row_key(claim_name, details["frame"])
@@ -65,8 +67,9 @@ def glance_rows(name: str, details: dict) -> list[list[str]]:
             if p is None or math.isnan(p.delta):
                 continue
             lo, hi = p.ci
+            holm = "—" if lo <= 0 <= hi else "holds" if holds.get((*key, suite)) else "lost"
             rows.append([name, claim_name, suite, show_claim(claim), f"{pct(p.delta)} [{pct(lo)}, {pct(hi)}]",
-                         str(p.seeds), verdict(claim, p) + (" (provisional)" if p.seeds < 3 else "")])
+                         str(p.seeds), verdict(claim, p) + (" (provisional)" if p.seeds < 3 else ""), holm])
     return rows
 
 
@@ -185,8 +188,10 @@ def _render(root: Path) -> str:
             glance += rows
     parts = [HEADER]
     parts.append("## At a glance\n\nEach row of a table that the paper also reports, against the paper's Δ "
-                 "(verdict rule under the table it comes from; seeds: training seeds paired).\n\n"
-                 + (markdown_table(["table", "row", "suite", "paper Δ", "dfx Δ [95% CI]", "seeds", "verdict"], glance)
+                 "(verdict rule under the table it comes from; seeds: training seeds paired; Holm: whether an interval that "
+                 "excludes 0 stays separated under Holm over its table's comparisons, — where it contains 0).\n\n"
+                 + (markdown_table(["table", "row", "suite", "paper Δ", "dfx Δ [95% CI]", "seeds", "verdict",
+                                    "Holm (its table)"], glance)
                     if glance else "No recorded table has a paper claim yet.") + "\n")
     coverage = root / "coverage.md"
     parts.append(

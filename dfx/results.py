@@ -67,7 +67,8 @@ def glance_rows(name: str, details: dict) -> list[list[str]]:
             if p is None or math.isnan(p.delta):
                 continue
             lo, hi = p.ci
-            holm = "—" if lo <= 0 <= hi else "holds" if holds.get((*key, suite)) else "lost"
+            holm = ("—" if lo <= 0 <= hi else "untested (1 seed)" if p.seeds < 2
+                    else "holds" if holds.get((*key, suite)) else "lost")
             rows.append([name, claim_name, suite, show_claim(claim), f"{pct(p.delta)} [{pct(lo)}, {pct(hi)}]",
                          str(p.seeds), verdict(claim, p) + (" (provisional)" if p.seeds < 3 else ""), holm])
     return rows
@@ -188,8 +189,9 @@ def _render(root: Path) -> str:
             glance += rows
     parts = [HEADER]
     parts.append("## At a glance\n\nEach row of a table that the paper also reports, against the paper's Δ "
-                 "(verdict rule under the table it comes from; seeds: training seeds paired; Holm: whether an interval that "
-                 "excludes 0 stays separated under Holm over its table's comparisons, — where it contains 0).\n\n"
+                 "(verdict rule under the table it comes from; seeds: training seeds paired; Holm: whether an "
+                 "interval that excludes 0 stays separated under Holm over its table's comparisons, — where it "
+                 "contains 0).\n\n"
                  + (markdown_table(["table", "row", "suite", "paper Δ", "dfx Δ [95% CI]", "seeds", "verdict",
                                     "Holm (its table)"], glance)
                     if glance else "No recorded table has a paper claim yet.") + "\n")

@@ -16,7 +16,8 @@ in the row is paired with the same episode of seed s in the reference.
 - ``p_value``: two-sided one-sample t-test of Δ_s = 0 (for Holm's family-wise correction per table).
 - ``p_improvement``: rliable's probability of improvement, P(row > ref): per task, the share of
   (row seed, ref seed) pairs whose success rates are ordered row > ref (ties count 1/2), averaged
-  over tasks.
+  over tasks, over the seeds Δ pairs (those both rows have, on their common evaluation episodes): a
+  seed only one row has (main's 5 against a table's 3) would weigh in P and not in Δ.
 - ``mde80``: the smallest |Δ| a two-sided 5% t-test detects with 80% power at this size and spread,
   (t₀.₉₇₅ + t₀.₈) × SE, SE = sd(Δ_s)/√n.
 
@@ -74,6 +75,18 @@ def probability_of_improvement(row: dict[str, dict[str, float]], ref: dict[str, 
         wins = sum((x > y) + 0.5 * (x == y) for x in xs for y in ys)
         per_task.append(wins / (len(xs) * len(ys)))
     return float(np.mean(per_task)) if per_task else math.nan
+
+
+def paired_rates(row: Episodes, ref: Episodes) -> tuple[dict, dict]:
+    """(row, ref) success rates (seed → task → rate) over the seeds, tasks and episodes both have: what Δ pairs."""
+    out_row, out_ref = {}, {}
+    for seed in set(row) & set(ref):
+        for task in set(row[seed]) & set(ref[seed]):
+            common = set(row[seed][task]) & set(ref[seed][task])
+            if common:
+                out_row.setdefault(seed, {})[task] = float(np.mean([row[seed][task][e] for e in common]))
+                out_ref.setdefault(seed, {})[task] = float(np.mean([ref[seed][task][e] for e in common]))
+    return out_row, out_ref
 
 
 def rates(episodes: Episodes) -> dict[str, dict[str, float]]:
@@ -134,7 +147,7 @@ def paired_delta(row: Episodes, ref: Episodes, n_resamples: int = 4000, seed: in
         delta=delta,
         ci=ci,
         se=se,
-        p_improvement=probability_of_improvement(rates(row), rates(ref)),
+        p_improvement=probability_of_improvement(*paired_rates(row, ref)),
         mde80=mde,
         seeds=len(per_seed),
         episodes=sum(x.size for x, _ in pairs[0]),

@@ -51,7 +51,8 @@ def standing_lines(paired: dict, refs: dict, suites: list[str]) -> list[str]:
             for (row, nfe, _), p in sorted(measured, key=lambda kv: kv[1].delta):
                 seeds = "" if p.seeds == FULL_SEEDS else f", n={p.seeds}"
                 word = side(p)
-                holm = "" if word == GROUPS[1] else "; Holm: holds" if holds.get((row, nfe, suite)) else "; Holm: lost"
+                holm = ("" if word == GROUPS[1] else "; Holm: untested (1 seed)" if p.seeds < 2
+                        else "; Holm: holds" if holds.get((row, nfe, suite)) else "; Holm: lost")
                 groups[word].append(
                     f"{row}@{nfe} ({100 * p.delta:+.1f} [{100 * p.ci[0]:+.1f}, {100 * p.ci[1]:+.1f}]{seeds}{holm})")
             parts = [f"**{word}** {', '.join(items)}" for word, items in groups.items() if items]

@@ -148,7 +148,8 @@ def to_markdown(table, suites, title, problems, paired=None, refs=None, verdicts
             f"Δ: paired difference to {reference or reference_text(refs)} of the same suite, in points (same seed "
             "index, same evaluation seeds, episode by episode), with the 95% Student-t interval over the per-seed "
             "paired Δ (its coverage measured by `python -m dfx.coverage`; one seed: the episode bootstrap of that "
-            "seed, provisional). P(>ref): rliable's probability of improvement over per-seed task success rates. "
+            "seed, provisional). P(>ref): rliable's probability of improvement over per-seed task success rates, "
+            "on the seeds and episodes the Δ pairs. "
             "Smallest Δ detectable with 80% power ((t₀.₉₇₅ + t₀.₈) × the standard error of the per-seed Δ):",
             *power_lines(paired),
         ]

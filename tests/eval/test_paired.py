@@ -108,3 +108,13 @@ def test_the_coverage_simulation_uses_the_tables_interval_and_keeps_95_percent()
         assert (lo, hi) == pytest.approx((per_seed.mean() - half, per_seed.mean() + half))
     c = coverage(3, 0.16, reps=400, boot_reps=0, rng=np.random.default_rng(1))
     assert 0.928 <= c["t"] <= 0.972 and c["spread"] > 0.05
+
+
+def test_probability_of_improvement_pools_the_seeds_delta_pairs_only():
+    """A seed only the row has (main's seeds 3-4 beside a 3-seed table) weighs in neither Δ nor P(>ref)."""
+    ref = episodes({"0": {"a": [1, 0]}, "1": {"a": [0, 0]}})
+    row = episodes({"0": {"a": [1, 1]}, "1": {"a": [1, 0]}})
+    extra = episodes({"0": {"a": [1, 1]}, "1": {"a": [1, 0]}, "9": {"a": [0, 0]}})
+    assert paired_delta(extra, ref).p_improvement == paired_delta(row, ref).p_improvement
+    # row 1.0, 0.5 against ref 0.5, 0.0: (>, >, tie, >) → 3.5 / 4
+    assert paired_delta(row, ref).p_improvement == 0.875

@@ -200,7 +200,9 @@ def _render(root: Path) -> str:
         "## Statistics\n\nA row's Δ is paired with its reference row by training seed and evaluation episode; "
         "its 95% interval is Student-t over the per-seed paired Δ (training seeds are what is replicated). "
         "Its coverage at a true Δ of 0, simulated by `python -m dfx.coverage` for 3 and 5 seeds and a "
-        "seed × method effect from none to extreme, next to the two-stage bootstrap the tables used before:\n\n"
+        "seed × method effect from none to extreme, next to the two-stage bootstrap the tables used before; "
+        "then, where the per-seed Δ are not symmetric (a row seed that trains worse now and then, a reference at "
+        "the ceiling), its coverage of the expected Δ and what the tables' ‡ flag says about it:\n\n"
         + (coverage.read_text().strip() if coverage.is_file() else "(not recorded yet: `python -m dfx.coverage > "
            "results/coverage.md`)") + "\n")
     parts += sections

@@ -93,6 +93,25 @@ def rates(episodes: Episodes) -> dict[str, dict[str, float]]:
     return {s: {t: float(np.mean(list(e.values()))) for t, e in tasks.items() if e} for s, tasks in episodes.items()}
 
 
+LOPSIDED_GAP, LOPSIDED_RATIO = 0.10, 3.0
+LOPSIDED_RULE = ("one seed's Δ lies more than 10 points from the median of the others and more than 3× as far as "
+                 "the others' range")
+
+
+def lopsided(per_seed) -> bool:
+    """Whether one seed's Δ sits apart from the rest (``LOPSIDED_RULE``): the case where a t interval over
+    per-seed Δ leans on symmetry it may not have (``python -m dfx.coverage`` measures both cases)."""
+    x = np.asarray(per_seed, dtype=float)
+    if x.size < 3:
+        return False
+    for i in range(x.size):
+        others = np.delete(x, i)
+        gap = abs(x[i] - np.median(others))
+        if gap > LOPSIDED_GAP and gap > LOPSIDED_RATIO * (others.max() - others.min()):
+            return True
+    return False
+
+
 def t_interval(values, level: float = 0.95) -> tuple[float, tuple[float, float], float, float, float]:
     """(mean, interval, SE, two-sided p of mean = 0, detectable Δ at 80% power) of per-seed values, t with
     n − 1 degrees of freedom; NaN where n < 2."""

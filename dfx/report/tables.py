@@ -55,7 +55,10 @@ def render(value, key) -> str:
         if value is None or math.isnan(value.delta):
             return "—"
         lo, hi = value.ci
-        return f"{100 * value.delta:+.1f} [{100 * lo:+.1f}, {100 * hi:+.1f}]"
+        from dfx.eval.paired import lopsided
+
+        mark = " ‡" if lopsided(value.per_seed) else ""  # one seed apart from the rest (dfx.coverage)
+        return f"{100 * value.delta:+.1f} [{100 * lo:+.1f}, {100 * hi:+.1f}]{mark}"
     if key.startswith("p_imp:"):
         return "—" if value is None or math.isnan(value) else f"{value:.2f}"
     if key == "average":
@@ -149,7 +152,8 @@ def to_markdown(table, suites, title, problems, paired=None, refs=None, verdicts
             "index, same evaluation seeds, episode by episode), with the 95% Student-t interval over the per-seed "
             "paired Δ (its coverage measured by `python -m dfx.coverage`; one seed: the episode bootstrap of that "
             "seed, provisional). P(>ref): rliable's probability of improvement over per-seed task success rates, "
-            "on the seeds and episodes the Δ pairs. "
+            "on the seeds and episodes the Δ pairs. ‡: one seed's Δ lies apart from the others (the rule and what "
+            "it means for the interval's coverage: RESULTS.md, Statistics). "
             "Smallest Δ detectable with 80% power ((t₀.₉₇₅ + t₀.₈) × the standard error of the per-seed Δ):",
             *power_lines(paired),
         ]

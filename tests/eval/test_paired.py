@@ -118,3 +118,23 @@ def test_probability_of_improvement_pools_the_seeds_delta_pairs_only():
     assert paired_delta(extra, ref).p_improvement == paired_delta(row, ref).p_improvement
     # row 1.0, 0.5 against ref 0.5, 0.0: (>, >, tie, >) → 3.5 / 4
     assert paired_delta(row, ref).p_improvement == 0.875
+
+
+def test_a_seed_apart_from_the_rest_is_flagged_by_the_stated_rule():
+    from dfx.eval.paired import lopsided
+
+    assert lopsided([0.00, 0.01, -0.15])  # 15 points from the others' median, they span 1
+    assert not lopsided([0.00, 0.07, -0.15])  # 18.5 points away, but the others span 7: under 3× as far
+    assert not lopsided([0.00, 0.01, -0.08])  # under 10 points
+    assert not lopsided([0.00, -0.15])  # two seeds: no "rest" to stand apart from
+    assert lopsided([0.02, 0.00, 0.01, 0.03, -0.20])
+
+
+def test_the_skewed_scenarios_have_a_negative_truth_and_the_flag_splits_coverage():
+    """One seed in three worse by 2 logits: the expected Δ is negative; flagged samples hold the bad seed and
+    their t interval is wide, unflagged ones often miss it (the coverage the page shows)."""
+    from dfx.coverage import skewed_coverage
+
+    c = skewed_coverage(3, 0.0, reps=300, rng=np.random.default_rng(0), bad_share=1 / 3, bad_logits=2.0)
+    assert c["truth"] < -0.08 and 0.3 < c["flagged"] < 0.9
+    assert c["t_flagged"] > 0.95 > c["t"] > c["t_unflagged"]

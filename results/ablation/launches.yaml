@@ -1,0 +1,25 @@
+- time: '2026-12-22T12:46:30'
+  runs:
+  - - seed=0
+    - task=twin
+    - variant=d2d
+- time: '2026-12-22T12:46:51'
+  runs:
+  - - seed=0
+    - task=twin
+    - variant=c2c
+- time: '2026-12-22T13:19:04'
+  runs:
+  - - seed=0
+    - task=twin
+    - variant=c2c
+- time: '2026-12-22T13:19:37'
+  runs:
+  - - seed=0
+    - task=twin
+    - variant=d2d
+- time: '2026-12-22T13:20:12'
+  runs:
+  - - seed=0
+    - task=twin
+    - variant=no_guided_source

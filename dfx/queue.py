@@ -50,9 +50,9 @@ def grid(name: str, overrides: list[str]) -> list[list[str]]:
 
 def finished_runs(sweep_dir: Path) -> dict:
     """The finished runs under ``sweep_dir`` by ``run_key`` (the ``done`` marker training skips a run by)."""
-    from dfx.rundir import RunDir
+    from dfx.rundir import RunDir, staged
 
-    runs = [RunDir(h.parent) for h in sweep_dir.rglob(".hydra")]
+    runs = [RunDir(h.parent) for h in sweep_dir.rglob(".hydra") if not staged(h)]
     finished = {}
     for run in runs:
         if run.done and run.config_path.is_file():

@@ -10,7 +10,10 @@ reads it as it reads ``outputs/``):
     evals/<name>.json.gz    later re-evaluations     commit.txt       the dfx commit it trained at
     done
 
-plus the sweep's ``multirun.yaml`` and ``launches.yaml``. Copying again replaces a run's record only
+plus the sweep's ``multirun.yaml`` and ``launches.yaml``. A run's record is assembled beside its folder and
+renamed into place, ``done`` last, so a record killed at any point leaves the old record or the whole new
+one; records into one results folder run one after the other (a lock), so each merges the other's launches.
+Copying again replaces a run's record only
 when its source changed, and wholly when the run was trained again (another ``done`` time), so that no
 evaluation of the old training stays beside the new one; runs that are not finished are listed and left
 out. ``launches.yaml`` is merged, not replaced: a sweep resumed on a fresh machine (its outputs/ gone) must
@@ -54,24 +57,47 @@ def write_gz(source: Path, target: Path) -> None:
 
 
 def record_run(run: RunDir, target: Path) -> None:
+    """The run's record assembled beside ``target`` and renamed into place, ``done`` last: a record killed at
+    any point leaves the old record (or none) or the whole new one, never a ``done`` without its files."""
     from dfx.atomic import write_text
 
-    if (target / DONE).is_file() and (target / DONE).read_bytes() != (run.path / DONE).read_bytes():
-        # another training of this run (retrained, e.g. at a new lr): none of the old record's files belong to it
-        shutil.rmtree(target)
+    restore_interrupted(target)
+    partial, old = target.with_name(f".partial-{target.name}"), target.with_name(f".old-{target.name}")
+    if partial.exists():
+        shutil.rmtree(partial)
+    same_training = (target / DONE).is_file() and (target / DONE).read_bytes() == (run.path / DONE).read_bytes()
+    if same_training:  # evaluations recorded before stay (a re-evaluation made elsewhere); the run's own replace theirs
+        shutil.copytree(target, partial)
+        (partial / DONE).unlink()
+    # else another training of this run (retrained, e.g. at a new lr): none of the old record's files belong to it
     for name in PLAIN:
-        if (run.path / name).is_file():
-            (target / name).parent.mkdir(parents=True, exist_ok=True)
-            shutil.copyfile(run.path / name, target / name)
+        if name != DONE and (run.path / name).is_file():
+            (partial / name).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copyfile(run.path / name, partial / name)
     if run.results_path.is_file():
-        write_gz(run.results_path, target / f"{RESULTS}.gz")
+        write_gz(run.results_path, partial / f"{RESULTS}.gz")
     for ev in sorted((run.path / "evals").glob("*.json")):
-        write_gz(ev, target / "evals" / f"{ev.name}.gz")
-    if not (run.path / COMMIT).is_file() and (target / COMMIT).is_file():
-        return  # a run from before commit.txt: its first record guessed closest (the folder has moved on since)
-    commit = commit_of(run)
+        write_gz(ev, partial / "evals" / f"{ev.name}.gz")
+    keep_guess = not (run.path / COMMIT).is_file() and (target / COMMIT).is_file() and same_training
+    commit = None if keep_guess else commit_of(run)  # a run from before commit.txt keeps its first record's guess
     if commit:
-        write_text(target / COMMIT, commit + "\n")
+        write_text(partial / COMMIT, commit + "\n")
+    shutil.copyfile(run.path / DONE, partial / DONE)
+    if target.exists():
+        target.rename(old)
+    partial.rename(target)
+    if old.exists():
+        shutil.rmtree(old)
+
+
+def restore_interrupted(target: Path) -> None:
+    """A record killed between its two renames left the old record at ``.old-<name>`` and none in place:
+    put it back (the new one is assembled again)."""
+    old = target.with_name(f".old-{target.name}")
+    if old.exists() and not target.exists():
+        old.rename(target)
+    elif old.exists():
+        shutil.rmtree(old)
 
 
 def merge_launches(recorded: list[dict], new: list[dict]) -> list[dict]:
@@ -83,18 +109,27 @@ def merge_launches(recorded: list[dict], new: list[dict]) -> list[dict]:
 
 def record_sweep(sweep: Path, to: Path) -> tuple[list[Path], list[Path]]:
     """(recorded run folders, left out: unfinished) for the sweep folder ``sweep``."""
-    import yaml
-
-    from dfx.atomic import write_text
-    from dfx.rundir import read_launches
-
     sweep = Path(sweep)
     if not (sweep / MULTIRUN).is_file():
         raise ConfigError(f"{sweep} is not a sweep folder (no {MULTIRUN}): record e.g. outputs/sweeps/main")
     target_sweep = Path(to) / sweep.name
-    target_sweep.mkdir(parents=True, exist_ok=True)
+    from dfx.atomic import check_writable
+    from dfx.locks import path_lock
+
+    check_writable(target_sweep, "dfx.record --to")
+    # two records into one folder at once: one after the other, so each merges the other's launches
+    with path_lock(Path(to) / f".{sweep.name}.record.lock", f"the record {target_sweep}", wait=True):
+        return copy_sweep(sweep, target_sweep)
+
+
+def copy_sweep(sweep: Path, target_sweep: Path) -> tuple[list[Path], list[Path]]:
+    import yaml
+
+    from dfx.atomic import write_bytes, write_text
+    from dfx.rundir import read_launches
+
     if (sweep / MULTIRUN).is_file():
-        shutil.copyfile(sweep / MULTIRUN, target_sweep / MULTIRUN)
+        write_bytes(target_sweep / MULTIRUN, (sweep / MULTIRUN).read_bytes())
     if (sweep / LAUNCHES).is_file():
         launches = merge_launches(read_launches(target_sweep) or [], read_launches(sweep) or [])
         write_text(target_sweep / LAUNCHES, yaml.safe_dump(launches, sort_keys=False))

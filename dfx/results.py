@@ -17,7 +17,7 @@ from pathlib import Path
 
 from dfx.config import PROJECT_DIR
 from dfx.errors import report_errors
-from dfx.rundir import COMMIT, MULTIRUN
+from dfx.rundir import COMMIT, MULTIRUN, staged
 
 ORDER = ("main", "ablation", "shared_layers", "alpha", "scaling", "peers", "peer_tuning", "latency")
 HEADER = """# dfx — measured results
@@ -88,6 +88,8 @@ def not_yet_recorded(sweep: Path) -> list[str]:
     keys = list(grid)
     recorded = set()
     for done in sweep.rglob("done"):
+        if staged(done):
+            continue
         overrides = yaml.safe_load((done.parent / ".hydra" / "overrides.yaml").read_text()) or []
         config = done.parent / "config.yaml"
         if "task" in keys and not any(o.startswith("task=") for o in overrides) and config.is_file():
@@ -108,7 +110,7 @@ def sweep_section(sweep: Path, tmp: Path) -> tuple[str, list[list[str]]]:
     details: dict = {}
     md = aggregate(sweep, tmp / sweep.name, details=details)["md"].read_text()
     commits = sorted({path.read_text().split()[0][:10] for path in sweep.rglob(COMMIT)})
-    runs = len(list(sweep.rglob("done")))
+    runs = len([d for d in sweep.rglob("done") if not staged(d)])
     head = (f"## `{sweep.name}`: {details.get('spec', {}).get('title', sweep.name)}\n\n"
             f"Records: `{sweep.as_posix()}` ({runs} finished runs; trained at commit{'s' if len(commits) > 1 else ''} "
             f"{', '.join(commits) or 'unknown'}). Regenerate: `python -m dfx.aggregate {sweep.as_posix()}`; "

@@ -131,6 +131,14 @@ class RunDir:
         return [o for o in yaml.safe_load(path.read_text()) or [] if not o.startswith("hydra")]
 
 
+STAGING = (".partial-", ".old-")  # dfx.record's folders beside a record: never a run of their own
+
+
+def staged(path: Path) -> bool:
+    """Whether ``path`` lies in a record being assembled or replaced (``dfx.record``)."""
+    return any(part.startswith(STAGING) for part in Path(path).parts)
+
+
 def read_json(path: Path):
     """A JSON record, or its gzipped copy (``<path>.gz``, as ``results/`` keeps per-episode files)."""
     import gzip

@@ -97,3 +97,62 @@ def test_a_retrained_run_replaces_its_whole_record(tmp_path):
     assert not (target / "evals").exists()
     assert json.loads(gzip.decompress((target / "results.json.gz").read_bytes())) == []
     assert (target / "done").read_text() == "2026-12-20T10:00:00\n"
+
+
+def test_a_record_killed_at_any_point_leaves_the_old_record_or_the_whole_new_one(tmp_path, monkeypatch):
+    """A kill while the results are gzipped (the new record half assembled) leaves the old record as it was;
+    one between the two renames leaves the old one aside, put back by the next record; no folder is read as a
+    run meanwhile; a run retrained since is recorded whole, ``done`` and all."""
+    from dfx import record
+    from dfx.report.runs import find_runs
+
+    (tmp_path / "outputs").mkdir()
+    sweep = write_sweep(tmp_path / "outputs")
+    record_sweep(sweep, tmp_path / "results")
+    target = tmp_path / "results" / "toy" / "variant=new" / "seed=0"
+    before = {p.relative_to(target): p.read_bytes() for p in target.rglob("*") if p.is_file()}
+    (sweep / "variant=new" / "seed=0" / "done").write_text("retrained\n")
+
+    def killed(*args):
+        raise KeyboardInterrupt  # stands for SIGKILL: nothing after this line runs
+    monkeypatch.setattr(record, "write_gz", killed)
+    try:
+        record_sweep(sweep, tmp_path / "results")
+    except KeyboardInterrupt:
+        pass
+    assert {p.relative_to(target): p.read_bytes() for p in target.rglob("*") if p.is_file()} == before
+    assert len([r for r in find_runs(tmp_path / "results" / "toy") if r.done]) == 6  # the partial is no run
+    monkeypatch.undo()
+
+    target.rename(target.with_name(".old-seed=0"))  # killed between the renames: the old record aside
+    assert len([r for r in find_runs(tmp_path / "results" / "toy") if r.done]) == 5
+    record_sweep(sweep, tmp_path / "results")
+    assert (target / "done").read_text() == "retrained\n" and (target / "results.json.gz").is_file()
+    assert not list(target.parent.glob(".*")) and len([r for r in find_runs(tmp_path / "results" / "toy")]) == 6
+
+
+def test_records_into_one_folder_at_once_keep_every_launch(tmp_path):
+    """Two records of two launches of one sweep (say two machines' outputs) into one results folder, racing:
+    the lock makes them merge one after the other, so launches.yaml keeps both."""
+    import multiprocessing
+
+    import yaml
+
+    sources = []
+    for machine in ("a", "b"):
+        (tmp_path / machine).mkdir()
+        sweep = write_sweep(tmp_path / machine)
+        launch = {"time": f"2026-12-22 {machine}", "runs": [[f"seed={machine}"]]}
+        (sweep / "launches.yaml").write_text(yaml.safe_dump([launch]))
+        sources.append(sweep)
+    for _ in range(3):
+        results = tmp_path / f"results{_}"
+        ctx = multiprocessing.get_context("spawn")
+        procs = [ctx.Process(target=record_sweep, args=(s, results)) for s in sources]
+        for p in procs:
+            p.start()
+        for p in procs:
+            p.join()
+        assert all(p.exitcode == 0 for p in procs)
+        launches = yaml.safe_load((results / "toy" / "launches.yaml").read_text())
+        assert sorted(launch["time"] for launch in launches) == ["2026-12-22 a", "2026-12-22 b"]

@@ -17,7 +17,7 @@ import yaml
 from dfx.config import PROJECT_DIR
 from dfx.errors import ConfigError
 from dfx.identity import NOT_IDENTITY, default_suite, differences, training_of, with_added_keys
-from dfx.rundir import MULTIRUN, RunDir, has_json, multirun_config, read_json, read_launches
+from dfx.rundir import MULTIRUN, RunDir, has_json, multirun_config, read_json, read_launches, staged
 
 
 @dataclass
@@ -100,6 +100,8 @@ def find_runs(sweep_dir: Path) -> list[Run]:
     ignore = identity_free_keys(sweep_dir)
     runs = []
     for hydra_dir in sorted(sweep_dir.rglob(".hydra")):
+        if staged(hydra_dir):
+            continue
         run_dir = RunDir(hydra_dir.parent)
         overrides = run_dir.overrides()
         if overrides is None:

@@ -31,13 +31,14 @@ from dfx.report.runs import (
     checked_extra_eval,
     environment_notes,
     extra_eval_file,
+    final_evaluation,
     missing_includes,
     problems_of,
     sweep_runs,
     sweep_table_spec,
 )
 from dfx.report.tables import to_latex, to_markdown, to_task_markdown
-from dfx.rundir import has_json
+from dfx.rundir import has_json, read_json
 
 
 def default_tables_dir(sweep_dir: Path) -> Path:
@@ -89,6 +90,9 @@ def aggregate(
                  for path, file in wanted.items() if not has_json(path / file)]
     for file in filter(None, (eval_file, vs_eval_file)):  # a done run without a file it is read from
         problems += [f"no {file}: {r.path}" for r in runs if r.done and not has_json(r.path / file)]
+        problems += [f"not final, left out: {r.path / file} (step {ev.get('global_step')}, {ev.get('run_state')})"
+                     for r in runs if r.done and has_json(r.path / file)
+                     and not final_evaluation(ev := read_json(r.path / file))]
     name = sweep_dir.name + "".join(f"-{o}" for o in only or []) + (f"-{Path(eval_file).stem}" if eval_file else "")
     name += f"-vs-{Path(vs_eval_file).stem}" if vs_eval_file else ""
     paths = {ext: out_dir / f"{name}.{ext}" for ext in ("md", "tex", "csv")}

@@ -546,3 +546,17 @@ def test_a_tables_diagnosed_runs_say_how_each_row_fails(tmp_path):
     block = md.split("#### How each row fails")[1]
     rows = [line for line in block.splitlines() if line.startswith("| variant=")]
     assert rows == ["| variant=ref | 10 | toy | 2 | 50/100 | 1 | 70% | 12 | 4/50 | 0.0200 | 2.5 | 0.500 |"]
+
+
+def test_an_evaluation_file_of_a_mid_training_checkpoint_is_left_out_and_named(tmp_path):
+    sweep = write_sweep(tmp_path)
+    for run in sorted(sweep.glob("variant=*/seed=*")):
+        (run / "evals").mkdir()
+        results = json.loads((run / "results.json").read_text())
+        results |= {"final": run.name != "seed=0" or run.parent.name != "variant=new", "global_step": 45,
+                    "run_state": "training"}
+        (run / "evals" / "late.json").write_text(json.dumps(results))
+    md = aggregate(sweep, eval_file="evals/late.json")["md"].read_text()
+    assert "not final, left out:" in md and "variant=new/seed=0/evals/late.json (step 45, training)" in md
+    row = next(line for line in md.splitlines() if line.startswith("| variant=new"))
+    assert "(n=2)" in row

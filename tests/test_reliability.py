@@ -232,3 +232,35 @@ def test_ctrl_c_during_an_evaluation_is_one_line_and_leaves_no_file(finished_run
     assert proc.wait(timeout=60) == 130
     assert "interrupted: nothing partial was written" in rest and "Traceback" not in rest
     assert not out.exists() and not list(tmp_path.glob(".r.json.*.tmp"))
+
+
+def test_a_run_stopped_before_its_last_step_is_unfinished_and_its_evaluation_never_takes_the_final_name(
+        finished_run, tmp_path):
+    """A SIGTERM-stopped run (checkpoint before max_steps, no one training it) is evaluated only with
+    unfinished=true, into a file named by its step whose header says it is not final; the final evaluation
+    after the resume is not blocked by it, and a table reading that file leaves it out, naming it."""
+    import json
+
+    import torch
+
+    from dfx.eval.checkpoint_eval import evaluate_checkpoint
+    from dfx.report.runs import final_evaluation
+
+    copy = tmp_path / "copy"
+    shutil.copytree(finished_run, copy, ignore=shutil.ignore_patterns("tensorboard", "evals"))
+    (copy / "done").unlink()
+    ckpt = copy / "checkpoints" / "last.ckpt"
+    state = torch.load(ckpt, map_location="cpu", weights_only=False)
+    state["global_step"] = 1  # as if stopped at step 1 of the smoke run's 3
+    torch.save(state, ckpt)
+    with pytest.raises(ConfigError, match="stopped before its last step.*unfinished=true"):
+        evaluate_checkpoint(ckpt, episodes_per_task=1, max_steps=8, reevaluation=True)
+    r = evaluate_checkpoint(ckpt, episodes_per_task=1, max_steps=8, reevaluation=True, unfinished=True,
+                            tensorboard=False)
+    written = sorted((copy / "evals").glob("*.json"))
+    assert [p.name for p in written] == ["reach-v3-nfe2-1ep-step1.json"]
+    assert r["final"] is False and not final_evaluation(json.loads(written[0].read_text()))
+    state["global_step"] = 3
+    torch.save(state, ckpt)  # resumed and finished: the final evaluation takes its own name
+    evaluate_checkpoint(ckpt, episodes_per_task=1, max_steps=8, reevaluation=True, tensorboard=False)
+    assert (copy / "evals" / "reach-v3-nfe2-1ep.json").is_file()

@@ -13,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 import torch
+from omegaconf import OmegaConf
 
 from dfx.config import to_plain
 from dfx.rundir import RunDir
@@ -94,6 +95,17 @@ def log_to_tensorboard(log_dir: Path, results: dict, step: int, figure=None) -> 
     if figure is not None:
         writer.add_figure("eval/chunk_paths", figure, step)
     writer.close()
+
+
+def is_final(state: str | None, step: int | None, max_steps: int | None) -> bool:
+    """Whether a checkpoint's evaluation is its run's: not while it trains, nor of a run stopped before its
+    last step (a run whose training ended but whose evaluation did not, or a run outside dfx.train's
+    folders, is)."""
+    if state == "training":
+        return False
+    if state == "stopped" and step is not None and max_steps is not None:
+        return step >= max_steps
+    return True
 
 
 def reevaluation_path(run_dir: Path, suite: str, nfes: list[int], episodes_per_task: int, latency=None,
@@ -217,16 +229,19 @@ def evaluate_checkpoint(
         parse(latency, cfg.model.method, n)
     state = run_state or record.state()
     step = getattr(policy, "global_step", None)
-    if state == "training" and not unfinished:
+    final = is_final(state, step, OmegaConf.select(cfg, "trainer.max_steps", default=None))
+    if not final and not unfinished:
+        why = "is still training" if state == "training" else "was stopped before its last step"
         raise ConfigError(
-            f"{ckpt} belongs to a run that is still training (checkpoint at step {step}): its numbers would "
-            "not be the run's. Wait for the run to finish, or pass unfinished=true to evaluate this "
-            "mid-training checkpoint (its file then records the step and the state)"
+            f"{ckpt} belongs to a run that {why} (checkpoint at step {step}): its numbers would not be the "
+            "run's. Wait for the run to finish (a stopped run resumes when relaunched), or pass unfinished=true "
+            "to evaluate this mid-training checkpoint (its file is then named by its step and says so)"
         )
     if out:
         out = Path(out)
-    elif reevaluation:
+    elif reevaluation or not final:  # a mid-training evaluation never takes the final one's name
         out = reevaluation_path(record.path, task_cfg.name, nfes, episodes_per_task, latency, latency_mode, control_hz)
+        out = out if final else out.with_name(f"{out.stem}-step{step}{out.suffix}")
     else:
         out = record.results_path
     check_writable(out.parent, f"out={out}")
@@ -237,6 +252,7 @@ def evaluate_checkpoint(
             "checkpoint": str(ckpt),
             "global_step": step,
             "run_state": state,
+            "final": final,  # False: a mid-training checkpoint's numbers, which no table reads as the run's
             "model": cfg.model.name,
             "method": cfg.model.method,
             **request_header(task_cfg.name, episodes_per_task, max_steps, batch_size, latency, latency_mode,

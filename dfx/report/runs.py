@@ -310,7 +310,13 @@ def evaluations(run: Run, eval_file: str | None, extra_file: str | None = None) 
         extra = read_json(run.path / extra_file)["by_nfe"] if extra_file and has_json(run.path / extra_file) else {}
         return extra | (run.metrics.get("eval") or {})
     path = run.path / eval_file
-    return read_json(path)["by_nfe"] if has_json(path) else {}
+    return read_json(path)["by_nfe"] if has_json(path) and final_evaluation(read_json(path)) else {}
+
+
+def final_evaluation(results: dict) -> bool:
+    """Whether a results file holds the run's numbers: not an evaluation of a mid-training checkpoint
+    (``final: false``; files from before that key: ``run_state: training``), which no table reads as the run's."""
+    return results.get("final", results.get("run_state") != "training") is not False
 
 
 def episode_records(run: Run, eval_file: str | None, extra_file: str | None = None) -> dict[str, dict[str, dict]]:
@@ -321,7 +327,8 @@ def episode_records(run: Run, eval_file: str | None, extra_file: str | None = No
     if not has_json(path):
         return extra
     try:
-        by_nfe = read_json(path)["by_nfe"]
+        results = read_json(path)
+        by_nfe = results["by_nfe"] if final_evaluation(results) else {}
     except (OSError, ValueError, KeyError):
         return extra
     return extra | {

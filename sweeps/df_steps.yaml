@@ -16,7 +16,14 @@ table:
   include_rows: [model=fm_small, model=regression, model=mip, model=shortcut, model=meanflow]
   include_suites: [twin, hard_mixed]
   delta_vs: model=df_small@2
-  standing: true   # the reading: where each DF@k stands against each method (dfx/report/standing.py)
+  standing: true   # the reading: where DF@2 stands against each row (dfx/report/standing.py)
+  standing_vs:     # and DF@3 against the rows that spend as many evaluations or more
+    model=fm_small@10: model=df_small@3
+    model=fm_small@4: model=df_small@3
+    model=shortcut@4: model=df_small@3
+    model=meanflow@2: model=df_small@3
+  across:          # DF@5 against DF@3: does a finer path keep paying?
+    model=df_small@5: model=df_small@3
   plot: nfe
   bench: results/bench/calls.json   # batch-1 call per row: python -m dfx.bench mode=calls out=results/bench
   title: "DF@k: the discrete pass then k − 1 continuous Euler steps (success rate, mean over seeds, 95% CI; Δ vs DF@2)"

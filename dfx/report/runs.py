@@ -222,7 +222,9 @@ def check_same_training(run: Run, other: str, name: str) -> None:
     config = RunDir(run.path).config_path
     if not config.is_file():
         raise ConfigError(f"table.include: {run.path} has no {config.name}, so it cannot stand for {run.row} of {name}")
-    differ = training_differences(run, name)
+    # which NFE settings a run was evaluated at decides which of its cells exist, not what it trained: another
+    # sweep's FM stands for FM beside DF@k although this sweep's config evaluates at more NFE (df_steps)
+    differ = [d for d in training_differences(run, name) if not d.startswith("eval.nfe:")]
     if differ:
         raise ConfigError(
             f"table.include lets {other}'s run {run.path} stand for "

@@ -14,7 +14,7 @@ import json
 from pathlib import Path
 
 from dfx.config import PROJECT_DIR
-from dfx.errors import report_errors
+from dfx.errors import ConfigError, report_errors
 from dfx.report.cells import (
     collect,
     paired_columns,
@@ -78,6 +78,12 @@ def aggregate(
     spec = sweep_table_spec(sweep_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     runs = [r for r in sweep_runs(sweep_dir, spec) if all(o in r.overrides for o in only or [])]
+    for file in filter(None, (eval_file, vs_eval_file)):  # a misspelt file would give an empty table
+        done = [r for r in runs if r.done]
+        if done and not any(has_json(r.path / file) for r in done):
+            held = sorted({p.relative_to(r.path).as_posix() for r in done for p in (r.path / "evals").glob("*.json*")})
+            raise ConfigError(f"--eval-file {file}: none of the {len(done)} finished runs of {sweep_dir} has it "
+                              f"(their evaluation files: {', '.join(h.removesuffix('.gz') for h in held) or 'none'})")
     extra = None if eval_file else checked_extra_eval(spec.get("extra_eval"))  # more NFE settings for some rows (DF@1)
     frame, suites, cells = collect(runs, eval_file, extra)
     problems = [p for p in problems_of(sweep_dir, runs) if all(o in p for o in only or [])]

@@ -24,6 +24,7 @@ def compose_cli(config_name: str, argv: list[str] | None = None) -> DictConfig:
         i = args.index("--cfg")
         del args[i : i + 2]
     cfg = compose_config(config_name, args)
+    refuse_added_keys(args, config_name)
     missing = sorted(OmegaConf.missing_keys(cfg))
     if missing:
         from dfx.errors import ConfigError
@@ -47,3 +48,25 @@ def help_text(config_name: str) -> str:
     options = (Path(CONF_DIR) / f"{config_name}.yaml").read_text().strip()
     return (f"{doc}\n\n== Options (key=value on the command line; conf/{config_name}.yaml) ==\n\n{options}\n\n"
             "--cfg job prints the composed configuration; HYDRA_FULL_ERROR=1 shows tracebacks")
+
+
+def refuse_added_keys(args: list[str], config_name: str) -> None:
+    """A ``+key=value`` whose top-level key ``conf/<config_name>.yaml`` does not have adds a setting nothing
+    reads (``+nfee=1``): refused, naming the nearest keys. (Inside a mapping it has, e.g. ``+calls_nfe.x``, a
+    new entry is read.)"""
+    import difflib
+
+    from dfx.errors import ConfigError
+
+    added = [a for a in args if a.startswith("+") and not a.startswith("++") and "=" in a]
+    if not added:
+        return
+    base = compose_config(config_name, [a for a in args if a not in added])  # what the config itself has
+    known = [k for k in base if k != "hydra"]
+    for arg in added:
+        top = arg[1:].split("=", 1)[0].split(".", 1)[0]
+        if top not in known:
+            close = difflib.get_close_matches(top, known, n=2, cutoff=0.6)
+            hint = f" (did you mean {' or '.join(close)}?)" if close else ""
+            raise ConfigError(f"{arg}: python -m dfx.{config_name} reads no {top!r}{hint}; "
+                              f"`python -m dfx.{config_name} --help` lists every option")

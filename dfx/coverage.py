@@ -118,6 +118,10 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--boot-reps", type=int, default=200, help="replications for the (slower) bootstrap")
     parser.add_argument("--seed", type=int, default=0)
     args = parser.parse_args(argv)
+    if args.reps < 2:  # the t interval needs a spread; coverage needs replications
+        parser.error(f"--reps {args.reps}: give at least 2 replications per scenario (default 4000)")
+    if args.boot_reps < 0:
+        parser.error(f"--boot-reps {args.boot_reps}: give 0 (skip the bootstrap) or more")
     rng = np.random.default_rng(args.seed)
     print(f"### Coverage of the 95% interval of a paired Δ at a true Δ of 0 (5 tasks × 50 paired episodes; "
           f"t: {args.reps} replications, bootstrap: {args.boot_reps})\n")

@@ -119,7 +119,7 @@ def queued(name: str, overrides: list[str], sweeps_dir: Path,
     """(``dfx.train`` command, its composed config) per run of the grid neither finished in
     ``sweeps_dir/<name>`` nor recorded, trained as the sweep trains it now, in ``results_dir/<name>``; and
     the grid's size."""
-    from dfx.config import compose_sweep
+    from dfx.config import compose_sweep, validate_train_config
     from dfx.identity import trained_otherwise
 
     finished = finished_runs(sweeps_dir / name)
@@ -127,6 +127,7 @@ def queued(name: str, overrides: list[str], sweeps_dir: Path,
     lines, combos = [], grid(name, overrides)
     for combo in combos:
         cfg = compose_sweep(name, combo)  # a bad key or value fails now, naming it
+        validate_train_config(cfg)  # and a value training would refuse (alpha=1.5), before any hour is spent
         key = run_key(combo, cfg.task.name)
         run = finished.get(key) or recorded.get(key)
         differ = trained_otherwise(cfg, run.config_path) if run else []

@@ -46,6 +46,14 @@ def sweep_runs(sweep: Path, where: dict | None = None, rows: list[str] | None = 
     if where is not None and not isinstance(where, dict):
         raise ConfigError(f"where={where!r} must map override keys to values, e.g. where={{task:mt10,seed:0}}")
     for key, value in (where or {}).items():
+        have = sorted({o for r in runs for o in r.overrides if o.split("=", 1)[0] == key})
+        if not have:
+            keys = sorted({o.split("=", 1)[0] for r in runs for o in r.overrides})
+            raise ConfigError(f"where={{{key}: {value}}}: no finished run of {sweep} was launched with {key}= "
+                              f"(their keys: {', '.join(keys) or 'none'})")
+        if f"{key}={value}" not in have:
+            raise ConfigError(f"where={{{key}: {value}}}: no finished run of {sweep} has {key}={value} "
+                              f"(they have {', '.join(have)})")
         runs = [r for r in runs if f"{key}={value}" in r.overrides]
     return [r for r in runs if rows is None or r.row in rows]
 

@@ -2,6 +2,7 @@
 
 import json
 import shutil
+from pathlib import Path
 
 import pytest
 import yaml
@@ -264,3 +265,45 @@ def test_a_run_stopped_before_its_last_step_is_unfinished_and_its_evaluation_nev
     torch.save(state, ckpt)  # resumed and finished: the final evaluation takes its own name
     evaluate_checkpoint(ckpt, episodes_per_task=1, max_steps=8, reevaluation=True, tensorboard=False)
     assert (copy / "evals" / "reach-v3-nfe2-1ep.json").is_file()
+
+
+# --- issue 55: every setting read or refused ---------------------------------------------------------
+
+def test_an_added_key_no_cli_reads_is_refused_naming_the_nearest(tmp_path):
+    proc = run_main("dfx.evaluate", f"ckpt={tmp_path / 'x.ckpt'}", "+nfee=1", check=False)
+    assert proc.returncode == 1 and "Traceback" not in proc.stderr
+    assert "+nfee=1: python -m dfx.evaluate reads no 'nfee' (did you mean nfe?)" in proc.stderr
+
+
+def test_each_latency_component_must_be_at_least_zero():
+    from dfx.eval.latency import parse
+
+    with pytest.raises(ConfigError, match="ms_per_nfe and fixed_ms must each be >= 0"):
+        parse({"ms_per_nfe": -10, "fixed_ms": 40}, "df", 2)
+    assert parse({"ms_per_nfe": 10, "fixed_ms": 0}, "df", 2) is not None
+
+
+def test_a_where_that_matches_no_run_and_an_eval_file_no_run_has_are_errors(tmp_path):
+    from dfx.aggregate import aggregate
+    from dfx.reevaluate import sweep_runs
+    from tests.test_aggregate_paired import write_sweep
+
+    sweep = write_sweep(tmp_path)
+    with pytest.raises(ConfigError, match=r"no finished run of .* has task=nope \(they have task=toy\)"):
+        sweep_runs(sweep, {"task": "nope"})
+    with pytest.raises(ConfigError, match=r"was launched with tsk= \(their keys: seed, task, variant\)"):
+        sweep_runs(sweep, {"tsk": "toy"})
+    with pytest.raises(ConfigError, match="--eval-file evals/nope.json: none of the 6 finished runs"):
+        aggregate(sweep, eval_file="evals/nope.json")
+
+
+def test_the_queue_refuses_a_value_training_would_refuse_and_coverage_needs_replications():
+    from dfx.coverage import main as coverage
+    from dfx.queue import queue_lines
+
+    with pytest.raises(ConfigError, match=r"alpha=1.5 is out of range"):
+        queue_lines("alpha", ["alpha=1.5"], Path("/nonexistent"))
+    for reps in ("0", "-3"):
+        with pytest.raises(SystemExit) as err:
+            coverage(["--reps", reps])
+        assert err.value.code == 2

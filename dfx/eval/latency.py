@@ -84,9 +84,12 @@ def parse(setting, method: str, nfe: int) -> tuple[str, float | None]:
                 f"eval.latency per-NFE model has unknown keys {sorted(unknown)}: give ms_per_nfe, fixed_ms"
             )
         try:
-            setting = float(setting.get("fixed_ms", 0.0)) + float(setting["ms_per_nfe"]) * int(nfe)
+            per_nfe, fixed = float(setting["ms_per_nfe"]), float(setting.get("fixed_ms", 0.0))
         except (TypeError, ValueError):
             raise ConfigError(f"eval.latency={dict(setting)!r}: ms_per_nfe and fixed_ms must be numbers") from None
+        if per_nfe < 0 or fixed < 0:  # a negative part would let a call give time back at some NFE
+            raise ConfigError(f"eval.latency={dict(setting)!r}: ms_per_nfe and fixed_ms must each be >= 0")
+        setting = fixed + per_nfe * int(nfe)
     if isinstance(setting, Mapping):
         by_nfe = setting.get(method)
         ms = None if by_nfe is None else {int(k): v for k, v in by_nfe.items()}.get(int(nfe))

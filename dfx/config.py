@@ -112,12 +112,13 @@ def _choice(cfg, group: str) -> str:
     return choice
 
 
-def checked_nfes(nfe, method_name: str, key: str = "eval.nfe", order: str | None = None) -> list[int] | None:
+def checked_nfes(nfe, method_name: str, key: str = "eval.nfe", cfg: DictConfig | None = None) -> list[int] | None:
     """The NFE settings ``nfe`` asks for (None = the method's default), or a ConfigError naming ``key``.
 
     What an NFE may be is the method's (``dfx.methods``): the baseline any number of Euler steps, DF any
-    number for its d2c order (DF@k: k − 1 Euler steps of the continuous branch after the discrete pass) and
-    1 or 2 for the d2d and c2c ablations (``order``), which have no path beyond their second pass."""
+    number for its d2c order (DF@k: k − 1 Euler steps of the continuous branch after the discrete pass).
+    With the run's ``cfg``, the method's ``nfe_rule`` refuses what that configuration cannot run or never
+    trained for (DF's d2d and c2c: 1 or 2 passes; a shortcut model: step sizes off its trained grid)."""
     if nfe is None:
         return None
     values = [nfe] if is_int(nfe) else list(nfe) if not isinstance(nfe, (str, float, bool)) else None
@@ -131,16 +132,9 @@ def checked_nfes(nfe, method_name: str, key: str = "eval.nfe", order: str | None
     require(len(values) > 0, f"{key}=[] is empty: give at least one NFE setting, {allowed}")
     bad = [v for v in values if (v not in one_of if one_of else v < 1)]
     require(not bad, f"{key}={list(values)} has {bad}: method {method_name} allows {allowed}")
-    beyond = [v for v in values if v > 2]
-    require(order in (None, "d2c") or not beyond,
-            f"{key}={list(values)} has {beyond}: order {order} runs 1 or 2 passes (DF@k beyond 2 refines the "
-            "continuous branch's step, which only d2c takes)")
+    problem = entry.nfe_problem(cfg, [int(v) for v in values]) if cfg is not None else None
+    require(problem is None, f"{key}={list(values)} has {problem}")
     return [int(v) for v in values]
-
-
-def df_order(cfg: DictConfig) -> str | None:
-    """DF's generation order (``order.name``: d2c, d2d, c2c), None for every other method."""
-    return OmegaConf.select(cfg, "order.name", default=None) if method(cfg.model.method).df_knobs else None
 
 
 def validate_train_config(cfg: DictConfig) -> None:
@@ -228,7 +222,7 @@ def validate_run_settings(cfg: DictConfig) -> None:
     require(
         is_int(ev.batch_size) and ev.batch_size >= 1, f"eval.batch_size={ev.batch_size!r} must be an integer >= 1"
     )
-    nfes = checked_nfes(ev.nfe, m.method, order=df_order(cfg)) or []
+    nfes = checked_nfes(ev.nfe, m.method, cfg=cfg) or []
     from dfx.eval.latency import check_mode, parse
 
     check_mode(ev.get("latency_mode", "sync"), ev.get("control_hz"))

@@ -13,7 +13,7 @@ import logging
 from pathlib import Path
 
 from dfx.cli import compose_cli
-from dfx.config import ConfigError, checked_nfes, df_order, to_plain
+from dfx.config import ConfigError, checked_nfes, to_plain
 from dfx.errors import report_errors
 from dfx.rundir import RunDir, has_json, read_json
 
@@ -40,7 +40,7 @@ def diagnose(run: Path, nfe=None, episodes_per_task: int | None = None, batch_si
         raise ConfigError("rollouts=false and chunks=false leave nothing to measure: keep one of them")
     results = read_json(record.results_path) if has_json(record.results_path) else {"by_nfe": {}}
     policy, cfg = load_policy(record.last_checkpoint)
-    nfes = checked_nfes(nfe, cfg.model.method, "nfe", df_order(cfg)) if nfe is not None else \
+    nfes = checked_nfes(nfe, cfg.model.method, "nfe", cfg) if nfe is not None else \
         [int(n) for n in results["by_nfe"]] or [policy.default_nfe]
     episodes = episodes_per_task or next((v["tasks"][t]["episodes"] for v in results["by_nfe"].values()
                                           for t in v["tasks"]), cfg.eval.episodes_per_task)

@@ -29,6 +29,7 @@ class Method:
     fixed_nfes: tuple[int, ...] | None = None  # the NFE values it allows; None: any integer >= 1
     own_nfes: tuple[int, ...] | None = None  # of those, the ones a sweep-wide baseline list ([10, 4, 2]) applies
     #                                         to (others keep their own); None: fixed_nfes
+    nfe_rule: str | None = None     # "module:function(cfg, nfes) -> problem or None": NFE a configuration cannot run
     df_knobs: bool = False          # reads DF's table knobs (alpha, shared_layers, comm, order, source, ...)
     peer: bool = False              # a LeRobot policy (one network, counts its own parameters)
     paths: int = 1                  # execution paths whose activations a training step keeps (memory estimate)
@@ -41,6 +42,10 @@ class Method:
     def dit(self) -> bool:
         """Built on dfx's DiT blocks from a preset with depth and dim (memory estimate, parameter table)."""
         return self.config is not None
+
+    def nfe_problem(self, cfg, nfes: list[int]) -> str | None:
+        """Why ``cfg`` (a run of this method) cannot be evaluated at ``nfes``, or None."""
+        return _resolve(self.nfe_rule)(cfg, nfes) if self.nfe_rule else None
 
     def build(self, cfg):
         return _resolve(self.builder)(cfg)
@@ -62,7 +67,7 @@ METHODS: dict[str, Method] = {
         Method("df", "Discrete Forcing", "dfx.policies.factory:build_discrete_forcing",
                "integers >= 1 (DF: 2 = discrete pass + one continuous step, 1 = the discrete pass alone, "
                "k = discrete pass + k - 1 Euler steps of the continuous branch; d2d and c2c: 1 or 2)",
-               own_nfes=(1, 2),
+               own_nfes=(1, 2), nfe_rule="dfx.policies.discrete_forcing:unreachable_nfes",
                df_knobs=True, paths=2, config="dfx.policies.configuration:DiscreteForcingConfig", short="DF",
                paper_ms={"action": {2: 24.91}, "e2e": {2: 78.95}}),
         Method("fm", "flow matching", "dfx.policies.factory:build_flow_matching",

@@ -16,7 +16,7 @@ from pathlib import Path
 from omegaconf import OmegaConf
 
 from dfx.cli import compose_cli
-from dfx.config import checked_nfes, df_order, to_plain
+from dfx.config import checked_nfes, to_plain
 from dfx.errors import ConfigError, report_errors
 from dfx.rundir import RunDir
 
@@ -89,7 +89,7 @@ def reevaluate(sweep: Path, latency=None, nfe=None, episodes_per_task: int | Non
         record = RunDir(run.path)
         cfg = OmegaConf.load(record.config_path)
         method = cfg.model.method
-        wanted = checked_nfes(nfe, method, "nfe", df_order(cfg)) if exact_nfe else own_nfes(nfe, method)
+        wanted = checked_nfes(nfe, method, "nfe", cfg) if exact_nfe else own_nfes(nfe, method)
         nfes = wanted or nfe_list(to_plain(cfg.eval.nfe), cfg.model.eval_nfe[0])
         episodes = episodes_per_task or cfg.eval.episodes_per_task  # None: the training evaluation's
         out = record.eval_path(results_name(latency, name, latency_mode, control_hz))

@@ -24,6 +24,7 @@ def one_clear_line(proc, *fragments):
     [
         (["eval.nfe=[0]"], ["eval.nfe=[0]", "integers >= 1"]),
         (["variant=d2d", "eval.nfe=[1,3]"], ["eval.nfe=[1, 3] has [3]", "order d2d runs 1 or 2"]),
+        (["model=shortcut", "eval.nfe=[4,3]"], ["eval.nfe=[4, 3] has [3]", "never trained at", "power of 2 up to 64"]),
         (["eval.nfe=[]"], ["eval.nfe=[] is empty"]),
         (["shared_layers=9"], ["shared_layers=9", "0..4"]),
         (["model=_tiny"], ["model=_tiny is not a model preset"]),

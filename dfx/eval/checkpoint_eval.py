@@ -208,7 +208,7 @@ def evaluate_checkpoint(
     (``run_state`` when the caller knows it, e.g. dfx.train's own end-of-training evaluation).
     """
     from dfx.atomic import check_writable, write_json
-    from dfx.config import ConfigError, checked_nfes, df_order
+    from dfx.config import ConfigError, checked_nfes
     from dfx.eval.closed_loop import evaluate_policy, nfe_list
     from dfx.locks import path_lock
     from dfx.policies.checkpoint import check_compatible, load_policy
@@ -221,7 +221,7 @@ def evaluate_checkpoint(
     check_compatible(cfg, task_cfg)
     record = RunDir.of_checkpoint(ckpt)  # the one place the run is found from its checkpoint's path
     check_model_matches_run(cfg, ckpt, record)
-    nfes = nfe_list(checked_nfes(nfe, cfg.model.method, key="nfe", order=df_order(cfg)), policy.default_nfe)
+    nfes = nfe_list(checked_nfes(nfe, cfg.model.method, key="nfe", cfg=cfg), policy.default_nfe)
     from dfx.eval.latency import check_mode, parse
 
     check_mode(latency_mode, control_hz)

@@ -236,3 +236,12 @@ class DiscreteForcingPolicy(ActionPolicy):
         z_in = torch.where(keep, tokens, torch.full_like(tokens, self.quantizer.mask_id))
         logits2, _ = self.model(context, z=z_in, rho=(~keep).float().mean(1), kv_cache=kv)
         return torch.where(keep, tokens, logits2.argmax(-1))
+
+
+def unreachable_nfes(cfg, nfes: list[int]) -> str | None:
+    """d2d and c2c run 1 or 2 passes: DF@k beyond 2 refines the continuous branch's step, which only d2c takes."""
+    order = cfg.get("order", {}).get("name", "d2c") if cfg.get("order") else "d2c"
+    beyond = [k for k in nfes if k > 2]
+    if not beyond or order == "d2c":
+        return None
+    return f"{beyond}: order {order} runs 1 or 2 passes (DF@k beyond 2 is d2c's)"

@@ -105,6 +105,16 @@ def build(cfg) -> ShortcutPolicy:
     return build_network_policy(cfg, ShortcutPolicy, TwoTimeFlowDiT)
 
 
+def untrained_nfes(cfg, nfes: list[int]) -> str | None:
+    """K steps take steps of d = 1/K, which the model was trained at only on its grid {2/M, ..., 1/2, 1}
+    (M = model.min_step_inverse): other K are refused rather than sampled off what it learned."""
+    m = int(cfg.model.get("min_step_inverse", 128))
+    off = [k for k in nfes if k & (k - 1) or 2 * k > m]
+    return (f"{off}, steps of size 1/NFE that this shortcut model never trained at: its steps are "
+            f"{{2/{m}, ..., 1/2, 1}}, so NFE is a power of 2 up to {m // 2}") if off else None
+
+
 register(Method("shortcut", "shortcut model", "dfx.policies.shortcut:build",
                 "integers >= 1 (steps of a shortcut model, each of size 1/NFE)",
-                config="dfx.policies.shortcut:ShortcutConfig", short="SC"))
+                config="dfx.policies.shortcut:ShortcutConfig", short="SC",
+                nfe_rule="dfx.policies.shortcut:untrained_nfes"))

@@ -56,6 +56,9 @@ def report_errors(func):
     @functools.wraps(func)
     def wrapper(*args, **kwargs):
         try:
+            from dfx.methods import load_plugins
+
+            load_plugins()  # every module DFX_PLUGINS names, before the registry is read (README)
             return func(*args, **kwargs)
         except KeyboardInterrupt:
             # results files are written whole (dfx.atomic) and checkpoints by Lightning: nothing is half-written

@@ -92,12 +92,18 @@ def register(entry: Method) -> Method:
 
 
 def load_plugins() -> None:
-    """Import the modules named in ``DFX_PLUGINS`` (each registers its methods or simulators)."""
+    """Import the modules named in ``DFX_PLUGINS`` (each registers its methods or simulators): every CLI does
+    at start (``dfx.errors.report_errors``), so a plugin that fails, or registers a name dfx has, is one
+    ``error:`` line naming it before any work, not a warning when a name is first looked up."""
     for name in filter(None, (s.strip() for s in os.environ.get("DFX_PLUGINS", "").split(","))):
         try:
             importlib.import_module(name)
+        except ConfigError as err:  # e.g. a name registered twice
+            raise ConfigError(f"DFX_PLUGINS names {name!r}: {err}") from err
         except ImportError as err:
             raise ConfigError(f"DFX_PLUGINS names {name!r}, which cannot be imported ({err})") from err
+        except Exception as err:  # noqa: BLE001 - any fault of a plugin's own code, named
+            raise ConfigError(f"DFX_PLUGINS names {name!r}, whose import raised {type(err).__name__}: {err}") from err
 
 
 def discover(name: str, package: str) -> None:

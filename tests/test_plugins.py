@@ -72,3 +72,23 @@ def test_a_method_module_is_found_by_its_name(monkeypatch):
     sys.modules.pop("toy_plugins.constant", None)
     methods.discover("constant", "toy_plugins")
     assert methods.METHODS["constant"].label == "constant chunk"
+
+
+def test_every_cli_imports_the_plugins_at_start_and_a_bad_one_is_one_line(monkeypatch, tmp_path):
+    """A missing module, a module that raises and one that registers ``df`` again each stop a CLI whose own
+    method is built in (``model=df_small``) with one error line naming the module, before any work."""
+    from tests.conftest import run_main
+
+    (tmp_path / "raising_plugin.py").write_text("raise RuntimeError('half-written plugin')\n")
+    (tmp_path / "df_again.py").write_text(
+        "from dfx.methods import Method, register\n"
+        "register(Method('df', 'another DF', 'x:y', 'any'))\n")
+    monkeypatch.syspath_prepend(str(tmp_path))
+    for plugin, message in (("no_such_plugin", "which cannot be imported"),
+                            ("raising_plugin", "whose import raised RuntimeError: half-written plugin"),
+                            ("df_again", "model.method='df' is registered twice")):
+        monkeypatch.setenv("DFX_PLUGINS", plugin)
+        proc = run_main("dfx.params", "model=df_small", check=False)
+        assert proc.returncode == 1 and "Traceback" not in proc.stderr, proc.stderr
+        assert f"error: DFX_PLUGINS names {plugin!r}" in proc.stderr and message in proc.stderr, proc.stderr
+        sys.modules.pop(plugin, None)

@@ -23,3 +23,13 @@
   - - seed=0
     - task=twin
     - variant=no_guided_source
+- time: '2026-12-22T13:34:59'
+  runs:
+  - - seed=0
+    - task=twin
+    - variant=no_one_step
+- time: '2026-12-22T13:49:19'
+  runs:
+  - - seed=0
+    - task=twin
+    - variant=branch_comm

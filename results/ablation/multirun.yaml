@@ -119,11 +119,11 @@ hydra:
     task:
     - seed=0
     - task=twin
-    - variant=no_guided_source
+    - variant=branch_comm
   job:
     name: train
     chdir: false
-    override_dirname: task=twin,variant=no_guided_source
+    override_dirname: task=twin,variant=branch_comm
     id: ???
     num: ???
     config_name: ablation
@@ -170,7 +170,7 @@ hydra:
     output_dir: ???
     choices:
       debug: null
-      variant: no_guided_source
+      variant: branch_comm
       launcher: null
       paths: default
       logger: tensorboard
@@ -178,8 +178,8 @@ hydra:
       callbacks: default
       data: lerobot
       task: twin
-      source: gaussian
-      comm: 'off'
+      source: discrete_guided
+      comm: 'on'
       order: d2c
       model: df_small
       hydra/env: default
@@ -226,9 +226,9 @@ model:
 order:
   name: d2c
 comm:
-  branch_comm: false
+  branch_comm: true
 source:
-  name: gaussian
+  name: discrete_guided
 task:
   env: metaworld
   expert: bimodal

@@ -10,6 +10,6 @@ max_steps: 500
 out: null                 # null = <run dir>/evals/<suite>-nfe<...>-<N>ep.json (the run's results.json is training's)
 overwrite: false          # replace an existing out file
 latency: none             # none | measured | <ms> | paper_action (paper) | paper_e2e | {ms_per_nfe: a, fixed_ms: b} | {method: {nfe: ms}}
-latency_mode: sync        # sync: hold still during a call, then the new chunk from its start | async: keep running the queue
+latency_mode: sync        # sync: hold still during a call, then the new chunk from its start | async: keep running the queue | lerobot_async: LeRobot's client
 control_hz: null          # the control rate latency is charged at (null: the task's own, Meta-World 80 Hz)
 unfinished: false         # evaluate a checkpoint of a run still training or stopped before its last step (file named by its step, final: false)

@@ -40,7 +40,7 @@ eval:                       # closed-loop evaluation after training (skipped for
   nfe: ${model.eval_nfe}    # NFE settings to evaluate (DF: [2]; baseline: [10, 4, 2, 1])
   batch_size: 50            # environments stepped together, so the policy runs at batch > 1
   latency: none             # none | measured | <ms> | paper_action (paper) | paper_e2e | {ms_per_nfe, fixed_ms} | {method: {nfe: ms}}
-  latency_mode: sync        # sync: hold still during a call | async: keep running the queued actions (dfx/eval/closed_loop.py)
+  latency_mode: sync        # sync: hold still during a call | async: keep running the queued actions | lerobot_async: LeRobot's client (dfx/eval/closed_loop.py)
   control_hz: null          # the control rate latency is charged at (null: the task's own)
 
 ckpt_path: last             # resume from <run dir>/checkpoints/last.ckpt when it exists; null = fresh

@@ -160,8 +160,9 @@ def aggregate(
     if details is not None:
         details.update(spec=spec, frame=frame, suites=suites, paired=paired)
     paired_csv(frame, paired).to_csv(paths["csv"], index=False)
+    notes = environment_notes(runs) + latency_rule_notes(runs, eval_file)
     md = to_markdown(table, suites, spec["title"], problems, paired, refs, verdicts, reference,
-                     environment_notes(runs), family, qualified, standing)
+                     notes, family, qualified, standing)
     if not eval_file and not vs_eval_file:  # how each row fails, where its runs were diagnosed
         from dfx.report.diagnoses import diagnosis_lines
 
@@ -178,6 +179,24 @@ def aggregate(
         paths["png"] = out_dir / f"{name}.png"
         nfe_plot(frame, suites, paths["png"])
     return paths
+
+
+def latency_rule_notes(runs, eval_file: str | None) -> list[str]:
+    """A note when an evaluation file's delays were charged by the rule before 2026-12-22 (``round``, where
+    now ``ceil``; ``dfx.eval.latency``): such a row's delay can be a step shorter than a new evaluation's."""
+    if not eval_file:
+        return []
+    rules = {}
+    for run in runs:
+        if run.done and has_json(run.path / eval_file):
+            results = read_json(run.path / eval_file)
+            if results.get("latency", "none") != "none":
+                rules.setdefault(results.get("latency_rule", "round"), []).append(run)
+    if "round" not in rules:
+        return []
+    return [f"{len(rules['round'])} of these evaluations charged each call round(latency / period) steps, the rule "
+            "before 2026-12-22 (now ceil, as real-time chunking charges it: one step more where the latency is "
+            "not a whole number of periods); `python -m dfx.reevaluate ... overwrite=true` re-evaluates them"]
 
 
 @report_errors

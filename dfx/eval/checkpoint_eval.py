@@ -126,7 +126,7 @@ def latency_tag(latency, latency_mode: str = "sync", control_hz=None) -> str:
         tag = str(latency)
     else:
         tag = f"{float(latency):g}ms"
-    return tag + ("-async" if latency_mode == "async" else "") + (f"-{control_hz:g}hz" if control_hz else "")
+    return tag + (f"-{latency_mode}" if latency_mode != "sync" else "") + (f"-{control_hz:g}hz" if control_hz else "")
 
 
 def request_header(suite: str, episodes_per_task: int, max_steps: int, batch_size: int, latency=None,
@@ -134,6 +134,7 @@ def request_header(suite: str, episodes_per_task: int, max_steps: int, batch_siz
     """The settings part of a results file, as :func:`evaluate_checkpoint` writes it (and a re-evaluation
     compares it)."""
     from dfx.eval.closed_loop import PROTOCOL
+    from dfx.eval.latency import LATENCY_RULE
 
     charged = latency not in (None, "none")
     return {
@@ -143,7 +144,8 @@ def request_header(suite: str, episodes_per_task: int, max_steps: int, batch_siz
         "max_steps": max_steps,
         "batch_size": batch_size,
         "latency": latency if charged else "none",
-        **({"latency_mode": latency_mode, "control_hz": control_hz} if charged else {}),
+        **({"latency_mode": latency_mode, "control_hz": control_hz, "latency_rule": LATENCY_RULE}
+           if charged else {}),
     }
 
 
@@ -152,6 +154,8 @@ def evaluation_settings(results: dict) -> dict:
     keys = ("protocol", "suite", "episodes_per_task", "max_steps", "latency", "latency_mode", "control_hz",
             "global_step")
     settings = {k: results.get(k) for k in keys}
+    if results.get("latency", "none") != "none":  # files from before the rule was recorded rounded
+        settings["latency_rule"] = results.get("latency_rule", "round")
     settings["nfe"] = sorted(int(n) for n in results.get("by_nfe", {}))
     if results.get("latency") == "measured":  # the charge depends on the batch's call time
         settings["batch_size"] = results.get("batch_size")

@@ -14,20 +14,25 @@
   ``dfx.bench`` at batch 1).
 - ``{method: {nfe: ms}}`` — a table per method and NFE, e.g. from ``make bench-gpu``.
 
-A call costs ``round(latency / control period)`` steps at ``eval.control_hz`` (default: the task's
-own rate, Meta-World's 80 Hz; a slower robot makes the same latency cheaper in steps). What the robot
-does meanwhile is ``eval.latency_mode`` (``dfx.eval.closed_loop.rollout_batch``): ``sync`` holds still
-and then runs the new chunk from its start; ``async`` keeps running its queue and asks for the next
-chunk early (LeRobot's async inference, real-time chunking).
+A call costs ``ceil(latency / control period)`` steps at ``eval.control_hz`` (default: the task's own
+rate, Meta-World's 80 Hz; a slower robot makes the same latency cheaper in steps): a chunk that arrives
+after the period's start misses that step, as real-time chunking charges it (``LATENCY_RULE``; records
+before 2026-12-22 rounded). What the robot does meanwhile is ``eval.latency_mode``
+(``dfx.eval.closed_loop.rollout_batch``): ``sync`` holds still and then runs the new chunk from its start;
+``async`` keeps running its queue and asks for the next chunk early, by a rule never worse than waiting
+(:func:`dfx.eval.closed_loop.async_keep`); ``lerobot_async`` is LeRobot's async client (asks when its
+queue is down to half a chunk, blends overlapping actions 0.3 old + 0.7 new).
 """
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 
 from dfx.errors import ConfigError
 
-MODES = ("sync", "async")
+MODES = ("sync", "async", "lerobot_async")
+LATENCY_RULE = "ceil"  # how a call's time becomes steps (results files record it; before 2026-12-22: round)
 
 
 def check_mode(mode, control_hz) -> None:
@@ -50,7 +55,7 @@ class Latency:
         if self.kind == "none":
             return 0
         ms = 1000.0 * call_seconds if self.kind == "measured" else self.ms
-        return int(round(ms / self.period_ms))
+        return math.ceil(ms / self.period_ms - 1e-9)  # 1e-9: 37.5 ms at 12.5 ms a step is 3 steps, not 4
 
     @property
     def fixed_steps(self) -> int | None:

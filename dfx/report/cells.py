@@ -106,8 +106,8 @@ def chunk_length(run: Run) -> int:
     return int(((config or {}).get("data") or {}).get("horizon", 8))
 
 
-LATENCY_COLUMNS = (("latency_steps_mean", "delay (steps)"), ("horizon", "H"), ("held_share", "held %"),
-                   ("chunk_steps_mean", "steps run per chunk"))
+LATENCY_COLUMNS = (("latency_steps_mean", "delay (steps)"), ("horizon", "H"), ("regime", "k vs H"),
+                   ("held_share", "held %"), ("chunk_steps_mean", "steps run per chunk"))
 
 
 def row_key(name: str, frame: pd.DataFrame) -> tuple[str, int] | None:
@@ -195,6 +195,9 @@ def pivot(frame: pd.DataFrame, suites: list[str], paired: dict, refs: dict | Non
             "policy_call_ms": first["policy_call_ms"],
             **{key: first[key] for key, _ in LATENCY_COLUMNS if key in first},
         }
+        if "latency_steps_mean" in first and "horizon" in first and not math.isnan(first["horizon"]):
+            # k ≥ H: a chunk cannot cover its own call (async then waits, as sync does)
+            line["regime"] = "k ≥ H" if first["latency_steps_mean"] >= first["horizon"] else "k < H"
         for s in suites:
             hit = group[group["suite"] == s]
             line[s] = tuple(hit[["success", "ci_low", "ci_high", "seeds"]].iloc[0]) if len(hit) else None

@@ -143,7 +143,7 @@ def test_chunk_paths_figure():
 
 
 def test_evaluate_takes_every_kind_of_latency_setting(tiny_mw_checkpoint, tmp_path):
-    cases = {"measured": "measured", "30": "30 ms (2 steps)", "{df:{2:30}}": "30 ms (2 steps)",
+    cases = {"measured": "measured", "30": "30 ms (3 steps)", "{df:{2:30}}": "30 ms (3 steps)",
              "paper": "24.91 ms (2 steps)"}
     for i, (setting, charged) in enumerate(cases.items()):
         out = tmp_path / f"{i}.json"

@@ -1,4 +1,4 @@
-"""Latency in the loop: a policy call costs the world round(latency / control period) steps."""
+"""Latency in the loop: a policy call costs the world ceil(latency / control period) steps."""
 
 import numpy as np
 import pytest
@@ -168,3 +168,74 @@ def test_latency_settings_name_what_they_charge():
                             ("sync", 0, "control_hz=0 must be a rate"), ("async", -5, "control_hz=-5")):
         with pytest.raises(ConfigError, match=words):
             check_mode(mode, hz)
+
+
+class HorizonPolicy(RecordingPolicy):
+    """RecordingPolicy with chunks of ``horizon`` actions."""
+
+    def __init__(self, horizon: int):
+        super().__init__()
+        self.horizon = horizon
+
+    def predict_chunk(self, state, tasks, nfe=None, generator=None):
+        j, self.calls = self.calls, self.calls + 1
+        rows = [[[100 * j + 10 * b + t] * 4 for t in range(self.horizon)] for b in range(len(state))]
+        return torch.tensor(rows, dtype=torch.float32)
+
+
+def run_one(delay: int, horizon: int, mode: str, max_steps: int):
+    env = RecordingEnv()
+    latency = Latency(delay * PERIOD_MS, "fm", 10, 80)
+    result = rollout_batch(HorizonPolicy(horizon), [env], [1], "reach", 10, max_steps, None, [], latency=latency,
+                           mode=mode)[0]
+    return env.executed, result
+
+
+@pytest.mark.parametrize("delay", [8, 12])
+def test_async_waits_as_sync_once_the_delay_reaches_the_chunk(delay):
+    """k ≥ H: a chunk cannot cover its own call, so async asks only when its queue is empty, never for a chunk
+    that must arrive stale: it executes what sync executes, hold for hold."""
+    for mode in ("async", "sync"):
+        done, result = run_one(delay, 8, mode, 3 * (delay + 8))
+        assert done == ([0] * delay + list(range(8)) + [0] * delay + list(range(100, 108))
+                        + [0] * delay + list(range(200, 208)))
+        assert result.held_steps == 3 * delay
+
+
+def test_lerobots_client_blends_the_overlap_and_asks_at_half_a_chunk():
+    """lerobot_async at k = 3 < H = 8: the call starts with 4 (half a chunk) queued; 3 run during it; the
+    new chunk from index 3 meets the queue's last action, 0.3 · 7 + 0.7 · 103; the rest is the new chunk's."""
+    done, result = run_one(3, 8, "lerobot_async", 18)
+    assert done == pytest.approx([0, 0, 0, 0, 1, 2, 3, 4, 5, 6, 0.3 * 7 + 0.7 * 103, 104, 105, 106,
+                                  0.3 * 107 + 0.7 * 203, 204, 205, 206])
+    assert result.held_steps == 3
+
+
+@pytest.mark.parametrize("delay, share", [(8, 0.5), (12, 4 / 12)])
+def test_lerobots_client_at_and_beyond_the_chunk_runs_half_chunks(delay, share):
+    """k ≥ H: the call starts at half a chunk, so half of each new chunk is already covered on arrival: at
+    k = H it acts as much as sync (8 of 16), beyond it less (4 of 12 against sync's 8 of 20)."""
+    done, result = run_one(delay, 8, "lerobot_async", delay + 8 + 10 * delay)
+    acted = len(done) - result.held_steps
+    tail = done[delay + 8:]  # after the first call and its chunk's first half
+    assert tail[: delay - 4] == [0] * (delay - 4) and tail[delay - 4: delay] == [104, 105, 106, 107]
+    assert acted / len(done) == pytest.approx(share, abs=0.06)
+
+
+def test_async_acts_at_least_as_often_as_sync_at_every_delay_and_chunk_length():
+    for horizon in (4, 8, 16):
+        for delay in range(0, 2 * horizon + 2):
+            steps = 20 * (horizon + delay)
+            shares = {}
+            for mode in ("sync", "async"):
+                done, result = run_one(delay, horizon, mode, steps)
+                shares[mode] = (len(done) - result.held_steps) / len(done)
+            assert shares["async"] >= shares["sync"] - 1e-9, (horizon, delay, shares)
+
+
+def test_a_call_costs_the_steps_it_reaches_into_ceil_as_real_time_chunking_charges():
+    """At 80 Hz (12.5 ms a step) the paper's action / end-to-end latencies (Table 5)."""
+    steps = {ms: Latency(ms, "df", 2, 80).fixed_steps
+             for ms in (24.91, 145.46, 58.05, 29.20, 78.95, 200.43, 119.86, 93.29)}
+    assert steps == {24.91: 2, 145.46: 12, 58.05: 5, 29.20: 3, 78.95: 7, 200.43: 17, 119.86: 10, 93.29: 8}
+    assert Latency(37.5, "df", 2, 80).fixed_steps == 3 and Latency(37.6, "df", 2, 80).fixed_steps == 4

@@ -32,8 +32,9 @@ test-fast: install ## the CPU tests without the slow ones (subprocess training: 
 test-gpu: install ## the CUDA tests (on a machine with a GPU)
 	$(PY) -m pytest -m gpu
 
-$(addprefix table-,$(SWEEPS)): table-%: install ## run a paper table's sweep and aggregate it: table-main table-ablation table-shared_layers table-alpha table-scaling table-peers
+$(addprefix table-,$(SWEEPS)): table-%: install ## run a paper table's sweep, diagnose its twin runs, aggregate: table-main table-ablation table-shared_layers table-alpha table-scaling table-df_steps table-peers
 	$(PY) -m dfx.train --config-dir sweeps --config-name $* $(ARGS)
+	$(PY) -m dfx.diagnose sweep=outputs/sweeps/$* suites=[twin]
 	$(PY) -m dfx.aggregate outputs/sweeps/$*
 
 $(addprefix table-,$(EXTRA_EVAL_SWEEPS)): table-%: install ## tables whose sweep file has table.extra_eval (table-field, table-field_twin, table-simulators, table-pixels): train, add DF@1 to DF's evaluation, aggregate

@@ -1,5 +1,7 @@
 # `python -m dfx.diagnose run=RUN_DIR [nfe=...] [rollouts=true] [chunks=true] [root=DATASET_COPY]`
-run: ???                  # a run directory of dfx.train (its checkpoints/last.ckpt and results.json are read)
+run: null                 # a run directory of dfx.train (its checkpoints/last.ckpt and results.json are read); or
+sweep: null               # every finished run of a sweep folder (outputs/sweeps/<name>) not diagnosed yet
+suites: null              # with sweep=: only runs on these suites, e.g. [twin]
 nfe: null                 # null = the NFE settings of the run's record (results.json); a number; or a list [1,2,3,5]
 episodes_per_task: null   # null = the record's (so its successes are reproduced episode by episode)
 batch_size: null          # null = the run's eval.batch_size

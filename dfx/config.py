@@ -26,7 +26,7 @@ def run_name(override_dirname: str) -> str:
     return name
 
 
-PATH_KEYS = ("ckpt", "baseline", "baseline_ckpt", "out", "root", "data.root", "run")
+PATH_KEYS = ("ckpt", "baseline", "baseline_ckpt", "out", "root", "data.root", "run", "sweep")
 
 
 def quote_paths(argv: list[str]) -> list[str]:

@@ -62,18 +62,35 @@ def diagnose(run: Path, nfe=None, episodes_per_task: int | None = None, batch_si
     return diagnosis
 
 
+def undiagnosed_runs(sweep: Path, suites: list[str] | None) -> list[Path]:
+    """The finished runs of ``sweep`` that hold their checkpoint and no ``evals/diagnose.json`` (on ``suites``)."""
+    from dfx.report.runs import check_sweep_folder, find_runs
+
+    check_sweep_folder(sweep, "dfx.diagnose sweep=")
+    runs = [r for r in find_runs(sweep) if r.done and (suites is None or r.suite in suites)]
+    return [r.path for r in runs if RunDir(r.path).last_checkpoint.is_file()
+            and not RunDir(r.path).eval_path(DIAGNOSE.removesuffix(".json")).exists()]
+
+
 @report_errors
 def main(argv: list[str] | None = None) -> None:
     from dfx.eval.diagnostics import describe
 
     logging.basicConfig(level=logging.INFO, format="[%(name)s] %(message)s")
     cfg = compose_cli("diagnose", argv)
-    d = diagnose(Path(cfg.run), to_plain(cfg.nfe), cfg.episodes_per_task, cfg.batch_size, bool(cfg.rollouts),
-                 bool(cfg.chunks), cfg.val_batches, Path(cfg.root) if cfg.root else None,
-                 Path(cfg.out) if cfg.out else None, bool(cfg.overwrite))
-    print(f"{d['run']} (step {d['global_step']}, {d['suite']})")
-    for nfe, figures in d["by_nfe"].items():
-        print(describe(int(nfe), d["method"], figures))
+    if (cfg.run is None) == (cfg.sweep is None):
+        raise ConfigError("give run=RUN_DIR (one run) or sweep=SWEEP_DIR (its finished runs not diagnosed yet)")
+    runs = [Path(cfg.run)] if cfg.run else undiagnosed_runs(Path(cfg.sweep), to_plain(cfg.suites))
+    for run in runs:
+        d = diagnose(run, to_plain(cfg.nfe), cfg.episodes_per_task, cfg.batch_size, bool(cfg.rollouts),
+                     bool(cfg.chunks), cfg.val_batches, Path(cfg.root) if cfg.root else None,
+                     Path(cfg.out) if cfg.out and cfg.run else None, bool(cfg.overwrite))
+        print(f"{d['run']} (step {d['global_step']}, {d['suite']})")
+        for nfe, figures in d["by_nfe"].items():
+            print(describe(int(nfe), d["method"], figures))
+    if cfg.sweep:
+        print(f"diagnosed {len(runs)} runs of {cfg.sweep}; "
+              f"`python -m dfx.aggregate {cfg.sweep}` shows how each row fails")
 
 
 if __name__ == "__main__":

@@ -36,7 +36,9 @@ def test_every_sweep_config_has_a_table_target():
             if sweep == "field":  # the field on twin (the suite where the mean fails) comes with it
                 assert ".venv/bin/python -m dfx.aggregate outputs/sweeps/field_twin" in lines[:train]
             continue
-        assert lines[train + 1] == f".venv/bin/python -m dfx.aggregate outputs/sweeps/{sweep}"
+        # its twin runs diagnosed (how each row fails, in its table), then the table
+        assert lines[train + 1] == f".venv/bin/python -m dfx.diagnose sweep=outputs/sweeps/{sweep} suites=[twin]"
+        assert lines[train + 2] == f".venv/bin/python -m dfx.aggregate outputs/sweeps/{sweep}"
 
 
 def table_spec(sweep: str) -> dict:

@@ -33,3 +33,8 @@
   - - seed=0
     - task=twin
     - variant=branch_comm
+- time: '2026-12-22T14:01:49'
+  runs:
+  - - seed=0
+    - task=twin
+    - variant=predicted_source

@@ -119,11 +119,11 @@ hydra:
     task:
     - seed=0
     - task=twin
-    - variant=branch_comm
+    - variant=predicted_source
   job:
     name: train
     chdir: false
-    override_dirname: task=twin,variant=branch_comm
+    override_dirname: task=twin,variant=predicted_source
     id: ???
     num: ???
     config_name: ablation
@@ -170,7 +170,7 @@ hydra:
     output_dir: ???
     choices:
       debug: null
-      variant: branch_comm
+      variant: predicted_source
       launcher: null
       paths: default
       logger: tensorboard
@@ -179,7 +179,7 @@ hydra:
       data: lerobot
       task: twin
       source: discrete_guided
-      comm: 'on'
+      comm: 'off'
       order: d2c
       model: df_small
       hydra/env: default
@@ -226,7 +226,7 @@ model:
 order:
   name: d2c
 comm:
-  branch_comm: true
+  branch_comm: false
 source:
   name: discrete_guided
 task:
@@ -300,7 +300,7 @@ paths:
 seed: 0
 shared_layers: ${oc.select:model.default_shared_layers,null}
 alpha: 0.3
-train_source: gt
+train_source: predicted
 optim:
   optimizer:
     _target_: torch.optim.AdamW

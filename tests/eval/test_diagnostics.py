@@ -90,3 +90,17 @@ def test_diagnose_refuses_a_folder_without_a_checkpoint(tmp_path):
 
     with pytest.raises(ConfigError, match="has no checkpoints/last.ckpt"):
         diagnose(tmp_path)
+
+
+def test_a_sweep_is_diagnosed_run_by_run_where_a_checkpoint_and_no_diagnosis_lie(tmp_path):
+    from dfx.diagnose import undiagnosed_runs
+    from tests.test_aggregate_paired import write_sweep
+
+    sweep = write_sweep(tmp_path)  # 6 finished runs on suite "toy", none with a checkpoint
+    assert undiagnosed_runs(sweep, None) == []
+    for run in sorted(sweep.glob("variant=*/seed=*")):
+        (run / "checkpoints").mkdir()
+        (run / "checkpoints" / "last.ckpt").write_bytes(b"")
+    (sweep / "variant=new" / "seed=0" / "evals").mkdir()
+    (sweep / "variant=new" / "seed=0" / "evals" / "diagnose.json").write_text("{}")
+    assert len(undiagnosed_runs(sweep, None)) == 5 and undiagnosed_runs(sweep, ["twin"]) == []

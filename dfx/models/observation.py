@@ -145,3 +145,23 @@ class StateImageInstructionEncoder(StateInstructionEncoder):
         s, words, text_mask = self.embed(state, tasks)
         frames = [self.cameras[k.replace(".", "_")](images[k]) for k in self.image_keys]
         return self.contextualize(torch.cat([s, *frames, words], dim=1), text_mask)
+
+
+class StateSubset(nn.Module):
+    """An observation encoder that reads only some entries of the (normalized) state, e.g. a camera suite's
+    proprioception (``task.policy_state``): what the robot knows about itself, never the goal or the objects,
+    so the camera has to show them. Every other attribute is the wrapped encoder's."""
+
+    def __init__(self, encoder: nn.Module, indices: list[int]):
+        super().__init__()
+        self.encoder = encoder
+        self.register_buffer("indices", torch.tensor(list(indices), dtype=torch.long), persistent=False)
+        self.image_keys = list(getattr(encoder, "image_keys", []))
+
+    @property
+    def context_dim(self) -> int:
+        return self.encoder.context_dim
+
+    def forward(self, state: torch.Tensor, tasks: list[str], images: dict | None = None) -> LayerwiseContext:
+        state = state.index_select(-1, self.indices)
+        return self.encoder(state, tasks, images) if self.image_keys else self.encoder(state, tasks)

@@ -14,7 +14,23 @@ from dfx.policies.flow_matching import FlowMatchingPolicy
 
 
 def build_encoder(cfg: DictConfig):
-    """The observation encoder named by ``model.encoder.type``: ``state_instruction`` or ``vlm``."""
+    """The observation encoder named by ``model.encoder.type`` (``state_instruction``, ``state_image`` or
+    ``vlm``), reading only the state entries ``task.policy_state`` names where the suite gives them."""
+    indices = cfg.task.get("policy_state")
+    if not indices:
+        return observation_encoder(cfg, cfg.task.state_dim)
+    from dfx.errors import ConfigError
+    from dfx.models.observation import StateSubset
+
+    indices = list(indices)
+    bad = [i for i in indices if not isinstance(i, int) or not 0 <= i < cfg.task.state_dim]
+    if bad or len(set(indices)) < len(indices):
+        raise ConfigError(f"task.policy_state={indices} must be distinct entries of the {cfg.task.state_dim}-dim state")
+    return StateSubset(observation_encoder(cfg, len(indices)), indices)
+
+
+def observation_encoder(cfg: DictConfig, state_dim: int):
+    """``build_encoder``'s encoder for states of ``state_dim`` entries."""
     m = cfg.model
     kind = m.encoder.get("type", "state_instruction")
     if kind == "vlm":
@@ -33,7 +49,7 @@ def build_encoder(cfg: DictConfig):
         return VLMEncoder(
             vlm=vlm,
             processor=processor,
-            state_dim=cfg.task.state_dim,
+            state_dim=state_dim,
             dit_depth=m.depth,
             context_dim=e.dim,
             image_keys=list(e.image_keys),
@@ -51,14 +67,14 @@ def build_encoder(cfg: DictConfig):
             raise ConfigError(f"model.encoder.type=state_image reads camera frames, but task={cfg.task.name} has "
                               "none: train on a pixel suite (task=reach_pixels), or a preset without a camera encoder")
         return StateImageInstructionEncoder(
-            image_keys=["observation.image"], image_size=int(cfg.task.image_size), state_dim=cfg.task.state_dim,
+            image_keys=["observation.image"], image_size=int(cfg.task.image_size), state_dim=state_dim,
             dim=m.encoder.dim, layers=m.encoder.layers, heads=m.encoder.heads, dit_depth=m.depth,
             state_tokens=m.encoder.state_tokens,
         )
     if kind != "state_instruction":
         raise ValueError(f"model.encoder.type={kind!r} is not one of ('state_instruction', 'state_image', 'vlm')")
     return StateInstructionEncoder(
-        state_dim=cfg.task.state_dim,
+        state_dim=state_dim,
         dim=m.encoder.dim,
         layers=m.encoder.layers,
         heads=m.encoder.heads,
@@ -74,6 +90,11 @@ def build_peer(cfg: DictConfig):
     from dfx.policies.lerobot_peer import LeRobotPeerPolicy
 
     m, t = cfg.model, cfg.task
+    if t.get("policy_state"):
+        from dfx.errors import ConfigError
+
+        raise ConfigError(f"task={t.name} lets the policy read only part of the state (task.policy_state), which "
+                          "LeRobot's peers, reading LeRobot's own state split, do not: train a dfx preset on it")
     if t.get("agent_state_dim") is None:
         raise ValueError(f"task={t.name} has no agent_state_dim: LeRobot peers need the robot/environment state split")
     return LeRobotPeerPolicy(

@@ -107,3 +107,28 @@ def test_a_frame_size_the_camera_stem_cannot_take_is_refused():
 
     with pytest.raises(ConfigError, match="task.image_size=50 must be a multiple of 8"):
         build_policy(make_cfg("model=df_small_pixels", "task=reach_pixels", "task.image_size=50"))
+
+
+def test_a_proprioceptive_camera_suites_policy_never_reads_the_goal_or_the_objects():
+    """reach_pixels_proprio: the policy's output moves with the hand's entries of the state and not at all
+    with the goal's (36-38) or the objects' (4-17): only the frame can tell it where the goal is."""
+    import torch
+
+    from dfx.policies.factory import build_policy
+    from tests.conftest import make_cfg
+
+    cfg = make_cfg("task=reach_pixels_proprio", "model=df_small_pixels")
+    assert list(cfg.task.policy_state) == [0, 1, 2, 3, 18, 19, 20, 21] and cfg.task.image_size == 64
+    torch.manual_seed(0)
+    policy = build_policy(cfg).eval()
+    policy.fit_normalizers(-torch.ones(2, 39), torch.ones(2, 4))
+    state = torch.rand(1, 39, generator=torch.Generator().manual_seed(1)) * 2 - 1
+    frames = {"observation.image": torch.rand(1, 3, 64, 64, generator=torch.Generator().manual_seed(2))}
+
+    def chunk(s):
+        return policy.predict_chunk(s, ["reach"], 2, torch.Generator().manual_seed(3), frames)
+
+    moved_goal, moved_hand = state.clone(), state.clone()
+    moved_goal[0, 4:18], moved_goal[0, 36:39] = 0.9, -0.9
+    moved_hand[0, 0:3] += 0.5
+    assert torch.equal(chunk(state), chunk(moved_goal)) and not torch.equal(chunk(state), chunk(moved_hand))

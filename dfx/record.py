@@ -38,7 +38,7 @@ def commit_of(run: RunDir) -> str | None:
     """The run's commit.txt, else the commit its project folder is at now (runs trained before commit.txt)."""
     import yaml
 
-    from dfx.provenance import git_commit
+    from dfx.run_environment import git_commit
 
     if (run.path / COMMIT).is_file():
         return (run.path / COMMIT).read_text().strip()

@@ -5,7 +5,7 @@ named by the run's overrides, not a timestamp, so relaunching the same command f
 
     .hydra/overrides.yaml     the run's identity (Hydra writes it)
     config.yaml               the resolved config the run trained with
-    environment.txt           Python, platform and every package's version at its first start (dfx.provenance)
+    environment.txt           Python, platform and every package's version at its first start (dfx.run_environment)
     commit.txt                the dfx commit it first trained at
     checkpoints/last.ckpt     where a relaunch resumes (ckpt_path=last)
     metrics.json              training record + the end-of-training evaluation (no per-episode detail)

@@ -7,8 +7,7 @@ from dfx.config import PROJECT_DIR
 
 DFX = Path(PROJECT_DIR) / "dfx"
 CLI = {"train", "evaluate", "generate", "params", "structure", "bench", "aggregate", "reevaluate", "record", "results",
-       "diagnose",
-       "coverage"}
+       "diagnose", "coverage", "provenance", "queue"}
 
 
 def imports_of(path: Path) -> set[str]:

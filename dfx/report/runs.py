@@ -388,7 +388,7 @@ def problems_of(sweep_dir: Path, runs: list[Run]) -> list[str]:
 def environment_notes(runs: list[Run]) -> list[str]:
     """One line when the table's finished runs were trained with different package versions (their
     ``environment.txt``): such runs may differ for that reason alone. Runs without the file are skipped."""
-    from dfx.provenance import TOOLING, differences, parse
+    from dfx.run_environment import TOOLING, differences, parse
 
     envs: dict[tuple, list[Run]] = {}
     for run in runs:

@@ -157,7 +157,7 @@ def train(cfg: DictConfig, run_dir: Path) -> dict:
     from lightning.pytorch.utilities import rank_zero_only
 
     from dfx.config import PROJECT_DIR
-    from dfx.provenance import record_commit, record_environment
+    from dfx.run_environment import record_commit, record_environment
     from dfx.rundir import COMMIT
     from dfx.threads import choose_threads
 

@@ -68,7 +68,7 @@ def demo_chunks(cfg, n: int = 6, seed: int = 0):
 
 
 def chunk_figure(policy, cfg, nfes: list[int]):
-    from dfx.eval.plots import chunk_paths_figure
+    from dfx.eval.chunk_paths import chunk_paths_figure
 
     if policy.image_keys:  # its chunks need their frames; the figure shows state-only policies
         return None

@@ -77,7 +77,7 @@ def episode_generator(task: str, index: int, call: int) -> torch.Generator:
     return torch.Generator().manual_seed(int(key[0]) << 32 | int(key[1]))
 
 
-class Episode:
+class RunningEpisode:
     """One running episode: its env, last observation, result, and (async) the actions it has queued."""
 
     def __init__(self, env, seed: int, max_steps: int, sim):
@@ -148,7 +148,7 @@ def rollout_batch(
     from dfx.envs.adapter import DEFAULT_ENV, adapter
 
     sim = sim or adapter(DEFAULT_ENV)
-    episodes = [Episode(env, s, max_steps, sim) for env, s in zip(envs, seeds)]
+    episodes = [RunningEpisode(env, s, max_steps, sim) for env, s in zip(envs, seeds)]
     running = list(range(len(episodes)))
     # async: the delay the next call is expected to cost (steps): a fixed latency's, else the last call's
     expected = (latency.fixed_steps or 0) if latency is not None else 0

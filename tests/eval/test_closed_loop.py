@@ -134,7 +134,7 @@ def test_unknown_task_name_lists_the_choices(tiny_mw_checkpoint):
 
 
 def test_chunk_paths_figure():
-    from dfx.eval.plots import chunk_paths_figure, end_effector_path
+    from dfx.eval.chunk_paths import chunk_paths_figure, end_effector_path
 
     a = np.ones((2, 3, 4))
     assert np.allclose(end_effector_path(a[0])[:, 0], [0, 1, 2, 3])

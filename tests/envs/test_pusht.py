@@ -78,7 +78,7 @@ def test_a_dfx_policy_trains_on_pusht_data_and_is_evaluated_in_gym_pusht(tmp_pat
     run_main("dfx.evaluate", f"ckpt={next(run.rglob('*.ckpt'))}", "episodes_per_task=1", "latency=250",
              f"out={out}")
     again = json.loads(out.read_text())["by_nfe"]["2"]
-    assert again["control_hz"] == 10.0 and again["latency_steps_mean"] == 2.0 and again["held_share"] > 0
+    assert again["control_hz"] == 10.0 and again["latency_steps_mean"] == 3.0 and again["held_share"] > 0  # ceil(2.5)
 
 
 def test_a_hub_dataset_that_cannot_be_fetched_is_one_clear_error(tmp_path):

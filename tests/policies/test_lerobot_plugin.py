@@ -100,3 +100,24 @@ def test_lerobot_eval_runs_a_dfx_policy_trained_by_lerobot_train_in_pusht(tmp_pa
     result = evaluate_checkpoint(folder, make_cfg("task=pusht").task, episodes_per_task=1, max_steps=16,
                                  out=tmp_path / "dfx.json")
     assert result["by_nfe"]["2"]["tasks"]["pusht"]["episodes_detail"][0]["steps"] == 16
+
+
+def test_an_env_whose_features_cannot_feed_the_checkpoint_is_named_not_a_tensor_size():
+    """A policy trained on Meta-World's split (4-dim robot state + 35-dim environment state): an env that
+    gives only agent_pos (LeRobot's Meta-World env), or a robot state of another size, says so."""
+    from lerobot.configs.types import FeatureType, PolicyFeature
+    from lerobot_policy_dfx.configuration_dfx import DfxDiscreteForcingConfig
+    from lerobot_policy_dfx.modeling_dfx import DfxDiscreteForcingPolicy
+
+    config = DfxDiscreteForcingConfig(model="df_tiny", device="cpu")
+    config.input_features = {"observation.state": PolicyFeature(type=FeatureType.STATE, shape=(4,)),
+                             "observation.environment_state": PolicyFeature(type=FeatureType.ENV, shape=(35,))}
+    config.output_features = {"action": PolicyFeature(type=FeatureType.ACTION, shape=(4,))}
+    policy = DfxDiscreteForcingPolicy(config)
+    task = ["reach the goal"]
+    assert policy.predict_action_chunk({"observation.state": torch.zeros(1, 4),
+                                        "observation.environment_state": torch.zeros(1, 35), "task": task}).shape[-1] == 4
+    with pytest.raises(ValueError, match=r"trained with observation.environment_state \(35 dims"):
+        policy.predict_action_chunk({"observation.state": torch.zeros(1, 4), "task": task})
+    with pytest.raises(ValueError, match="observation.state has 14 dims here, the policy was trained on 4"):
+        policy.predict_action_chunk({"observation.state": torch.zeros(1, 14), "task": task})

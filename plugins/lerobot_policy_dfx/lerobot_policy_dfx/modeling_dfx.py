@@ -72,10 +72,20 @@ class DfxDiscreteForcingPolicy(PreTrainedPolicy):
             raise ValueError("dfx policies read the instruction: the batch needs a 'task' entry")
         return [task] * n if isinstance(task, str) else list(task)
 
-    @staticmethod
-    def _state(batch: dict) -> Tensor:
+    def _state(self, batch: dict) -> Tensor:
+        """``observation.state`` with ``observation.environment_state`` joined after it, as the policy was
+        trained; an env whose features cannot feed it says which feature is missing or of another size."""
+        robot, env = self.config.robot_state_feature, self.config.env_state_feature
+        if "observation.state" not in batch:
+            raise ValueError("this dfx policy reads observation.state, which the batch (the env's features) lacks")
         state = batch["observation.state"]
-        if "observation.environment_state" in batch:
+        if state.shape[-1] != robot.shape[0]:
+            raise ValueError(f"observation.state has {state.shape[-1]} dims here, the policy was trained on "
+                             f"{robot.shape[0]}: this env's robot state cannot feed this checkpoint")
+        if env is not None and "observation.environment_state" not in batch:
+            raise ValueError(f"the policy was trained with observation.environment_state ({env.shape[0]} dims: "
+                             "object poses), which this env does not give: it cannot feed this checkpoint")
+        if "observation.environment_state" in batch and env is not None:
             state = torch.cat([state, batch["observation.environment_state"]], dim=-1)
         return state
 

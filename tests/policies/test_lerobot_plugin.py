@@ -115,8 +115,8 @@ def test_an_env_whose_features_cannot_feed_the_checkpoint_is_named_not_a_tensor_
     config.output_features = {"action": PolicyFeature(type=FeatureType.ACTION, shape=(4,))}
     policy = DfxDiscreteForcingPolicy(config)
     task = ["reach the goal"]
-    assert policy.predict_action_chunk({"observation.state": torch.zeros(1, 4),
-                                        "observation.environment_state": torch.zeros(1, 35), "task": task}).shape[-1] == 4
+    fed = {"observation.state": torch.zeros(1, 4), "observation.environment_state": torch.zeros(1, 35), "task": task}
+    assert policy.predict_action_chunk(fed).shape[-1] == 4
     with pytest.raises(ValueError, match=r"trained with observation.environment_state \(35 dims"):
         policy.predict_action_chunk({"observation.state": torch.zeros(1, 4), "task": task})
     with pytest.raises(ValueError, match="observation.state has 14 dims here, the policy was trained on 4"):

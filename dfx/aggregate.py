@@ -157,6 +157,12 @@ def aggregate(
         family_across = holm_line(across, list(across), "the readings across settings")
         standing = [*(standing + [""] if standing else []), ACROSS_TEXT, "", *standing_lines(across, more, suites),
                     *(["", family_across] if family_across else []), *([] if standing else ["", STANDING_TEXT])]
+    if spec.get("gap_across") and not vs_eval_file:  # does a gap narrow with a knob (scaling)?
+        from dfx.report.gaps import GAP_TEXT, gap_lines
+
+        gaps = gap_lines(spec["gap_across"], cells, frame, suites)
+        standing = [*(standing + [""] if standing else []), "Gaps across settings:", "", *gaps, "", GAP_TEXT] \
+            if gaps else standing
     if details is not None:
         details.update(spec=spec, frame=frame, suites=suites, paired=paired)
     paired_csv(frame, paired).to_csv(paths["csv"], index=False)

@@ -17,6 +17,10 @@ table:
     model=df_tiny: model=fm_tiny@10
     model=df_small: model=fm_small@10
     model=df_base: model=fm_base@10
+  gap_across:                   # does DF@2's gap to the baseline at 10 steps narrow with scale? (a paired Δ of the Δ)
+    tiny: [model=df_tiny@2, model=fm_tiny@10]
+    small: [model=df_small@2, model=fm_small@10]
+    base: [model=df_base@2, model=fm_base@10]
   paper_source: "scaling figure, RoboTwin 2.0: DF above the baseline at every scale"
   paper:
     model=df_tiny@2: "+"

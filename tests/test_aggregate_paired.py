@@ -560,3 +560,17 @@ def test_an_evaluation_file_of_a_mid_training_checkpoint_is_left_out_and_named(t
     assert "not final, left out:" in md and "variant=new/seed=0/evals/late.json (step 45, training)" in md
     row = next(line for line in md.splitlines() if line.startswith("| variant=new"))
     assert "(n=2)" in row
+
+
+def test_a_gap_that_narrows_across_settings_is_read_as_a_paired_delta_of_the_delta(tmp_path):
+    """table.gap_across: at setting a the row leads its reference by 4 of 50 episodes (+8 points) every seed,
+    at b by 1 (+2): b's gap minus a's is −6 [−6, −6], narrower."""
+    sweep = tmp_path / "toy"
+    gap = {"a": ["variant=da@10", "variant=fa@10"], "b": ["variant=db@10", "variant=fb@10"]}
+    write_multirun(sweep, "toy", {"title": "toy table", "gap_across": gap})
+    for seed in range(3):
+        for row, successes in {"variant=da": 29, "variant=fa": 25, "variant=db": 26, "variant=fb": 25}.items():
+            write_run(sweep, row, seed, {"a": [1] * successes + [0] * (50 - successes)})
+    reading = aggregate(sweep)["md"].read_text().split("Gaps across settings:")[1]
+    line = next(x for x in reading.splitlines() if x.startswith("- toy"))
+    assert line == "- toy: the gap at b (+2.0) minus the gap at a (+8.0): -6.0 [-6.0, -6.0] over 3 seeds, narrower."

@@ -270,6 +270,7 @@ def launched_config_name(sweep_dir: Path) -> str | None:
 
 # what a sweep's ``table`` block may say (dfx.aggregate, dfx.report.*, dfx.results read them)
 TABLE_KEYS = ("title", "include", "include_rows", "include_suites", "delta_vs", "standing", "standing_vs", "across",
+              "gap_across",
               "qualify", "paper", "paper_source", "extra_eval", "bench", "plot", "evaluations")
 
 

@@ -19,7 +19,7 @@ from dfx.config import PROJECT_DIR
 from dfx.errors import report_errors
 from dfx.rundir import COMMIT, MULTIRUN, staged
 
-ORDER = ("main", "ablation", "shared_layers", "alpha", "scaling", "peers", "peer_tuning", "latency")
+ORDER = ("main", "ablation", "shared_layers", "alpha", "df_steps", "scaling", "peers", "peer_tuning", "latency")
 HEADER = """# dfx — measured results
 
 <!-- Written by `make results` (python -m dfx.results) from the records in results/. Do not edit:

@@ -8,6 +8,7 @@ from pathlib import Path
 from omegaconf import DictConfig, OmegaConf
 
 from dfx.errors import ConfigError, is_int, require
+from dfx.eval.latency import DEFAULT_MODE
 from dfx.methods import method
 
 PROJECT_DIR = str(Path(__file__).resolve().parent.parent)
@@ -225,7 +226,7 @@ def validate_run_settings(cfg: DictConfig) -> None:
     nfes = checked_nfes(ev.nfe, m.method, cfg=cfg) or []
     from dfx.eval.latency import check_mode, parse
 
-    check_mode(ev.get("latency_mode", "sync"), ev.get("control_hz"))
+    check_mode(ev.get("latency_mode", DEFAULT_MODE), ev.get("control_hz"))
     for n in nfes:  # eval.latency must be chargeable at every NFE evaluated
         parse(to_plain(ev.get("latency")), m.method, n)
 

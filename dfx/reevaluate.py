@@ -18,12 +18,13 @@ from omegaconf import OmegaConf
 from dfx.cli import compose_cli
 from dfx.config import checked_nfes, to_plain
 from dfx.errors import ConfigError, report_errors
+from dfx.eval.latency import DEFAULT_MODE
 from dfx.rundir import RunDir
 
 log = logging.getLogger("dfx.reevaluate")
 
 
-def results_name(latency, name: str | None, latency_mode: str = "sync", control_hz=None) -> str:
+def results_name(latency, name: str | None, latency_mode: str = DEFAULT_MODE, control_hz=None) -> str:
     from dfx.eval.checkpoint_eval import latency_tag
 
     if name:
@@ -73,7 +74,7 @@ def own_nfes(nfe, method: str) -> list[int] | None:
 
 
 def reevaluate(sweep: Path, latency=None, nfe=None, episodes_per_task: int | None = None, batch_size: int = 50,
-               name: str | None = None, overwrite: bool = False, latency_mode: str = "sync",
+               name: str | None = None, overwrite: bool = False, latency_mode: str = DEFAULT_MODE,
                control_hz=None, where: dict | None = None, rows: list[str] | None = None,
                exact_nfe: bool = False) -> list[Path]:
     """Every finished run of ``sweep`` into ``evals/<name>.json``. A run whose file already answers this

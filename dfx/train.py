@@ -21,6 +21,7 @@ from omegaconf import DictConfig
 
 from dfx.config import CONF_DIR, check_overrides, to_plain, validate_train_config
 from dfx.errors import BusyError, report_errors
+from dfx.eval.latency import DEFAULT_MODE
 from dfx.rundir import LOCK, RunDir
 
 log = logging.getLogger("dfx.train")
@@ -120,7 +121,7 @@ def run(cfg: DictConfig, run_dir: Path) -> None:
             cfg.eval.batch_size,
             cfg.task.max_episode_steps,
             latency=to_plain(cfg.eval.get("latency")),
-            latency_mode=cfg.eval.get("latency_mode", "sync"),
+            latency_mode=cfg.eval.get("latency_mode", DEFAULT_MODE),
             control_hz=cfg.eval.get("control_hz"),
             run_state="finished",  # training has just ended in this process, which holds the run's lock
         )

@@ -16,6 +16,7 @@ import torch
 from omegaconf import OmegaConf
 
 from dfx.config import to_plain
+from dfx.eval.latency import DEFAULT_MODE
 from dfx.rundir import RunDir
 
 log = logging.getLogger("dfx.evaluate")
@@ -109,13 +110,13 @@ def is_final(state: str | None, step: int | None, max_steps: int | None) -> bool
 
 
 def reevaluation_path(run_dir: Path, suite: str, nfes: list[int], episodes_per_task: int, latency=None,
-                      latency_mode: str = "sync", control_hz=None) -> Path:
+                      latency_mode: str = DEFAULT_MODE, control_hz=None) -> Path:
     """Where ``dfx.evaluate`` writes by default: beside the training record, named by its settings."""
     tag = "" if latency in (None, "none") else f"-latency_{latency_tag(latency, latency_mode, control_hz)}"
     return RunDir(run_dir).eval_path(f"{suite}-nfe{'_'.join(map(str, nfes))}-{episodes_per_task}ep{tag}")
 
 
-def latency_tag(latency, latency_mode: str = "sync", control_hz=None) -> str:
+def latency_tag(latency, latency_mode: str = DEFAULT_MODE, control_hz=None) -> str:
     """``measured``, ``25ms``, ``paper``, or a short hash of a latency mapping (file names); ``-async`` and
     ``-<hz>hz`` when not the defaults (sync at the task's own rate)."""
     if isinstance(latency, dict):
@@ -130,7 +131,7 @@ def latency_tag(latency, latency_mode: str = "sync", control_hz=None) -> str:
 
 
 def request_header(suite: str, episodes_per_task: int, max_steps: int, batch_size: int, latency=None,
-                   latency_mode: str = "sync", control_hz=None) -> dict:
+                   latency_mode: str = DEFAULT_MODE, control_hz=None) -> dict:
     """The settings part of a results file, as :func:`evaluate_checkpoint` writes it (and a re-evaluation
     compares it)."""
     from dfx.eval.closed_loop import PROTOCOL
@@ -199,7 +200,7 @@ def evaluate_checkpoint(
     latency=None,
     unfinished: bool = False,
     run_state: str | None = None,
-    latency_mode: str = "sync",
+    latency_mode: str = DEFAULT_MODE,
     control_hz: float | None = None,
 ) -> dict:
     """Roll out ``ckpt`` and write the results to ``out``; without ``out``, to the run's ``results.json``

@@ -19,6 +19,7 @@ from dataclasses import asdict, dataclass, field
 import numpy as np
 import torch
 
+from dfx.eval.latency import DEFAULT_MODE
 from dfx.eval.stats import stratified_bootstrap_ci, wilson_interval
 
 log = logging.getLogger(__name__)
@@ -206,7 +207,7 @@ def evaluate_policy(
     max_steps: int = 500,
     latency=None,
     env_options: dict | None = None,
-    latency_mode: str = "sync",
+    latency_mode: str = DEFAULT_MODE,
     control_hz: float | None = None,
     env: str | None = "metaworld",
     image: tuple[int, str] | None = None,

@@ -32,6 +32,7 @@ from collections.abc import Mapping
 from dfx.errors import ConfigError
 
 MODES = ("sync", "async", "lerobot_async")
+DEFAULT_MODE = MODES[0]  # eval.latency_mode's default, the one place it is written in Python (conf/*.yaml: sync)
 LATENCY_RULE = "ceil"  # how a call's time becomes steps (results files record it; before 2026-12-22: round)
 
 

@@ -31,22 +31,33 @@ HASH=$(cat pyproject.toml $( [ -f $LOCK ] && echo $LOCK ) | sha1sum | cut -c1-12
 CACHE=${DFX_VENV_CACHE:-$HOME/.cache/dfx/venvs}
 VENV="$CACHE/py312-$HASH"
 
+mkdir -p "$CACHE"
+# One install at a time into a shared environment (two clones running `make install` at once would race pip).
+exec 9>"$CACHE/.py312-$HASH.lock"
+flock 9
+
 if [ ! -f "$VENV/.dfx-complete" ]; then
   echo "creating $VENV with $PY (first time: ~3 minutes, ~6 GB)"
   rm -rf "$VENV"
-  mkdir -p "$CACHE"
   "$PY" -m venv "$VENV"
   "$VENV/bin/python" -m pip install --quiet --upgrade pip
   "$VENV/bin/python" -m pip install --quiet $( [ -f $LOCK ] && echo "-c $LOCK" ) -e '.[dev]'
   touch "$VENV/.dfx-complete"   # written last: an interrupted install is redone
 fi
 ln -sfn "$VENV" .venv
+CHECKOUT=$(pwd -P)
+# Whether the environment's `import <module>` loads it from <folder>, asked from outside the checkout: inside
+# it, the working directory would shadow the install and the check would always pass.
+imports_from() {
+  (cd / && "$VENV/bin/python" -c 'import importlib, pathlib, sys; m = importlib.import_module(sys.argv[1]); sys.exit(pathlib.Path(m.__file__).resolve().parents[1] != pathlib.Path(sys.argv[2]).resolve())' "$1" "$2") 2>/dev/null
+}
 # Point the (shared) environment's editable install at this checkout.
-if ! .venv/bin/python -c 'import dfx, pathlib, sys; sys.exit(pathlib.Path(dfx.__file__).resolve().parents[1] != pathlib.Path.cwd().resolve())' 2>/dev/null; then
+if ! imports_from dfx "$CHECKOUT"; then
   .venv/bin/python -m pip install --quiet --no-deps --no-build-isolation -e .
 fi
 # LeRobot finds dfx's policy plugin by its distribution name (lerobot_policy_*): install it from this checkout.
-if ! .venv/bin/python -c 'import lerobot_policy_dfx, pathlib, sys; sys.exit(pathlib.Path(lerobot_policy_dfx.__file__).resolve().parents[1] != (pathlib.Path.cwd() / "plugins/lerobot_policy_dfx").resolve())' 2>/dev/null; then
+if ! imports_from lerobot_policy_dfx "$CHECKOUT/plugins/lerobot_policy_dfx"; then
   .venv/bin/python -m pip install --quiet --no-deps --no-build-isolation -e plugins/lerobot_policy_dfx
 fi
+imports_from dfx "$CHECKOUT" || { echo "the environment's dfx still loads from elsewhere than $CHECKOUT" >&2; exit 1; }
 echo "dfx environment ready: .venv -> $VENV"

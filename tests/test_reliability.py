@@ -307,3 +307,25 @@ def test_the_queue_refuses_a_value_training_would_refuse_and_coverage_needs_repl
         with pytest.raises(SystemExit) as err:
             coverage(["--reps", reps])
         assert err.value.code == 2
+
+
+@pytest.mark.parametrize("after", [0.3, 1.5])
+def test_ctrl_c_at_any_point_of_start_up_is_one_line_and_status_130(after, tmp_path):
+    """SIGINT while the command still imports torch and the simulators (or once its own handling runs)."""
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    from dfx.config import PROJECT_DIR
+
+    proc = subprocess.Popen([sys.executable, "-m", "dfx.evaluate", f"ckpt={tmp_path / 'x.ckpt'}"], cwd=PROJECT_DIR,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    time.sleep(after)
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=120)
+    lines = [line for line in err.splitlines() if line.strip()]
+    if proc.returncode == 1:  # it had already finished: the missing checkpoint's one line
+        assert lines[-1].startswith("error: checkpoint"), err
+        return
+    assert proc.returncode == 130 and len(lines) == 1 and lines[0].startswith("interrupted"), err

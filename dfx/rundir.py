@@ -143,10 +143,17 @@ def read_json(path: Path):
     """A JSON record, or its gzipped copy (``<path>.gz``, as ``results/`` keeps per-episode files)."""
     import gzip
 
+    from dfx.errors import ConfigError
+
     path = Path(path)
-    if path.is_file():
-        return json.loads(path.read_text())
-    return json.loads(gzip.decompress(path.with_name(path.name + ".gz").read_bytes()))
+    source = path if path.is_file() else path.with_name(path.name + ".gz")
+    try:
+        return json.loads(source.read_text() if source == path else gzip.decompress(source.read_bytes()))
+    except FileNotFoundError:
+        raise
+    except (EOFError, OSError, ValueError) as err:  # a truncated gzip, a half-written or garbled file
+        raise ConfigError(f"{source} is damaged ({type(err).__name__}: {err}): record the run again "
+                          "(`python -m dfx.record <its sweep folder>`) or restore the file from git") from err
 
 
 def has_json(path: Path) -> bool:

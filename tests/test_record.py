@@ -156,3 +156,16 @@ def test_records_into_one_folder_at_once_keep_every_launch(tmp_path):
         assert all(p.exitcode == 0 for p in procs)
         launches = yaml.safe_load((results / "toy" / "launches.yaml").read_text())
         assert sorted(launch["time"] for launch in launches) == ["2026-12-22 a", "2026-12-22 b"]
+
+
+def test_a_damaged_record_is_named_not_read_as_an_empty_cell(tmp_path):
+    import pytest
+
+    from dfx.errors import ConfigError
+
+    (tmp_path / "outputs").mkdir()
+    record_sweep(write_sweep(tmp_path / "outputs"), tmp_path / "results")
+    damaged = tmp_path / "results" / "toy" / "variant=new" / "seed=1" / "results.json.gz"
+    damaged.write_bytes(damaged.read_bytes()[:40])  # a record cut short (a full disk, a killed copy)
+    with pytest.raises(ConfigError, match=r"variant=new/seed=1/results.json.gz is damaged \(EOFError"):
+        aggregate(tmp_path / "results" / "toy", tmp_path / "t")

@@ -329,11 +329,10 @@ def episode_records(run: Run, eval_file: str | None, extra_file: str | None = No
     extra = episode_records(run, extra_file) if extra_file and eval_file is None else {}
     if not has_json(path):
         return extra
-    try:
-        results = read_json(path)
-        by_nfe = results["by_nfe"] if final_evaluation(results) else {}
-    except (OSError, ValueError, KeyError):
+    results = read_json(path)  # a damaged file is a ConfigError naming it, never a silently empty cell
+    if "by_nfe" not in results:
         return extra
+    by_nfe = results["by_nfe"] if final_evaluation(results) else {}
     return extra | {
         str(nfe): {
             task: {int(e["seed"]): float(e["success"]) for e in t.get("episodes_detail") or []}

@@ -126,8 +126,14 @@ def copy_sweep(sweep: Path, target_sweep: Path) -> tuple[list[Path], list[Path]]
     import yaml
 
     from dfx.atomic import write_bytes, write_text
+    from dfx.report.runs import launched_config_name
     from dfx.rundir import read_launches
 
+    if (target_sweep / MULTIRUN).is_file():  # the folder holds another sweep's records under this name?
+        theirs, ours = launched_config_name(target_sweep), launched_config_name(sweep)
+        if theirs and ours and theirs != ours:
+            raise ConfigError(f"{target_sweep} holds the records of sweeps/{theirs}.yaml, and {sweep} was launched "
+                              f"from sweeps/{ours}.yaml: record it into another folder (--to), or rename one")
     if (sweep / MULTIRUN).is_file():
         write_bytes(target_sweep / MULTIRUN, (sweep / MULTIRUN).read_bytes())
     if (sweep / LAUNCHES).is_file():

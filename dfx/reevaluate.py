@@ -84,7 +84,9 @@ def reevaluate(sweep: Path, latency=None, nfe=None, episodes_per_task: int | Non
     (a table's ``extra_eval``, e.g. DF@1, 3 and 5) the settings every run is evaluated at."""
     from dfx.eval.checkpoint_eval import describe_settings, evaluate_checkpoint, evaluation_settings, request_header
     from dfx.eval.closed_loop import nfe_list
+    from dfx.eval.latency import check_mode
 
+    check_mode(latency_mode, control_hz)  # before any file name or rollout is made of them
     plan, conflicts = [], []
     for run in sweep_runs(Path(sweep), where, rows):
         record = RunDir(run.path)

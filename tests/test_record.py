@@ -169,3 +169,20 @@ def test_a_damaged_record_is_named_not_read_as_an_empty_cell(tmp_path):
     damaged.write_bytes(damaged.read_bytes()[:40])  # a record cut short (a full disk, a killed copy)
     with pytest.raises(ConfigError, match=r"variant=new/seed=1/results.json.gz is damaged \(EOFError"):
         aggregate(tmp_path / "results" / "toy", tmp_path / "t")
+
+
+def test_recording_into_a_folder_of_another_sweeps_records_is_refused(tmp_path):
+    import pytest
+    import yaml
+
+    from dfx.errors import ConfigError
+
+    (tmp_path / "a").mkdir()
+    (tmp_path / "b").mkdir()
+    record_sweep(write_sweep(tmp_path / "a"), tmp_path / "results")  # launched from sweeps/toy.yaml
+    other = write_sweep(tmp_path / "b")
+    multirun = yaml.safe_load((other / "multirun.yaml").read_text())
+    multirun["hydra"]["job"]["config_name"] = "other"
+    (other / "multirun.yaml").write_text(yaml.safe_dump(multirun))
+    with pytest.raises(ConfigError, match=r"holds the records of sweeps/toy.yaml, and .* from sweeps/other.yaml"):
+        record_sweep(other, tmp_path / "results")

@@ -52,8 +52,10 @@ def rollouts(policy, cfg, nfe: int, episodes_per_task: int, batch_size: int, rec
     ``by_nfe[nfe]`` to compare successes with, or None."""
     from dfx.envs.adapter import adapter
     from dfx.envs.twin_goal import TWIN_TASKS
+    from dfx.eval.checkpoint_eval import camera_of
     from dfx.eval.closed_loop import rollout_batch
 
+    image = camera_of(cfg.task) if policy.image_keys else None  # a pixel policy sees the frames it was evaluated on
     sim, options = adapter(cfg.task.env), cfg.task.get("env_options")
     options = dict(options) if options else None
     successes, differs, picks, ends, total = 0, 0, [], [], 0
@@ -68,7 +70,7 @@ def rollouts(policy, cfg, nfe: int, episodes_per_task: int, batch_size: int, rec
             envs = [WatchedEnv(sim.make(task, options), twin) for _ in batch]
             keys = [(task, j) for j in range(b, b + len(batch))]
             results = rollout_batch(policy, envs, batch, sim.instruction(task), nfe, cfg.task.max_episode_steps,
-                                    keys, [], sim=sim)
+                                    keys, [], sim=sim, image=image)
             for env, result in zip(envs, results):
                 total += 1
                 successes += result.success

@@ -55,12 +55,13 @@ def gap_lines(spec: dict, cells: dict, frame, suites: list[str]) -> list[str]:
             mean, (lo, hi), *_ = t_interval(diff)
             g1m, g2m = np.mean([g1[s] for s in seeds]), np.mean([g2[s] for s in seeds])
             if math.isnan(lo):
-                verdict = f"{len(seeds)} seed: no interval yet"
+                verdict = "no interval before a second seed"
             else:
                 verdict = "wider" if lo > 0 else "narrower" if hi < 0 else "not separated"
             interval = "" if math.isnan(lo) else f" [{100 * lo:+.1f}, {100 * hi:+.1f}]"
             lines.append(f"- {suite}: the gap at {second} ({100 * g2m:+.1f}) minus the gap at {first} "
-                         f"({100 * g1m:+.1f}): {100 * mean:+.1f}{interval} over {len(seeds)} seeds, {verdict}.")
+                         f"({100 * g1m:+.1f}): {100 * mean:+.1f}{interval} over {len(seeds)} seed{'s' * (len(seeds) != 1)}, "
+                         f"{verdict}.")
     return lines
 
 

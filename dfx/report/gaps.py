@@ -59,9 +59,9 @@ def gap_lines(spec: dict, cells: dict, frame, suites: list[str]) -> list[str]:
             else:
                 verdict = "wider" if lo > 0 else "narrower" if hi < 0 else "not separated"
             interval = "" if math.isnan(lo) else f" [{100 * lo:+.1f}, {100 * hi:+.1f}]"
+            n = f"{len(seeds)} seed{'s' * (len(seeds) != 1)}"
             lines.append(f"- {suite}: the gap at {second} ({100 * g2m:+.1f}) minus the gap at {first} "
-                         f"({100 * g1m:+.1f}): {100 * mean:+.1f}{interval} over {len(seeds)} seed{'s' * (len(seeds) != 1)}, "
-                         f"{verdict}.")
+                         f"({100 * g1m:+.1f}): {100 * mean:+.1f}{interval} over {n}, {verdict}.")
     return lines
 
 

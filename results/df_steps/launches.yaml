@@ -3,3 +3,13 @@
   - - seed=0
     - task=twin
     - model=df_small
+- time: '2026-12-22T14:54:41'
+  runs:
+  - - seed=1
+    - task=twin
+    - model=df_small
+- time: '2026-12-22T15:15:05'
+  runs:
+  - - seed=2
+    - task=twin
+    - model=df_small

@@ -117,7 +117,7 @@ hydra:
   overrides:
     hydra: []
     task:
-    - seed=0
+    - seed=2
     - task=twin
     - model=df_small
   job:
@@ -153,15 +153,15 @@ hydra:
   runtime:
     version: 1.3.8
     version_base: '1.3'
-    cwd: /work/main
+    cwd: /work/streams
     config_sources:
     - path: hydra.conf
       schema: pkg
       provider: hydra
-    - path: /work/main/conf
+    - path: /work/streams/conf
       schema: file
       provider: main
-    - path: /work/main/sweeps
+    - path: /work/streams/sweeps
       schema: file
       provider: command-line
     - path: ''
@@ -297,7 +297,7 @@ paths:
   project_dir: ${dfx_project_dir:}
   data_dir: ${.project_dir}/data
   output_dir: ${.project_dir}/outputs
-seed: 0
+seed: 2
 shared_layers: ${oc.select:model.default_shared_layers,null}
 alpha: 0.3
 train_source: gt

@@ -150,6 +150,14 @@ def bootstrap_interval(diffs: list[list[np.ndarray]], n_resamples: int = 4000, s
     return (float(lo), float(hi)), float(np.std(boot, ddof=1))
 
 
+def per_seed_deltas(row: Episodes, ref: Episodes) -> dict:
+    """seed → that seed's paired Δ (mean over tasks of the mean paired episode difference), as
+    :func:`paired_delta` averages them; seeds without a common episode are left out."""
+    seeds = [s for s in sorted(set(row) & set(ref), key=str)
+             if any(set(row[s].get(t, {})) & set(ref[s][t]) for t in ref[s])]
+    return {s: float(np.mean([(x - y).mean() for x, y in tasks])) for s, tasks in zip(seeds, _pairs(row, ref))}
+
+
 def paired_delta(row: Episodes, ref: Episodes, n_resamples: int = 4000, seed: int = 0, level: float = 0.95) -> Paired:
     pairs = _pairs(row, ref)
     if not pairs:

@@ -19,23 +19,9 @@ import numpy as np
 from dfx.report.cells import row_key
 
 
-def per_seed_gap(row: dict, ref: dict) -> dict[str, float]:
-    """seed → (mean over tasks of the mean paired episode difference row − ref), on common episodes."""
-    out = {}
-    for seed in set(row) & set(ref):
-        tasks = []
-        for task in set(row[seed]) & set(ref[seed]):
-            common = sorted(set(row[seed][task]) & set(ref[seed][task]))
-            if common:
-                tasks.append(np.mean([row[seed][task][e] - ref[seed][task][e] for e in common]))
-        if tasks:
-            out[seed] = float(np.mean(tasks))
-    return out
-
-
 def gap_lines(spec: dict, cells: dict, frame, suites: list[str]) -> list[str]:
     """One bullet per suite and pair of consecutive settings of ``table.gap_across``."""
-    from dfx.eval.paired import t_interval
+    from dfx.eval.paired import per_seed_deltas, t_interval
 
     gaps = {}
     for name, (row, ref) in spec.items():
@@ -43,7 +29,7 @@ def gap_lines(spec: dict, cells: dict, frame, suites: list[str]) -> list[str]:
         for suite in suites:
             x, y = cells.get((*a, suite)) if a else None, cells.get((*b, suite)) if b else None
             if x is not None and y is not None and x.episodes and y.episodes:
-                gaps[(name, suite)] = per_seed_gap(x.episodes, y.episodes)
+                gaps[(name, suite)] = per_seed_deltas(x.episodes, y.episodes)
     lines, names = [], list(spec)
     for suite in suites:
         for first, second in zip(names, names[1:]):

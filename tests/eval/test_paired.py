@@ -138,3 +138,13 @@ def test_the_skewed_scenarios_have_a_negative_truth_and_the_flag_splits_coverage
     c = skewed_coverage(3, 0.0, reps=300, rng=np.random.default_rng(0), bad_share=1 / 3, bad_logits=2.0)
     assert c["truth"] < -0.08 and 0.3 < c["flagged"] < 0.9
     assert c["t_flagged"] > 0.95 > c["t"] > c["t_unflagged"]
+
+
+def test_per_seed_deltas_are_the_ones_paired_delta_averages_keyed_by_seed():
+    from dfx.eval.paired import per_seed_deltas
+
+    row = episodes({"0": {"a": [1, 1], "b": [0, 1]}, "1": {"a": [0, 0]}, "2": {"a": [1, 0]}})
+    ref = episodes({"0": {"a": [0, 1], "b": [0, 0]}, "1": {"a": [1, 0]}})
+    deltas = per_seed_deltas(row, ref)
+    assert deltas == {"0": pytest.approx(0.5), "1": pytest.approx(-0.5)}  # seed 2: no reference
+    assert tuple(deltas.values()) == pytest.approx(paired_delta(row, ref).per_seed)

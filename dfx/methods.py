@@ -118,9 +118,24 @@ def method(name: str) -> Method:
     if name not in METHODS:
         discover(str(name), "dfx.policies")
     if name not in METHODS:
+        discover_all("dfx.policies")  # so that the message lists the methods registered by their own modules
         raise ConfigError(f"model.method={name!r} must be one of {', '.join(repr(n) for n in METHODS)} "
-                          "(dfx/methods.py lists dfx's methods; README, 'Add a method', adds one)")
+                          "(add one: a module that calls dfx.methods.register, in dfx/policies/ or named in "
+                          "DFX_PLUGINS, and a preset conf/model/<name>.yaml; README, 'Add a method')")
     return METHODS[name]
+
+
+def discover_all(package: str) -> None:
+    """Import every module of ``package`` (each registers what it defines); one that cannot be imported on
+    this machine (an optional dependency missing) registers nothing and is skipped."""
+    import pkgutil
+
+    spec = importlib.util.find_spec(package)
+    for info in pkgutil.iter_modules(spec.submodule_search_locations or []):
+        try:
+            importlib.import_module(f"{package}.{info.name}")
+        except ImportError:
+            continue
 
 
 def proposed() -> Method:

@@ -142,8 +142,10 @@ def main(cfg: DictConfig) -> None:
     try:
         validate_train_config(cfg)
         check_overrides(cfg, list(HydraConfig.get().overrides.task))
+        from dfx.policies.contract import check_method_contract
         from dfx.training.memory import check_fits
 
+        check_method_contract(cfg)  # before any data: a preset missing a key, a policy that cannot count itself
         check_fits(cfg)  # before any data or model is built: a run that cannot fit says so now
         if launcher_rank() != 0:  # a DDP worker: rank 0 holds the run directory's lock
             return run(cfg, run_dir)

@@ -92,3 +92,35 @@ def test_every_cli_imports_the_plugins_at_start_and_a_bad_one_is_one_line(monkey
         assert proc.returncode == 1 and "Traceback" not in proc.stderr, proc.stderr
         assert f"error: DFX_PLUGINS names {plugin!r}" in proc.stderr and message in proc.stderr, proc.stderr
         sys.modules.pop(plugin, None)
+
+
+def test_a_plugin_that_breaks_the_method_contract_fails_in_one_line_before_any_work(monkeypatch, tmp_path):
+    """A preset missing a key its builder reads, and a policy that cannot report its parameters: each one
+    ``error:`` line naming the missing piece, before data generation, leaving no data and no run directory."""
+    from dfx.errors import ConfigError
+    from dfx.policies.contract import check_method_contract
+    from tests.conftest import make_cfg
+
+    monkeypatch.syspath_prepend(str(PLUGINS))
+    monkeypatch.setenv("DFX_PLUGINS", "toy_plugins.broken")
+    with pytest.raises(ConfigError, match=r"policy of method 'uncounted' \(Uncounted\) cannot report its param"):
+        check_method_contract(make_cfg(SEARCHPATH, "model=uncounted", "task=reach-v3"))
+    assert check_method_contract(make_cfg("model=df_tiny", "task=reach-v3")).method == "df"
+    env = {**ENV, "DFX_PLUGINS": "toy_plugins.broken"}
+    proc = run_cli("dfx.train", SEARCHPATH, "model=encoded", "debug=smoke", "task=reach-v3",
+                   f"paths.data_dir={tmp_path / 'data'}", f"hydra.run.dir={tmp_path / 'runs' / 'run'}", env=env,
+                   check=False)
+    assert proc.returncode == 1 and "Traceback" not in proc.stderr, proc.stderr
+    assert "error: model=encoded: the builder of method 'encoded' reads model.encoder" in proc.stderr, proc.stderr
+    assert "conf/model/encoded.yaml" in proc.stderr and not list(tmp_path.iterdir())
+
+
+def test_an_unknown_method_lists_every_registered_one_and_how_to_add_one():
+    from dfx.errors import ConfigError
+    from dfx.methods import method
+
+    with pytest.raises(ConfigError) as err:
+        method("nope")
+    for name in ("df", "fm", "regression", "mip", "shortcut", "meanflow", "act", "diffusion"):
+        assert repr(name) in str(err.value)
+    assert "DFX_PLUGINS" in str(err.value) and "dfx.methods.register" in str(err.value)

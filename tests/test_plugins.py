@@ -124,3 +124,18 @@ def test_an_unknown_method_lists_every_registered_one_and_how_to_add_one():
     for name in ("df", "fm", "regression", "mip", "shortcut", "meanflow", "act", "diffusion"):
         assert repr(name) in str(err.value)
     assert "DFX_PLUGINS" in str(err.value) and "dfx.methods.register" in str(err.value)
+
+
+def test_a_simulator_missing_part_of_its_contract_is_named_at_its_first_lookup(monkeypatch):
+    from dfx.envs import adapter as adapters
+    from dfx.errors import ConfigError
+
+    class HalfDone(adapters.Simulator):
+        name = "half_done"
+
+        def known_tasks(self):
+            return ("reach",)
+
+    monkeypatch.setitem(adapters.ADAPTERS, "half_done", HalfDone)
+    with pytest.raises(ConfigError, match=r"HalfDone does not implement instruction, make, reset, fps \(README"):
+        adapters.adapter("half_done")

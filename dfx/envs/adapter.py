@@ -118,7 +118,23 @@ def adapter(env: str | None) -> Simulator:
         known = ", ".join(ADAPTERS)
         raise ConfigError(f"task.env={env!r} has no simulator adapter (known: {known}): this suite cannot be "
                           "evaluated in closed loop")
-    return _class(ADAPTERS[env])()
+    cls = _class(ADAPTERS[env])
+    missing = unimplemented(cls)
+    if missing:
+        raise ConfigError(f"task.env={env!r}: its adapter {cls.__name__} does not implement {', '.join(missing)} "
+                          "(README, 'Add a simulator', lists an adapter's contract)")
+    return cls()
+
+
+REQUIRED = ("known_tasks", "instruction", "make", "reset")  # what every suite of a simulator calls
+
+
+def unimplemented(cls: type) -> list[str]:
+    """The parts of :class:`Simulator`'s contract ``cls`` leaves out: its required methods, ``name`` and ``fps``."""
+    missing = [m for m in REQUIRED if getattr(cls, m) is getattr(Simulator, m)]
+    missing += [a for a, kind in (("name", str), ("fps", (int, float)))  # a value, or a property computing it
+                if not isinstance(getattr(cls, a, None), (kind, property))]
+    return missing
 
 
 def instruction_vocabulary(env: str | None) -> list[str]:

@@ -1,4 +1,4 @@
-"""What an ALOHA step costs (README, "LeRobot's simulators"): dfx's adapter (physics only) against gym-aloha's
+"""What an ALOHA step costs (docs/suites.md, "LeRobot's simulators"): dfx's adapter (physics only) against gym-aloha's
 own env (which renders its cameras every step), the same joint targets, interleaved in one process.
 
     OMP_NUM_THREADS=1 python scripts/aloha_step_cost.py

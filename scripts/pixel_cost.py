@@ -1,4 +1,4 @@
-"""What pixels cost (README, "Pixels"): one 64×64 corner-camera frame (and one with shadows, as render
+"""What pixels cost (docs/suites.md, "Pixels"): one 64×64 corner-camera frame (and one with shadows, as render
 version 1 drew them) against one simulator step, and df_small against df_small_pixels — a training step
 (forward + backward at batch 64) and a policy call at batch 1, interleaved in one process, random weights
 and inputs — and the evaluator's rollout of each (random weights: every episode runs its 500 steps).

@@ -192,7 +192,7 @@ def test_a_few_step_presets_own_settings_show_its_policy_configs_defaults(model)
 
 
 def test_the_default_run_is_the_main_sweeps_mt10_df_small_seed_0():
-    """README quotes that record as the default run's success: they must train identically."""
+    """docs/runs.md quotes that record as the default run's success: they must train identically."""
     from dfx.config import compose_config, compose_sweep
     from dfx.identity import training_of
 

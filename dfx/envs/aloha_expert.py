@@ -18,7 +18,7 @@ axes agree (the objects' poses are known in the scene, as the cube's are), then 
 axis onto the pin. Objects pivot between the fingertips, so the closed loop matters more here than for the
 cube: without it the peg jams on the rim.
 
-Timings, offsets and gains are ours, tuned on demonstration seeds (README, "LeRobot's simulators").
+Timings, offsets and gains are ours, tuned on demonstration seeds (docs/suites.md, "LeRobot's simulators").
 """
 
 from __future__ import annotations

@@ -73,7 +73,7 @@ class MetaWorldAdapter(Simulator):
 
     def hold_action(self, last: np.ndarray | None, dim: int, obs: np.ndarray | None = None) -> np.ndarray:
         """No motion (Meta-World's actions are position deltas, so zero), the gripper keeping its last
-        command (0 before the first) so it does not drop what it holds. [dfx] choice; README, latency."""
+        command (0 before the first) so it does not drop what it holds. [dfx] choice; docs/latency.md."""
         hold = np.zeros(dim, dtype=np.float32)
         if last is not None:
             hold[-1] = last[-1]

@@ -86,7 +86,7 @@ def test_lerobot_eval_runs_a_dfx_policy_trained_by_lerobot_train_in_pusht(tmp_pa
     )
     assert train.returncode == 0, train.stdout[-3000:] + train.stderr[-3000:]
     folder = out / "checkpoints" / "last" / "pretrained_model"
-    # in-process vector envs: LeRobot's subprocess envs do not import gym_pusht (README)
+    # in-process vector envs: LeRobot's subprocess envs do not import gym_pusht (docs/suites.md)
     proc = subprocess.run(
         [str(bin_dir / "lerobot-eval"), f"--policy.path={folder}", "--env.type=pusht",
          "--env.obs_type=environment_state_agent_pos", "--env.episode_length=20", "--eval.n_episodes=2",

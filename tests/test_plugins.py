@@ -82,7 +82,7 @@ def test_every_cli_imports_the_plugins_at_start_and_a_bad_one_is_one_line(monkey
     (tmp_path / "raising_plugin.py").write_text("raise RuntimeError('half-written plugin')\n")
     (tmp_path / "df_again.py").write_text(
         "from dfx.methods import Method, register\n"
-        "register(Method('df', 'another DF', 'x:y', 'any'))\n")
+        "register(Method('df', 'another DF', print, 'any'))\n")
     monkeypatch.syspath_prepend(str(tmp_path))
     for plugin, message in (("no_such_plugin", "which cannot be imported"),
                             ("raising_plugin", "whose import raised RuntimeError: half-written plugin"),

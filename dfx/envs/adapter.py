@@ -8,9 +8,9 @@ split (evaluation seeds disjoint from demonstration seeds), its control rate, wh
 its action space, and (optionally) its scripted expert's demonstrations. An env's ``step(action)``
 returns ``(obs, reward, terminated, truncated, info)`` with ``info["success"]``.
 
-dfx's simulators are listed in ``ADAPTERS``; a new one registers itself (README, "Add a simulator"): a
-module ``dfx/envs/<name>.py`` that calls :func:`register_adapter` is found by ``task.env=<name>``; a
-module outside dfx is named in ``DFX_PLUGINS``.
+Every simulator registers itself in ``ADAPTERS`` (README, "Add a simulator"): a module
+``dfx/envs/<name>.py`` that calls :func:`register_adapter` is found by ``task.env=<name>`` (Meta-World's is
+``metaworld.py``); a module outside dfx is named in ``DFX_PLUGINS``.
 """
 
 from __future__ import annotations
@@ -88,7 +88,7 @@ class Simulator:
         return {}
 
 
-ADAPTERS: dict[str, str | type] = {"metaworld": "dfx.envs.metaworld:MetaWorldAdapter"}
+ADAPTERS: dict[str, type] = {}
 
 
 def register_adapter(name: str, cls: type) -> type:
@@ -97,15 +97,6 @@ def register_adapter(name: str, cls: type) -> type:
         raise ConfigError(f"task.env={name!r} is registered twice (dfx/envs/adapter.py and a plugin)")
     ADAPTERS[name] = cls
     return cls
-
-
-def _class(entry):
-    if isinstance(entry, str):
-        import importlib
-
-        module, _, name = entry.partition(":")
-        return getattr(importlib.import_module(module), name)
-    return entry
 
 
 def adapter(env: str | None) -> Simulator:
@@ -118,7 +109,7 @@ def adapter(env: str | None) -> Simulator:
         known = ", ".join(ADAPTERS)
         raise ConfigError(f"task.env={env!r} has no simulator adapter (known: {known}): this suite cannot be "
                           "evaluated in closed loop")
-    cls = _class(ADAPTERS[env])
+    cls = ADAPTERS[env]
     missing = unimplemented(cls)
     if missing:
         raise ConfigError(f"task.env={env!r}: its adapter {cls.__name__} does not implement {', '.join(missing)} "
@@ -144,6 +135,7 @@ def instruction_vocabulary(env: str | None) -> list[str]:
 
 def single_task_suites() -> dict[str, dict]:
     """Every one-task suite the built-in simulators offer (``task=reach-wall-v3``)."""
+    adapter(DEFAULT_ENV)  # registered on its first lookup
     suites = {}
     for name in ADAPTERS:
         suites |= adapter(name).single_tasks()
@@ -151,5 +143,6 @@ def single_task_suites() -> dict[str, dict]:
 
 
 def single_task_help() -> list[str]:
+    adapter(DEFAULT_ENV)
     return [f"or any of the {len(adapter(name).single_tasks())} {name} task names, e.g. "
             f"{next(iter(adapter(name).single_tasks()), '')}" for name in ADAPTERS if adapter(name).single_tasks()]

@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from dfx.envs.adapter import Simulator
+from dfx.envs.adapter import Simulator, register_adapter
 
 
 class MetaWorldAdapter(Simulator):
@@ -87,3 +87,6 @@ class MetaWorldAdapter(Simulator):
     def single_tasks(self) -> dict[str, dict]:
         return {task: {"defaults": ["_metaworld", "_self_"], "name": task, "tasks": [task]}
                 for task in self.known_tasks()}
+
+
+register_adapter("metaworld", MetaWorldAdapter)

@@ -5,11 +5,13 @@ from __future__ import annotations
 import torch
 import torch.nn.functional as F
 
+from dfx.methods import Method, register
 from dfx.models.context import LayerwiseContext
 from dfx.models.dit import DualBranchDiT
 from dfx.models.quantizer import Quantizer
 from dfx.policies.base import ActionPolicy, masked_mean
 from dfx.policies.configuration import DiscreteForcingConfig
+from dfx.policies.factory import expert_parts
 from dfx.policies.schedules import sample_flow_time, sample_mask
 
 
@@ -245,3 +247,18 @@ def unreachable_nfes(cfg, nfes: list[int]) -> str | None:
     if not beyond or order == "d2c":
         return None
     return f"{beyond}: order {order} runs 1 or 2 passes (DF@k beyond 2 is d2c's)"
+
+
+def build(cfg) -> DiscreteForcingPolicy:
+    config, encoder, dims, arch = expert_parts(cfg)
+    model = DualBranchDiT(
+        **arch, shared_layers=config.shared_layers, num_bins=config.num_bins, branch_comm=config.branch_comm
+    )
+    return DiscreteForcingPolicy(encoder, model, **dims, config=config)
+
+
+register(Method("df", "Discrete Forcing", build,
+                "integers >= 1 (DF: 2 = discrete pass + one continuous step, 1 = the discrete pass alone, "
+                "k = discrete pass + k - 1 Euler steps of the continuous branch; d2d and c2c: 1 or 2)",
+                own_nfes=(1, 2), nfe_rule=unreachable_nfes, df_knobs=True, paths=2, config=DiscreteForcingConfig,
+                short="DF", paper_ms={"action": {2: 24.91}, "e2e": {2: 78.95}}))

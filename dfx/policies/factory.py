@@ -5,12 +5,10 @@ from __future__ import annotations
 import torch
 from omegaconf import DictConfig
 
-from dfx.models.dit import DualBranchDiT, FlowMatchingDiT
+from dfx.methods import method
 from dfx.models.observation import StateInstructionEncoder
 from dfx.policies.base import ActionPolicy
 from dfx.policies.configuration import policy_config
-from dfx.policies.discrete_forcing import DiscreteForcingPolicy
-from dfx.policies.flow_matching import FlowMatchingPolicy
 
 
 def build_encoder(cfg: DictConfig):
@@ -83,32 +81,6 @@ def observation_encoder(cfg: DictConfig, state_dim: int):
     )
 
 
-def build_peer(cfg: DictConfig):
-    """A LeRobot policy (model.method diffusion | act) behind dfx's policy interface."""
-    from omegaconf import OmegaConf
-
-    from dfx.policies.lerobot_peer import LeRobotPeerPolicy
-
-    m, t = cfg.model, cfg.task
-    if t.get("policy_state"):
-        from dfx.errors import ConfigError
-
-        raise ConfigError(f"task={t.name} lets the policy read only part of the state (task.policy_state), which "
-                          "LeRobot's peers, reading LeRobot's own state split, do not: train a dfx preset on it")
-    if t.get("agent_state_dim") is None:
-        raise ValueError(f"task={t.name} has no agent_state_dim: LeRobot peers need the robot/environment state split")
-    return LeRobotPeerPolicy(
-        m.method,
-        state_dim=t.state_dim,
-        action_dim=t.action_dim,
-        horizon=cfg.data.horizon,
-        agent_state_dim=t.agent_state_dim,
-        tasks=task_instructions(t),
-        task_signal=m.task_signal,
-        lerobot=OmegaConf.to_container(m.lerobot, resolve=True) if m.get("lerobot") else None,
-    )
-
-
 def task_instructions(task_cfg: DictConfig) -> list[str]:
     """The suite's instructions in its own order (Meta-World task names map to their instruction)."""
     if task_cfg.env is not None:
@@ -129,8 +101,6 @@ def random_frames(policy: ActionPolicy, task_cfg: DictConfig, batch: int, device
 def build_policy(cfg: DictConfig) -> ActionPolicy:
     """``cfg`` is the composed train config (``model``, ``task``, ``data`` and the top-level knobs); the
     method's registry entry (``dfx.methods``) builds it."""
-    from dfx.methods import method
-
     return method(cfg.model.method).build(cfg)
 
 
@@ -148,16 +118,3 @@ def build_network_policy(cfg: DictConfig, policy_cls, network_cls):
     """``policy_cls(encoder, network_cls(**arch), ..., config=...)``: a method of one DiT network (its builder)."""
     config, encoder, dims, arch = expert_parts(cfg)
     return policy_cls(encoder, network_cls(**arch), **dims, config=config)
-
-
-def build_discrete_forcing(cfg: DictConfig) -> DiscreteForcingPolicy:
-    config, encoder, dims, arch = expert_parts(cfg)
-    model = DualBranchDiT(
-        **arch, shared_layers=config.shared_layers, num_bins=config.num_bins, branch_comm=config.branch_comm
-    )
-    return DiscreteForcingPolicy(encoder, model, **dims, config=config)
-
-
-def build_flow_matching(cfg: DictConfig) -> FlowMatchingPolicy:
-    config, encoder, dims, arch = expert_parts(cfg)
-    return FlowMatchingPolicy(encoder, FlowMatchingDiT(**arch), **dims, config=config)

@@ -4,10 +4,12 @@ from __future__ import annotations
 
 import torch
 
+from dfx.methods import Method, register
 from dfx.models.context import LayerwiseContext
 from dfx.models.dit import FlowMatchingDiT
 from dfx.policies.base import ActionPolicy, masked_mean
 from dfx.policies.configuration import FlowMatchingConfig
+from dfx.policies.factory import expert_parts
 from dfx.policies.schedules import sample_flow_time
 
 
@@ -60,3 +62,13 @@ class FlowMatchingPolicy(ActionPolicy):
             estimates.append(x - tau[:, None, None] * v)
             x = x - v / k
         return {"actions": x, "estimates": estimates, "nfe": k}
+
+
+def build(cfg) -> FlowMatchingPolicy:
+    config, encoder, dims, arch = expert_parts(cfg)
+    return FlowMatchingPolicy(encoder, FlowMatchingDiT(**arch), **dims, config=config)
+
+
+register(Method("fm", "flow matching", build, "integers >= 1 (Euler steps of the flow-matching baseline)",
+                baseline=True, config=FlowMatchingConfig, short="FM",
+                paper_ms={"action": {10: 145.46, 4: 58.05, 2: 29.20}, "e2e": {10: 200.43, 4: 119.86, 2: 93.29}}))

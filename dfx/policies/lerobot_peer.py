@@ -18,9 +18,12 @@ features dfx derives from the task; only the plumbing is dfx's:
 from __future__ import annotations
 
 import torch
+from omegaconf import OmegaConf
 from torch import nn
 
-from dfx.methods import PEERS  # noqa: F401 - re-exported: the peers are the registry's LeRobot entries
+from dfx.errors import ConfigError
+from dfx.methods import Method, peers, register
+from dfx.policies.factory import task_instructions
 
 
 def peer_classes(kind: str):
@@ -35,7 +38,7 @@ def peer_classes(kind: str):
         from lerobot.policies.act.modeling_act import ACTPolicy
 
         return ACTConfig, ACTPolicy
-    raise ValueError(f"model.method={kind!r} is not a LeRobot peer: one of {PEERS}")
+    raise ValueError(f"model.method={kind!r} is not a LeRobot peer: one of {peers()}")
 
 
 class LeRobotPeerPolicy(nn.Module):
@@ -194,3 +197,28 @@ class LeRobotPeerPolicy(nn.Module):
     def parameter_report(self) -> dict:
         total = sum(p.numel() for p in self.peer.parameters())
         return {"method": self.method, "expert_total": total, "encoder": 0, "total": total, "path": total}
+
+
+def build(cfg):
+    """A LeRobot policy (model.method diffusion | act) behind dfx's policy interface."""
+    m, t = cfg.model, cfg.task
+    if t.get("policy_state"):
+        raise ConfigError(f"task={t.name} lets the policy read only part of the state (task.policy_state), which "
+                          "LeRobot's peers, reading LeRobot's own state split, do not: train a dfx preset on it")
+    if t.get("agent_state_dim") is None:
+        raise ValueError(f"task={t.name} has no agent_state_dim: LeRobot peers need the robot/environment state split")
+    return LeRobotPeerPolicy(
+        m.method,
+        state_dim=t.state_dim,
+        action_dim=t.action_dim,
+        horizon=cfg.data.horizon,
+        agent_state_dim=t.agent_state_dim,
+        tasks=task_instructions(t),
+        task_signal=m.task_signal,
+        lerobot=OmegaConf.to_container(m.lerobot, resolve=True) if m.get("lerobot") else None,
+    )
+
+
+register(Method("diffusion", "Diffusion Policy (LeRobot)", build,
+                "integers >= 1 (DDIM denoising steps of Diffusion Policy)", peer=True))
+register(Method("act", "ACT (LeRobot)", build, "1 (ACT predicts a chunk in one pass)", fixed_nfes=(1,), peer=True))

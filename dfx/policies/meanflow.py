@@ -26,6 +26,7 @@ from dfx.models.context import LayerwiseContext
 from dfx.models.dit import TwoTimeFlowDiT
 from dfx.policies.base import NetworkPolicy
 from dfx.policies.configuration import FlowMatchingConfig
+from dfx.policies.factory import build_network_policy
 
 
 @dataclass(frozen=True)
@@ -96,11 +97,9 @@ class MeanFlowPolicy(NetworkPolicy):
 
 
 def build(cfg) -> MeanFlowPolicy:
-    from dfx.policies.factory import build_network_policy
-
     return build_network_policy(cfg, MeanFlowPolicy, TwoTimeFlowDiT)
 
 
-register(Method("meanflow", "MeanFlow", "dfx.policies.meanflow:build",
+register(Method("meanflow", "MeanFlow", build,
                 "integers >= 1 (MeanFlow steps, each over 1/NFE of the flow)",
-                config="dfx.policies.meanflow:MeanFlowConfig", short="MF"))
+                config=MeanFlowConfig, short="MF"))

@@ -25,6 +25,7 @@ from dfx.models.context import LayerwiseContext
 from dfx.models.dit import FlowMatchingDiT
 from dfx.policies.base import NetworkPolicy, masked_mean
 from dfx.policies.configuration import FlowMatchingConfig
+from dfx.policies.factory import build_network_policy
 
 
 @dataclass(frozen=True)
@@ -66,11 +67,9 @@ class MIPPolicy(NetworkPolicy):
 
 
 def build(cfg) -> MIPPolicy:
-    from dfx.policies.factory import build_network_policy
-
     return build_network_policy(cfg, MIPPolicy, FlowMatchingDiT)
 
 
-register(Method("mip", "MIP (minimal iterative policy)", "dfx.policies.mip:build",
+register(Method("mip", "MIP (minimal iterative policy)", build,
                 "2 (MIP: a regression pass, then a refinement of it)", fixed_nfes=(2,),
-                config="dfx.policies.mip:MIPConfig", short="MIP"))
+                config=MIPConfig, short="MIP"))

@@ -14,6 +14,8 @@ from dfx.methods import Method, register
 from dfx.models.context import LayerwiseContext
 from dfx.models.dit import FlowMatchingDiT
 from dfx.policies.base import NetworkPolicy, masked_mean
+from dfx.policies.configuration import FlowMatchingConfig
+from dfx.policies.factory import build_network_policy
 
 
 class RegressionPolicy(NetworkPolicy):
@@ -39,10 +41,8 @@ class RegressionPolicy(NetworkPolicy):
 
 
 def build(cfg) -> RegressionPolicy:
-    from dfx.policies.factory import build_network_policy
-
     return build_network_policy(cfg, RegressionPolicy, FlowMatchingDiT)
 
 
-register(Method("regression", "regression (MSE)", "dfx.policies.regression:build", "1 (one regression pass)",
-                fixed_nfes=(1,), config="dfx.policies.configuration:FlowMatchingConfig", short="Reg"))
+register(Method("regression", "regression (MSE)", build, "1 (one regression pass)",
+                fixed_nfes=(1,), config=FlowMatchingConfig, short="Reg"))

@@ -25,6 +25,7 @@ from dfx.models.context import LayerwiseContext
 from dfx.models.dit import TwoTimeFlowDiT
 from dfx.policies.base import NetworkPolicy, masked_mean
 from dfx.policies.configuration import FlowMatchingConfig
+from dfx.policies.factory import build_network_policy
 from dfx.policies.schedules import sample_flow_time
 
 
@@ -100,8 +101,6 @@ class ShortcutPolicy(NetworkPolicy):
 
 
 def build(cfg) -> ShortcutPolicy:
-    from dfx.policies.factory import build_network_policy
-
     return build_network_policy(cfg, ShortcutPolicy, TwoTimeFlowDiT)
 
 
@@ -114,7 +113,7 @@ def untrained_nfes(cfg, nfes: list[int]) -> str | None:
             f"{{2/{m}, ..., 1/2, 1}}, so NFE is a power of 2 up to {m // 2}") if off else None
 
 
-register(Method("shortcut", "shortcut model", "dfx.policies.shortcut:build",
+register(Method("shortcut", "shortcut model", build,
                 "integers >= 1 (steps of a shortcut model, each of size 1/NFE)",
-                config="dfx.policies.shortcut:ShortcutConfig", short="SC",
-                nfe_rule="dfx.policies.shortcut:untrained_nfes"))
+                config=ShortcutConfig, short="SC",
+                nfe_rule=untrained_nfes))

@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from dfx.methods import METHODS, baseline, proposed
+from dfx.methods import baseline, proposed, registered
 
 
 def scaling_plot(table: pd.DataFrame, suites: list[str], path: Path) -> None:
@@ -67,7 +67,7 @@ def nfe_plot(frame: pd.DataFrame, suites: list[str], path: Path) -> None:
             # intervals drawn within [0, 1] (a t-interval over few seeds can leave it; the table keeps it)
             mean, low, high = (group[k].to_numpy(dtype=float) for k in ("success", "ci_low", "ci_high"))
             err = [mean - low.clip(0, 1), high.clip(0, 1) - mean]
-            entry = METHODS.get(method)
+            entry = registered().get(method)
             many = len(group) > 1  # a method swept over its NFE is a line, one fixed NFE a marker
             style = dict(fmt="-o", capsize=3) if many else dict(fmt="*", ms=12, capsize=3)
             label = f"{entry.label if entry else method}: {row}"

@@ -13,3 +13,8 @@
   - - seed=2
     - task=twin
     - model=df_small
+- time: '2026-12-24T05:03:53'
+  runs:
+  - - seed=2
+    - task=twin
+    - model=df_small

@@ -341,6 +341,13 @@ table:
   - hard_mixed
   delta_vs: model=df_small@2
   standing: true
+  standing_vs:
+    model=fm_small@10: model=df_small@3
+    model=fm_small@4: model=df_small@3
+    model=shortcut@4: model=df_small@3
+    model=meanflow@2: model=df_small@3
+  across:
+    model=df_small@5: model=df_small@3
   plot: nfe
   bench: results/bench/calls.json
   title: 'DF@k: the discrete pass then k − 1 continuous Euler steps (success rate,

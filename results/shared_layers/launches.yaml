@@ -3,3 +3,13 @@
   - - seed=0
     - task=twin
     - shared_layers=0
+- time: '2026-12-24T05:04:15'
+  runs:
+  - - seed=0
+    - task=twin
+    - shared_layers=2
+- time: '2026-12-24T05:39:02'
+  runs:
+  - - seed=0
+    - task=twin
+    - shared_layers=3

@@ -119,11 +119,11 @@ hydra:
     task:
     - seed=0
     - task=twin
-    - shared_layers=0
+    - shared_layers=3
   job:
     name: train
     chdir: false
-    override_dirname: shared_layers=0,task=twin
+    override_dirname: shared_layers=3,task=twin
     id: ???
     num: ???
     config_name: shared_layers
@@ -298,7 +298,7 @@ paths:
   data_dir: ${.project_dir}/data
   output_dir: ${.project_dir}/outputs
 seed: 0
-shared_layers: 0
+shared_layers: 3
 alpha: 0.3
 train_source: gt
 optim:
@@ -330,6 +330,9 @@ table:
   - hard_mixed
   - twin
   delta_vs: shared_layers=1
+  across:
+    shared_layers=3@2: shared_layers=2@2
+    shared_layers=4@2: shared_layers=3@2
   title: Shared layers L_s of L=4 (success rate, mean over seeds, 95% CI)
   paper_source: Table 6, LIBERO-Long, vs 2 of 24
   paper:

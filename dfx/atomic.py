@@ -12,6 +12,8 @@ import os
 import tempfile
 from pathlib import Path
 
+from dfx.errors import ConfigError
+
 
 def write_text(path: str | Path, text: str) -> Path:
     return write_bytes(path, text.encode())
@@ -37,8 +39,6 @@ def write_json(path: str | Path, data, **kwargs) -> Path:
 
 def check_writable(folder: str | Path, what: str) -> None:
     """Fail now, not after an hour of work, when ``folder`` (created if missing) cannot take a file."""
-    from dfx.errors import ConfigError
-
     folder = Path(folder)
     try:
         folder.mkdir(parents=True, exist_ok=True)
@@ -54,8 +54,6 @@ def check_writable(folder: str | Path, what: str) -> None:
 def check_creatable(path: str | Path, what: str) -> None:
     """Fail before any work when ``path`` (a folder dfx will create or write into) cannot be: its nearest
     existing ancestor must be a writable folder."""
-    from dfx.errors import ConfigError
-
     probe = Path(path).absolute()
     while not probe.exists() and probe != probe.parent:
         probe = probe.parent

@@ -7,9 +7,13 @@ from pathlib import Path
 
 from omegaconf import DictConfig, OmegaConf
 
+from dfx.atomic import check_creatable
+from dfx.envs.adapter import single_task_help, single_task_suites
 from dfx.errors import ConfigError, is_int, require
-from dfx.eval.latency import DEFAULT_MODE
+from dfx.eval.latency import DEFAULT_MODE, check_mode, parse
 from dfx.methods import method
+from dfx.models.vlm_config import check_vlm_config
+from dfx.policies.configuration import policy_config
 
 PROJECT_DIR = str(Path(__file__).resolve().parent.parent)
 CONF_DIR = str(Path(PROJECT_DIR) / "conf")
@@ -60,8 +64,6 @@ def compose_sweep(sweep_name: str, overrides: list[str]) -> DictConfig:
 
 def config_groups() -> str:
     """``group: option, ...`` for ``--help``: the choosable options only (``_*`` files are shared parts)."""
-    from dfx.envs.adapter import single_task_help
-
     lines = []
     for group in sorted(p for p in Path(CONF_DIR).iterdir() if p.is_dir()):
         options = sorted(f.stem for f in group.glob("*.yaml") if not f.stem.startswith("_"))
@@ -83,8 +85,6 @@ def register_resolvers() -> None:
 def register_single_tasks() -> None:
     """``task=<any task a simulator offers alone>`` (e.g. ``task=reach-wall-v3``): a one-task suite per name."""
     from hydra.core.config_store import ConfigStore
-
-    from dfx.envs.adapter import single_task_suites
 
     cs = ConfigStore.instance()
     for name, node in single_task_suites().items():
@@ -160,7 +160,6 @@ def validate_train_config(cfg: DictConfig) -> None:
         )
         validate_run_settings(cfg)
         return
-    from dfx.policies.configuration import policy_config
 
     if entry.df_knobs:
         checked_number(cfg, "alpha")  # a number; its range [0, 1] is checked with the policy config
@@ -169,8 +168,6 @@ def validate_train_config(cfg: DictConfig) -> None:
     policy_config(cfg)  # every DF / baseline setting, checked where it is defined
     validate_run_settings(cfg)
     if m.encoder.get("type") == "vlm":
-        from dfx.models.vlm import check_vlm_config
-
         check_vlm_config(m.encoder)
 
 
@@ -208,7 +205,6 @@ def validate_run_settings(cfg: DictConfig) -> None:
     checked_number(cfg, "optim.min_lr", low=0)
     checked_number(cfg, "optim.warmup_steps", integer=True, low=0)
     checked_number(cfg, "optim.optimizer.weight_decay", low=0)
-    from dfx.atomic import check_creatable
 
     for key in ("paths.data_dir", "paths.output_dir"):
         if OmegaConf.select(cfg, key, default=None):
@@ -224,7 +220,6 @@ def validate_run_settings(cfg: DictConfig) -> None:
         is_int(ev.batch_size) and ev.batch_size >= 1, f"eval.batch_size={ev.batch_size!r} must be an integer >= 1"
     )
     nfes = checked_nfes(ev.nfe, m.method, cfg=cfg) or []
-    from dfx.eval.latency import check_mode, parse
 
     check_mode(ev.get("latency_mode", DEFAULT_MODE), ev.get("control_hz"))
     for n in nfes:  # eval.latency must be chargeable at every NFE evaluated

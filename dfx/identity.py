@@ -14,6 +14,9 @@ from __future__ import annotations
 import functools
 from pathlib import Path
 
+from dfx.config import CONF_DIR, compose_config, to_plain
+from dfx.rundir import RunDir
+
 NOT_IDENTITY = ("seed", "task")  # the seed is averaged over; the task (suite) is a column
 ARCHITECTURE_KEYS = ("model.name", "model.method", "shared_layers", "order.name", "comm.branch_comm")
 # What decides a run's numbers: the method, its data, the step budget, the evaluation. Trainer and
@@ -29,8 +32,6 @@ NOT_TRAINING = ("model.scale",)  # the scale's name, read by dfx.bench to build 
 @functools.cache
 def _train_yaml() -> dict:
     import yaml
-
-    from dfx.config import CONF_DIR
 
     return yaml.safe_load((Path(CONF_DIR) / "train.yaml").read_text())
 
@@ -48,8 +49,6 @@ def default_suite() -> str:
 def training_of(cfg) -> dict:
     """``TRAINING_KEYS`` of a config, resolved, as flat ``a.b.c: value`` leaves."""
     from omegaconf import OmegaConf
-
-    from dfx.config import to_plain
 
     def leaves(prefix, node):
         if isinstance(node, dict):
@@ -85,9 +84,6 @@ def run_defaults(config: Path) -> dict:
     """``training_of`` plain ``conf/train.yaml`` composed with the finished run's own overrides (its
     ``.hydra/overrides.yaml``) on its suite: what a key no sweep had set yet did when that run trained."""
     from omegaconf import OmegaConf
-
-    from dfx.config import compose_config
-    from dfx.rundir import RunDir
 
     overrides = RunDir(Path(config).parent).overrides() or []
     suite = OmegaConf.select(OmegaConf.load(config), "task.name")

@@ -27,6 +27,9 @@ from pathlib import Path
 
 import yaml
 
+from dfx.atomic import write_json, write_text
+from dfx.errors import ConfigError
+
 DONE = "done"
 METRICS = "metrics.json"
 RESULTS = "results.json"
@@ -59,8 +62,6 @@ class RunDir:
         return (self.path / DONE).is_file()
 
     def mark_done(self) -> None:
-        from dfx.atomic import write_text
-
         write_text(self.path / DONE, time.strftime("%Y-%m-%dT%H:%M:%S\n"))
 
     def state(self) -> str | None:
@@ -95,8 +96,6 @@ class RunDir:
         return json.loads(self.metrics_path.read_text())
 
     def write_metrics(self, metrics: dict) -> None:
-        from dfx.atomic import write_json
-
         write_json(self.metrics_path, metrics, default=str)
 
     @property
@@ -142,8 +141,6 @@ def staged(path: Path) -> bool:
 def read_json(path: Path):
     """A JSON record, or its gzipped copy (``<path>.gz``, as ``results/`` keeps per-episode files)."""
     import gzip
-
-    from dfx.errors import ConfigError
 
     path = Path(path)
     source = path if path.is_file() else path.with_name(path.name + ".gz")

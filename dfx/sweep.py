@@ -18,6 +18,12 @@ from hydra.core.override_parser.overrides_parser import OverridesParser
 from hydra.experimental.callback import Callback
 from omegaconf import DictConfig, OmegaConf
 
+from dfx.atomic import check_creatable
+from dfx.config import ConfigError, validate_train_config
+from dfx.errors import full_errors
+from dfx.policies.factory import build_policy, random_frames, task_instructions
+from dfx.rundir import RunDir, record_launch
+
 log = logging.getLogger("dfx.sweep")
 
 
@@ -44,8 +50,6 @@ def sweep_overrides(config: DictConfig) -> list[str]:
 def measure_step_ms(cfg: DictConfig, steps: int = 4) -> float:
     """Median wall time of a few training steps of ``cfg``'s policy on random data of its batch size."""
     import torch
-
-    from dfx.policies.factory import build_policy, random_frames, task_instructions
 
     policy = build_policy(cfg)
     b = cfg.data.batch_size
@@ -81,10 +85,6 @@ def eval_seconds(cfg: DictConfig) -> float:
 class SweepPlan(Callback):
     def on_run_start(self, config: DictConfig, **kwargs) -> None:
         """A single run is validated before Hydra creates its directory: a bad value leaves nothing behind."""
-        from dfx.atomic import check_creatable
-        from dfx.config import ConfigError, validate_train_config
-        from dfx.errors import full_errors
-
         try:
             validate_train_config(config)
             check_creatable(config.hydra.run.dir, "hydra.run.dir")
@@ -95,10 +95,6 @@ class SweepPlan(Callback):
 
     def on_multirun_start(self, config: DictConfig, **kwargs) -> None:
         from hydra import compose
-
-        from dfx.atomic import check_creatable
-        from dfx.config import validate_train_config
-        from dfx.rundir import RunDir, record_launch
 
         name = config.hydra.job.config_name
         sweep_dir = Path(config.hydra.sweep.dir)

@@ -6,13 +6,20 @@ from pathlib import Path
 from dfx.config import PROJECT_DIR
 
 DFX = Path(PROJECT_DIR) / "dfx"
+FIXTURES = Path(__file__).parent / "fixtures" / "layers"
 CLI = {"train", "evaluate", "generate", "params", "structure", "bench", "aggregate", "reevaluate", "record", "results",
        "diagnose", "coverage", "provenance", "queue"}
 
 
 def imports_of(path: Path) -> set[str]:
+    return imports_of_tree(ast.parse(path.read_text()))
+
+
+def imports_of_tree(tree: ast.AST) -> set[str]:
+    """Every dfx module a module imports, at its top or inside functions (and each imported name as a
+    possible submodule, ``from dfx.eval import paired`` → ``dfx.eval.paired``)."""
     found = set()
-    for node in ast.walk(ast.parse(path.read_text())):
+    for node in ast.walk(tree):
         if isinstance(node, ast.ImportFrom) and node.module and node.module.startswith("dfx"):
             found.add(node.module)
             found |= {f"{node.module}.{a.name}" for a in node.names}
@@ -29,12 +36,76 @@ def edges() -> dict[str, set[str]]:
     return {module_name(p): imports_of(p) for p in DFX.rglob("*.py")}
 
 
-def test_envs_never_import_data_and_models_never_import_envs():
-    for module, targets in edges().items():
-        if module.startswith("dfx.envs"):
-            assert not any(t.startswith("dfx.data") for t in targets), module
-        if module.startswith("dfx.models"):
-            assert not any(t.startswith("dfx.envs") for t in targets), module
+# Packages by floor: a package imports only packages of lower floors (and the top-level modules of dfx/).
+FLOORS = {"dfx.models": 1, "dfx.envs": 1, "dfx.data": 2, "dfx.policies": 2, "dfx.eval": 3, "dfx.report": 4,
+          "dfx.timing": 4, "dfx.training": 5}
+# Imports of dfx inside a function body, each with why it cannot sit at the module's top. Entry points (CLI)
+# are exempt by rule: they import the library once their arguments are parsed, so that --help and a bad
+# argument answer before torch is imported.
+DEFERRED = {
+    ("dfx.errors", "dfx.methods"): "dfx.methods imports dfx.errors: report_errors loads the plugins when called",
+    ("dfx.eval.checkpoint_eval", "dfx.data.datamodule"): "Lightning: only the chunk-paths figure reads a dataset",
+    ("dfx.eval.checkpoint_eval", "dfx.data.root"): "Lightning (data.root imports the DataModule): the same figure",
+    ("dfx.eval.checkpoint_eval", "dfx.eval.chunk_paths"): "matplotlib: only the chunk-paths figure draws",
+    ("dfx.eval.diagnostics", "dfx.data.datamodule"): "Lightning: only the chunk figures read the validation split",
+    ("dfx.eval.diagnostics", "dfx.data.root"): "Lightning (data.root imports the DataModule): the same figures",
+}
+
+
+def package_of(module: str) -> str | None:
+    return next((p for p in FLOORS if module == p or module.startswith(p + ".")), None)
+
+
+def upward(module: str, targets: set[str]) -> set[str]:
+    """The imports of ``module`` that reach a package on its own floor or above (other than its own)."""
+    mine = package_of(module)
+    if mine is None:
+        return set()
+    return {t for t in targets if (theirs := package_of(t)) and theirs != mine and FLOORS[theirs] >= FLOORS[mine]}
+
+
+def deferred_imports(tree: ast.AST) -> set[str]:
+    """The dfx modules imported inside function bodies (``from dfx import x`` names ``dfx.x``)."""
+    found = set()
+    for func in ast.walk(tree):
+        if not isinstance(func, (ast.FunctionDef, ast.AsyncFunctionDef)):
+            continue
+        for node in ast.walk(func):
+            if isinstance(node, ast.ImportFrom) and node.level == 0 and (node.module or "").split(".")[0] == "dfx":
+                found |= {f"dfx.{a.name}" for a in node.names} if node.module == "dfx" else {node.module}
+            elif isinstance(node, ast.Import):
+                found |= {a.name for a in node.names if a.name.split(".")[0] == "dfx"}
+    return found
+
+
+def layer_problems(module: str, source: str) -> list[str]:
+    """What ``module`` (its source) breaks: an upward import anywhere (function bodies included), and an
+    import inside a function that is neither an entry point's nor in DEFERRED."""
+    tree = ast.parse(source)
+    problems = [f"{module} imports {t} (a floor above or beside it)"
+                for t in sorted(upward(module, imports_of_tree(tree)))]
+    if module.removeprefix("dfx.") not in CLI | {"cli"}:
+        problems += [f"{module} imports {t} inside a function: import it at the top, or add it to DEFERRED with why"
+                     for t in sorted(deferred_imports(tree)) if (module, t) not in DEFERRED and t != module]
+    return problems
+
+
+def test_packages_import_only_lower_floors_and_library_imports_sit_at_the_top():
+    problems = [p for path in DFX.rglob("*.py") for p in layer_problems(module_name(path), path.read_text())]
+    assert not problems, "\n".join(problems)
+    live = {(module_name(p), t) for p in DFX.rglob("*.py") for t in deferred_imports(ast.parse(p.read_text()))}
+    assert set(DEFERRED) <= live, f"DEFERRED lists imports that are gone: {set(DEFERRED) - live}"
+
+
+def test_the_layer_check_catches_an_upward_import_made_inside_a_function():
+    """A fixture module on the models floor that imports the evaluator inside a function, as call-time
+    imports used to hide: both rules name it."""
+    source = (FIXTURES / "leaky_model.py").read_text()
+    problems = layer_problems("dfx.models.leaky_model", source)
+    assert any("imports dfx.eval.paired (a floor above" in p for p in problems), problems
+    assert any("imports dfx.eval.paired inside a function" in p for p in problems), problems
+    downward = layer_problems("dfx.eval.leaky_model", source.replace("dfx.eval.paired", "dfx.models.dit"))
+    assert not any("a floor above" in p for p in downward), downward  # the evaluator may import a model
 
 
 def test_library_code_never_imports_a_command_line_module():

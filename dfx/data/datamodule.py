@@ -20,6 +20,7 @@ import torch
 from torch.utils.data import DataLoader, Dataset, Sampler
 from torchdata.stateful_dataloader import StatefulDataLoader
 
+from dfx.data.demos import check_dataset_files
 from dfx.data.writer import ENV_STATE, VIDEO_BACKEND
 from dfx.envs.frames import IMAGE, resize_item_frame
 from dfx.errors import DfxError
@@ -76,7 +77,6 @@ def require_dataset(root: str | Path, task_name: str) -> Path:
             f"`python -m dfx.generate task={task_name} root={root}`, or leave data.root unset to use "
             "(and generate if missing) the task's default dataset."
         )
-    from dfx.data.demos import check_dataset_files
 
     check_dataset_files(root)
     return root

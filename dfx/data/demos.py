@@ -15,6 +15,7 @@ from pathlib import Path
 
 from omegaconf import DictConfig, OmegaConf
 
+from dfx.data.synthetic import synthetic_episodes
 from dfx.data.writer import features, partial_path, read_manifest, write_dataset
 from dfx.envs.adapter import adapter
 from dfx.errors import ConfigError, DfxError
@@ -117,7 +118,6 @@ def check_dataset_files(root: str | Path) -> None:
 def _episodes(settings: dict, summary: dict):
     if settings["env"] != "synthetic":
         return adapter(settings["env"]).expert_episodes(settings, summary)
-    from dfx.data.synthetic import synthetic_episodes
 
     return synthetic_episodes(settings, summary)
 

@@ -9,6 +9,8 @@ from omegaconf import DictConfig
 
 from dfx.data.datamodule import open_dataset, require_dataset, task_names
 from dfx.data.demos import ensure_demos
+from dfx.data.writer import VIDEO_BACKEND
+from dfx.envs.adapter import adapter
 from dfx.errors import ConfigError
 
 
@@ -34,8 +36,6 @@ def hub_dataset(repo_id: str) -> Path:
     else downloaded there by LeRobot (needs the hub)."""
     from lerobot.datasets.lerobot_dataset import LeRobotDataset
 
-    from dfx.data.writer import VIDEO_BACKEND
-
     try:
         return Path(LeRobotDataset(repo_id, video_backend=VIDEO_BACKEND).root)
     except Exception as err:  # noqa: BLE001 - offline, unknown id, no permission: one message
@@ -49,7 +49,6 @@ def check_dataset_tasks(root: Path, task_cfg: DictConfig) -> None:
     """A simulator task trains on demonstrations of its own tasks (else it would evaluate what it never saw)."""
     if task_cfg.get("env") is None:
         return  # the user's own data: nothing to evaluate against
-    from dfx.envs.adapter import adapter
 
     sim = adapter(task_cfg.env)
     expected = {sim.instruction(t) for t in sim.check_tasks(task_cfg.tasks)}

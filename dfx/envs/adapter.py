@@ -20,6 +20,7 @@ from collections.abc import Iterator
 import numpy as np
 
 from dfx.errors import ConfigError
+from dfx.methods import discover
 
 DEFAULT_ENV = "metaworld"  # the embedded benchmark; its vocabulary is the VLM presets' (portable checkpoints)
 
@@ -101,8 +102,6 @@ def register_adapter(name: str, cls: type) -> type:
 
 def adapter(env: str | None) -> Simulator:
     """The adapter of a suite's ``task.env``, or a clear error for a suite without a simulator."""
-    from dfx.methods import discover
-
     if env is not None and env not in ADAPTERS:
         discover(str(env), "dfx.envs")
     if env not in ADAPTERS:

@@ -20,6 +20,8 @@ import os
 import numpy as np
 
 from dfx.envs.adapter import Simulator, register_adapter
+from dfx.envs.aloha_expert import EPISODES
+from dfx.episode import Episode
 
 # task → (scene file, gym-aloha task class, LeRobot's gym id, instruction)
 TASKS = {
@@ -126,9 +128,6 @@ class AlohaAdapter(Simulator):
     def expert_episodes(self, settings: dict, summary: dict):
         """The scripted cube transfer or insertion (``dfx.envs.aloha_expert``) on demonstration seeds until
         ``episodes_per_task`` succeed per task (at most 3× as many tries)."""
-        from dfx.envs.aloha_expert import EPISODES
-        from dfx.episode import Episode
-
         wanted, success = settings["episodes_per_task"], {}
         for task in self.check_tasks(settings["tasks"]):
             env, kept, attempts = self.make(task), 0, 0

@@ -27,6 +27,7 @@ from pathlib import Path
 import numpy as np
 
 from dfx.envs.adapter import Simulator, register_adapter
+from dfx.envs.frames import resize_frame
 from dfx.errors import ConfigError
 
 SUITES = {"libero_spatial": 10, "libero_object": 10, "libero_goal": 10, "libero_10": 10, "libero_90": 90}
@@ -113,8 +114,6 @@ class Libero:
         return eef_state(self.obs["robot_state"]), reward, terminated, truncated, info
 
     def render(self, size: int, camera: str) -> np.ndarray:
-        from dfx.envs.frames import resize_frame
-
         if camera not in CAMERAS:
             raise ConfigError(f"task.camera={camera!r}: LIBERO's cameras are {', '.join(CAMERAS)}")
         return resize_frame(self.obs["pixels"][CAMERAS[camera][1]][::-1, ::-1], size)  # turned as the datasets store it

@@ -7,6 +7,9 @@ from __future__ import annotations
 import numpy as np
 
 from dfx.envs.adapter import Simulator, register_adapter
+from dfx.envs.metaworld_env import FPS, RENDER_VERSION, close_renderers, make_env, render, reset
+from dfx.envs.metaworld_experts import expert_episodes
+from dfx.envs.metaworld_tasks import INSTRUCTIONS, TASKS, check_tasks, episode_seed
 
 
 class MetaWorldAdapter(Simulator):
@@ -15,59 +18,37 @@ class MetaWorldAdapter(Simulator):
 
     @property
     def render_version(self) -> int:
-        from dfx.envs.metaworld_env import RENDER_VERSION
-
         return RENDER_VERSION
 
     @property
     def fps(self) -> float:
-        from dfx.envs.metaworld_env import FPS
-
         return FPS
 
     def known_tasks(self) -> tuple[str, ...]:
-        from dfx.envs.metaworld_tasks import TASKS
-
         return TASKS
 
     def check_tasks(self, tasks) -> list[str]:
-        from dfx.envs.metaworld_tasks import check_tasks
-
         return check_tasks(tasks)
 
     def instruction(self, task: str) -> str:
-        from dfx.envs.metaworld_tasks import INSTRUCTIONS
-
         return INSTRUCTIONS[task]
 
     def vocabulary(self) -> list[str]:
-        from dfx.envs.metaworld_tasks import INSTRUCTIONS
-
         return list(INSTRUCTIONS.values())
 
     def episode_seed(self, task: str, split: str, index: int) -> int:
-        from dfx.envs.metaworld_tasks import episode_seed
-
         return episode_seed(task, split, index)
 
     def make(self, task: str, options: dict | None = None):
-        from dfx.envs.metaworld_env import make_env
-
         return make_env(task, options)
 
     def reset(self, env, seed: int) -> np.ndarray:
-        from dfx.envs.metaworld_env import reset
-
         return reset(env, seed)
 
     def render(self, env, size: int, camera: str) -> np.ndarray:
-        from dfx.envs.metaworld_env import render
-
         return render(env, size, camera)
 
     def close(self, env) -> None:
-        from dfx.envs.metaworld_env import close_renderers
-
         close_renderers(env)
         env.close()
 
@@ -80,8 +61,6 @@ class MetaWorldAdapter(Simulator):
         return hold
 
     def expert_episodes(self, settings: dict, summary: dict):
-        from dfx.envs.metaworld_experts import expert_episodes
-
         return expert_episodes(settings, summary)
 
     def single_tasks(self) -> dict[str, dict]:

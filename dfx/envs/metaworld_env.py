@@ -13,7 +13,9 @@ import warnings
 
 import numpy as np
 
+from dfx.envs import twin_goal
 from dfx.envs.metaworld_tasks import check_tasks
+from dfx.envs.moving_goal import DEFAULT_OPTIONS, MOVING_TASKS, MovingGoal
 
 STATE_DIM, ACTION_DIM, FPS, MAX_STEPS = 39, 4, 80, 500
 RENDER_VERSION = 2  # bump when render() draws other frames (1: with shadows); names datasets with frames
@@ -33,9 +35,6 @@ def make_env(task: str, options: dict | None = None):
     ``options`` its motion (``goal_radius``, ``goal_period_s``; task config ``env_options``)."""
     quiet_metaworld()
     from metaworld.env_dict import ALL_V3_ENVIRONMENTS_GOAL_OBSERVABLE
-
-    from dfx.envs import twin_goal
-    from dfx.envs.moving_goal import DEFAULT_OPTIONS, MOVING_TASKS, MovingGoal
 
     check_tasks([task])
     if task in MOVING_TASKS:

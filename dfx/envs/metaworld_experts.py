@@ -23,6 +23,8 @@ from tqdm import tqdm
 
 from dfx.envs.metaworld_env import close_renderers, make_env, render, reset
 from dfx.envs.metaworld_tasks import INSTRUCTIONS, check_tasks, episode_seed
+from dfx.envs.moving_goal import MOVING_TASKS, tracking_target
+from dfx.envs.twin_goal import TWIN_SLOTS, TWIN_TASKS
 from dfx.episode import Episode
 
 STYLES = ("clean", "noisy", "multimodal", "mixed", "bimodal")
@@ -60,8 +62,6 @@ class Expert:
 
         if style not in STYLES:
             raise ValueError(f"expert style {style!r} is not one of {STYLES}")
-        from dfx.envs.moving_goal import MOVING_TASKS
-        from dfx.envs.twin_goal import TWIN_TASKS
 
         if style == "bimodal" and task not in BIMODAL_TASKS and task not in TWIN_TASKS:
             raise ValueError(f"the bimodal expert needs a wall or twin-goal task "
@@ -101,8 +101,6 @@ class Expert:
     def act(self, obs: np.ndarray) -> np.ndarray:
         seen = obs.astype(np.float64)
         if self.tracking:  # a moving goal: aim where it will be a moment ahead
-            from dfx.envs.moving_goal import tracking_target
-
             seen[-3:] = tracking_target(seen, self.o["lead_s"])
         action = np.clip(self.policy.get_action(seen), -1.0, 1.0)
         if self.style == "noisy":
@@ -110,8 +108,6 @@ class Expert:
         elif self.style in ("multimodal", "mixed"):
             action = self._multimodal(obs, action)
         elif self.style == "bimodal" and self.twin:
-            from dfx.envs.twin_goal import TWIN_SLOTS
-
             target = obs[-3:] if self.side < 0 else obs[TWIN_SLOTS]
             action[:3], action[3] = _move(obs[:3], target), -1.0
         elif self.style == "bimodal":

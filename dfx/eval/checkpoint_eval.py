@@ -15,8 +15,14 @@ import numpy as np
 import torch
 from omegaconf import OmegaConf
 
-from dfx.config import to_plain
-from dfx.eval.latency import DEFAULT_MODE
+from dfx.atomic import check_writable, write_json
+from dfx.config import checked_nfes, to_plain
+from dfx.data.demos import default_root, demo_settings
+from dfx.errors import CheckpointError, ConfigError
+from dfx.eval.closed_loop import PROTOCOL, evaluate_policy, nfe_list
+from dfx.eval.latency import DEFAULT_MODE, LATENCY_RULE, check_mode, parse
+from dfx.locks import path_lock
+from dfx.policies.checkpoint import check_compatible, load_policy
 from dfx.rundir import RunDir
 
 log = logging.getLogger("dfx.evaluate")
@@ -24,8 +30,6 @@ log = logging.getLogger("dfx.evaluate")
 
 def camera_of(task_cfg) -> tuple[int, str]:
     """(size, camera) of a suite's frames: ``task.image_size`` and ``task.camera`` (Meta-World's corner)."""
-    from dfx.errors import ConfigError
-
     if not task_cfg.get("image_size"):
         raise ConfigError(f"the policy reads camera frames, but task={task_cfg.name} has no task.image_size: "
                           "evaluate it on the pixel suite it was trained on")
@@ -35,12 +39,8 @@ def camera_of(task_cfg) -> tuple[int, str]:
 def demo_chunks(cfg, n: int = 6, seed: int = 0):
     """A few demonstration chunks (states, actions, instructions) of the checkpoint's dataset, or None."""
     from dfx.data.datamodule import joined_state, open_dataset
-    from dfx.data.demos import default_root, demo_settings
-
     if cfg.data.get("repo_id"):  # the hub dataset it trained on, in LeRobot's cache since then
         from dfx.data.root import hub_dataset
-        from dfx.errors import ConfigError
-
         try:
             root = hub_dataset(str(cfg.data.repo_id))
         except ConfigError as err:  # the figure is an extra: never a reason to fail an evaluation
@@ -134,9 +134,6 @@ def request_header(suite: str, episodes_per_task: int, max_steps: int, batch_siz
                    latency_mode: str = DEFAULT_MODE, control_hz=None) -> dict:
     """The settings part of a results file, as :func:`evaluate_checkpoint` writes it (and a re-evaluation
     compares it)."""
-    from dfx.eval.closed_loop import PROTOCOL
-    from dfx.eval.latency import LATENCY_RULE
-
     charged = latency not in (None, "none")
     return {
         "protocol": PROTOCOL,
@@ -170,8 +167,6 @@ def describe_settings(settings: dict) -> str:
 def check_model_matches_run(cfg, ckpt, record: RunDir) -> None:
     """A checkpoint in a run directory must be that run's: its model settings equal the run's config.yaml."""
     from omegaconf import OmegaConf
-
-    from dfx.errors import CheckpointError
 
     if not record.config_path.is_file():
         return
@@ -212,12 +207,6 @@ def evaluate_checkpoint(
     with ``unfinished=True``; the file records the checkpoint's global step and the run's state
     (``run_state`` when the caller knows it, e.g. dfx.train's own end-of-training evaluation).
     """
-    from dfx.atomic import check_writable, write_json
-    from dfx.config import ConfigError, checked_nfes
-    from dfx.eval.closed_loop import evaluate_policy, nfe_list
-    from dfx.locks import path_lock
-    from dfx.policies.checkpoint import check_compatible, load_policy
-
     for key, value in (("episodes_per_task", episodes_per_task), ("batch_size", batch_size), ("max_steps", max_steps)):
         if isinstance(value, bool) or not isinstance(value, int) or value < 1:
             raise ConfigError(f"{key}={value!r} must be an integer >= 1")
@@ -227,7 +216,6 @@ def evaluate_checkpoint(
     record = RunDir.of_checkpoint(ckpt)  # the one place the run is found from its checkpoint's path
     check_model_matches_run(cfg, ckpt, record)
     nfes = nfe_list(checked_nfes(nfe, cfg.model.method, key="nfe", cfg=cfg), policy.default_nfe)
-    from dfx.eval.latency import check_mode, parse
 
     check_mode(latency_mode, control_hz)
     for n in nfes:  # a latency setting that cannot be charged fails before any rollout

@@ -19,7 +19,8 @@ from dataclasses import asdict, dataclass, field
 import numpy as np
 import torch
 
-from dfx.eval.latency import DEFAULT_MODE
+from dfx.envs.adapter import DEFAULT_ENV, adapter
+from dfx.eval.latency import DEFAULT_MODE, Latency, check_mode
 from dfx.eval.stats import stratified_bootstrap_ci, wilson_interval
 
 log = logging.getLogger(__name__)
@@ -146,8 +147,6 @@ def rollout_batch(
     camera) of the frame the policy sees with each state (``observation.image``, float ``(B, 3, H, W)`` in
     [0, 1] as LeRobotDataset gives it in training), or None.
     """
-    from dfx.envs.adapter import DEFAULT_ENV, adapter
-
     sim = sim or adapter(DEFAULT_ENV)
     episodes = [RunningEpisode(env, s, max_steps, sim) for env, s in zip(envs, seeds)]
     running = list(range(len(episodes)))
@@ -218,9 +217,6 @@ def evaluate_policy(
     ``latency_mode``: ``sync`` or ``async`` (:func:`rollout_batch`); ``control_hz``: the control rate the
     latency is converted to steps at (None: the simulator's own, Meta-World's 80 Hz). ``image``: (size,
     camera) for a policy that reads camera frames (:func:`rollout_batch`)."""
-    from dfx.envs.adapter import adapter
-    from dfx.eval.latency import Latency, check_mode
-
     sim = adapter(env)
     check_mode(latency_mode, control_hz)
     nfe_used = nfe if nfe is not None else policy.default_nfe

@@ -22,6 +22,13 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from dfx.envs.adapter import adapter
+from dfx.envs.twin_goal import TWIN_TASKS, position_between
+from dfx.eval.checkpoint_eval import camera_of
+from dfx.eval.closed_loop import rollout_batch
+from dfx.methods import method as entry
+from dfx.policies.discrete_forcing import DiscreteForcingPolicy
+
 PICKED = 0.5  # |f| beyond which the hand has committed to one goal
 
 
@@ -39,8 +46,6 @@ class WatchedEnv:
         out = self.env.step(action)
         self.steps += 1
         if self.twin:
-            from dfx.envs.twin_goal import position_between
-
             self.end = position_between(out[0])
             if self.picked is None and abs(self.end) > PICKED:
                 self.picked = self.steps
@@ -50,11 +55,6 @@ class WatchedEnv:
 def rollouts(policy, cfg, nfe: int, episodes_per_task: int, batch_size: int, record: dict | None) -> dict:
     """The run's evaluation at ``nfe`` again, watched (module docstring); ``record``: the results file's
     ``by_nfe[nfe]`` to compare successes with, or None."""
-    from dfx.envs.adapter import adapter
-    from dfx.envs.twin_goal import TWIN_TASKS
-    from dfx.eval.checkpoint_eval import camera_of
-    from dfx.eval.closed_loop import rollout_batch
-
     image = camera_of(cfg.task) if policy.image_keys else None  # a pixel policy sees the frames it was evaluated on
     sim, options = adapter(cfg.task.env), cfg.task.get("env_options")
     options = dict(options) if options else None
@@ -128,7 +128,6 @@ def normalized(policy, batch) -> tuple:
 def chunk_figures(policy, batches: list[dict], nfes: list[int]) -> dict[int, dict]:
     """Per NFE: ``chunks`` figures of the module docstring, on ``batches`` (noise fixed per batch)."""
     errors, tokens = ChunkErrors(), {}
-    from dfx.policies.discrete_forcing import DiscreteForcingPolicy
 
     d2c = isinstance(policy, DiscreteForcingPolicy) and policy.config.order == "d2c"
     for i, batch in enumerate(batches):
@@ -169,8 +168,6 @@ def validation_batches(cfg, root: Path | None, limit: int) -> list[dict]:
 
 def describe(nfe: int, method: str, figures: dict) -> str:
     """One paragraph of a run's figures at one NFE, as ``dfx.diagnose`` prints them."""
-    from dfx.methods import method as entry
-
     r, c = figures.get("rollouts"), figures.get("chunks")
     label = f"{entry(method).short or method}@{nfe}"
     lines = []

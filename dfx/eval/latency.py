@@ -30,6 +30,7 @@ import math
 from collections.abc import Mapping
 
 from dfx.errors import ConfigError
+from dfx.methods import paper_latency
 
 MODES = ("sync", "async", "lerobot_async")
 DEFAULT_MODE = MODES[0]  # eval.latency_mode's default, the one place it is written in Python (conf/*.yaml: sync)
@@ -80,8 +81,6 @@ def parse(setting, method: str, nfe: int) -> tuple[str, float | None]:
     if setting == "measured":
         return "measured", None
     if setting in ("paper", "paper_action", "paper_e2e"):  # the paper's Table 5, P50 ms (dfx.methods)
-        from dfx.methods import paper_latency
-
         setting = paper_latency("e2e" if setting == "paper_e2e" else "action")
     if isinstance(setting, Mapping) and "ms_per_nfe" in setting:
         unknown = set(setting) - {"ms_per_nfe", "fixed_ms"}

@@ -6,6 +6,7 @@ import torch
 from torch import nn
 
 from dfx.models.context import LayerwiseContext
+from dfx.policies.noise import randn
 from dfx.policies.normalizer import MinMaxNormalizer
 
 
@@ -68,8 +69,6 @@ class ActionPolicy(nn.Module):
 
     def noise(self, batch_size: int, device, generator: torch.Generator | None) -> torch.Tensor:
         """ε for one call; a seeded ``generator`` (or one per row) makes evaluation deterministic (SPEC §5)."""
-        from dfx.policies.noise import randn
-
         return randn((batch_size, self.horizon, self.action_dim), generator, device)
 
     @torch.inference_mode()

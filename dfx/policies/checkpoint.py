@@ -9,6 +9,7 @@ from omegaconf import DictConfig, OmegaConf
 
 from dfx.errors import CheckpointError
 from dfx.policies.factory import build_policy
+from dfx.policies.lerobot_checkpoint import is_lerobot_checkpoint, load_lerobot_checkpoint
 
 __all__ = ["CheckpointError", "check_compatible", "load_policy", "read_checkpoint"]
 
@@ -32,7 +33,6 @@ def load_policy(path: str | Path, map_location: str = "cpu"):
     policy's ``global_step`` is the checkpoint's), or of a ``pretrained_model`` folder that
     ``lerobot-train`` wrote for a dfx policy type."""
     path = Path(path)
-    from dfx.policies.lerobot_checkpoint import is_lerobot_checkpoint, load_lerobot_checkpoint
 
     if is_lerobot_checkpoint(path):  # lerobot-train's pretrained_model folder of a dfx policy
         return load_lerobot_checkpoint(path)

@@ -13,6 +13,7 @@ from __future__ import annotations
 from dataclasses import dataclass, fields
 
 from dfx.errors import is_int, require
+from dfx.methods import method
 
 ORDERS = ("d2c", "d2d", "c2c")
 SOURCES = ("discrete_guided", "gaussian")
@@ -113,8 +114,6 @@ class DiscreteForcingConfig(ExpertConfig):
 
 def policy_config(cfg) -> DiscreteForcingConfig | FlowMatchingConfig:
     """The policy config a composed run config describes (``model.method`` df or fm); checks every value."""
-    from dfx.methods import method
-
     m = cfg.model
     kind = method(m.method).config_class()
     top = {  # the paper's table knobs live at the top of the run config, not under model

@@ -5,8 +5,11 @@ from __future__ import annotations
 import torch
 from omegaconf import DictConfig
 
+from dfx.envs.adapter import adapter, instruction_vocabulary
+from dfx.errors import ConfigError
 from dfx.methods import method
-from dfx.models.observation import StateInstructionEncoder
+from dfx.models.observation import StateImageInstructionEncoder, StateInstructionEncoder, StateSubset
+from dfx.models.vlm import VLMEncoder, build_vlm
 from dfx.policies.base import ActionPolicy
 from dfx.policies.configuration import policy_config
 
@@ -17,8 +20,6 @@ def build_encoder(cfg: DictConfig):
     indices = cfg.task.get("policy_state")
     if not indices:
         return observation_encoder(cfg, cfg.task.state_dim)
-    from dfx.errors import ConfigError
-    from dfx.models.observation import StateSubset
 
     indices = list(indices)
     bad = [i for i in indices if not isinstance(i, int) or not 0 <= i < cfg.task.state_dim]
@@ -34,11 +35,8 @@ def observation_encoder(cfg: DictConfig, state_dim: int):
     if kind == "vlm":
         from omegaconf import OmegaConf
 
-        from dfx.models.vlm import VLMEncoder, build_vlm
-
         e = m.encoder
         config = OmegaConf.to_container(e.vlm.config, resolve=True) if e.vlm.get("config") else None
-        from dfx.envs.adapter import instruction_vocabulary
 
         # the vocabulary of every instruction of the suite's simulator, whatever the suite: checkpoints stay
         # portable across its suites
@@ -54,9 +52,6 @@ def observation_encoder(cfg: DictConfig, state_dim: int):
             freeze=e.freeze,
         )
     if kind == "state_image":  # camera frames as tokens of a small convolutional stem (pixel suites)
-        from dfx.errors import ConfigError
-        from dfx.models.observation import StateImageInstructionEncoder
-
         size = cfg.task.get("image_size")
         if size and (not isinstance(size, int) or size < 8 or size % 8):
             raise ConfigError(f"task.image_size={size!r} must be a multiple of 8 "
@@ -84,8 +79,6 @@ def observation_encoder(cfg: DictConfig, state_dim: int):
 def task_instructions(task_cfg: DictConfig) -> list[str]:
     """The suite's instructions in its own order (Meta-World task names map to their instruction)."""
     if task_cfg.env is not None:
-        from dfx.envs.adapter import adapter
-
         sim = adapter(task_cfg.env)
         return [sim.instruction(name) for name in sim.check_tasks(task_cfg.tasks)]
     return list(task_cfg.tasks)

@@ -11,6 +11,8 @@ from pathlib import Path
 
 import torch
 
+from dfx.errors import CheckpointError
+
 PLUGIN_TYPES = ("dfx_df", "dfx_fm")
 
 
@@ -51,8 +53,6 @@ def load_lerobot_checkpoint(folder: Path):
     from lerobot.configs.policies import PreTrainedConfig
     from lerobot.policies.factory import get_policy_class, make_pre_post_processors
     from lerobot_policy_dfx.modeling_dfx import dfx_config  # importing the plugin registers its types
-
-    from dfx.errors import CheckpointError
 
     config = PreTrainedConfig.from_pretrained(folder)
     if config.type not in PLUGIN_TYPES:

@@ -24,6 +24,7 @@ from torch import nn
 from dfx.errors import ConfigError
 from dfx.methods import Method, peers, register
 from dfx.policies.factory import task_instructions
+from dfx.policies.noise import randn
 
 
 def peer_classes(kind: str):
@@ -177,8 +178,6 @@ class LeRobotPeerPolicy(nn.Module):
         """Raw observations → raw action chunks ``(B, H, D)`` (seeded noise for Diffusion Policy's sampler)."""
         from lerobot.processor import TransitionKey
         from lerobot.processor.converters import create_transition
-
-        from dfx.policies.noise import randn
 
         self.peer.reset()  # a whole chunk from the current observation, never a queued one
         batch = self._with_obs_steps(self._normalized(self.split(state, tasks)))

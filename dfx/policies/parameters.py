@@ -5,6 +5,9 @@ from __future__ import annotations
 import torch
 from torch import nn
 
+from dfx.methods import method
+from dfx.policies.factory import build_policy
+
 
 def _count(modules: list[nn.Module]) -> int:
     return sum(p.numel() for m in modules for p in m.parameters())
@@ -19,7 +22,6 @@ def parameter_report(policy) -> dict:
     expert = _count([model])
     encoder = _count([policy.encoder])
     report = {"method": policy.method, "expert_total": expert, "encoder": encoder, "total": expert + encoder}
-    from dfx.methods import method
 
     if method(policy.method).paths == 2:  # DF: two execution paths over shared layers
         report |= {
@@ -35,7 +37,5 @@ def parameter_report(policy) -> dict:
 
 def meta_policy(cfg):
     """The policy of ``cfg`` with every tensor on the meta device (no memory allocated)."""
-    from dfx.policies.factory import build_policy
-
     with torch.device("meta"):
         return build_policy(cfg)

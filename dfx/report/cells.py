@@ -13,7 +13,9 @@ from dataclasses import dataclass, field
 import numpy as np
 import pandas as pd
 
+from dfx.eval.paired import paired_delta
 from dfx.report.runs import Run, episode_records, evaluations, extra_eval_file
+from dfx.rundir import RunDir
 
 
 @dataclass
@@ -99,8 +101,6 @@ def chunk_length(run: Run) -> int:
     """The run's H (``data.horizon`` of its config.yaml; 8, the default, for records without one)."""
     import yaml
 
-    from dfx.rundir import RunDir
-
     path = RunDir(run.path).config_path
     config = yaml.safe_load(path.read_text()) if path.is_file() else {}
     return int(((config or {}).get("data") or {}).get("horizon", 8))
@@ -161,8 +161,6 @@ def unmatched_references(setting: str, delta_vs, frame: pd.DataFrame) -> list[st
 
 def paired_columns(cells: dict, refs: dict) -> dict:
     """(row, nfe, suite) → Paired against the row's reference in the same suite (same seeds, same episodes)."""
-    from dfx.eval.paired import paired_delta
-
     out = {}
     for (row, nfe, suite), cell in cells.items():
         ref = refs.get((row, nfe))
@@ -175,8 +173,6 @@ def paired_columns(cells: dict, refs: dict) -> dict:
 def same_row_columns(cells: dict, base: dict) -> dict:
     """(row, nfe, suite) → Paired of each cell against the same cell of another evaluation of the same
     runs (``base``, e.g. without latency): what the change of evaluation costs each row."""
-    from dfx.eval.paired import paired_delta
-
     return {key: paired_delta(cell.episodes, base[key].episodes) for key, cell in cells.items()
             if key in base and cell.episodes and base[key].episodes}
 

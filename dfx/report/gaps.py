@@ -16,13 +16,12 @@ import math
 
 import numpy as np
 
+from dfx.eval.paired import per_seed_deltas, t_interval
 from dfx.report.cells import row_key
 
 
 def gap_lines(spec: dict, cells: dict, frame, suites: list[str]) -> list[str]:
     """One bullet per suite and pair of consecutive settings of ``table.gap_across``."""
-    from dfx.eval.paired import per_seed_deltas, t_interval
-
     gaps = {}
     for name, (row, ref) in spec.items():
         a, b = row_key(row, frame), row_key(ref, frame)

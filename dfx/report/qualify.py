@@ -15,8 +15,8 @@ from __future__ import annotations
 import math
 
 from dfx.errors import ConfigError
+from dfx.report.protocol import FULL_SEEDS
 from dfx.report.render import markdown_table
-from dfx.report.tables import FULL_SEEDS
 
 
 def check_spec(spec: dict) -> tuple[float, list[str]]:

@@ -14,10 +14,12 @@ from pathlib import Path
 
 import yaml
 
-from dfx.config import PROJECT_DIR
+from dfx import run_environment
+from dfx.config import PROJECT_DIR, compose_config, compose_sweep
 from dfx.errors import ConfigError
 from dfx.identity import NOT_IDENTITY, default_suite, differences, training_of, with_added_keys
 from dfx.rundir import MULTIRUN, RunDir, has_json, multirun_config, read_json, read_launches, staged
+from dfx.sweep import expand_overrides, sweep_overrides
 
 
 @dataclass
@@ -155,8 +157,6 @@ def sweep_runs(sweep_dir: Path, spec: dict) -> list[Run]:
 def grid_seeds(sweep_dir: Path) -> set[str] | None:
     """The seeds the sweep's grid asks for (``hydra.sweeper.params.seed`` of ``sweeps/<name>.yaml``, else of its
     ``multirun.yaml``), None where it names none."""
-    from dfx.sweep import expand_overrides
-
     name = launched_config_name(sweep_dir)
     for path in ([Path(PROJECT_DIR) / "sweeps" / f"{name}.yaml"] if name else []) + [sweep_dir / MULTIRUN]:
         if path.is_file():
@@ -183,8 +183,6 @@ def default_training(row: str, seed: str, suite: str) -> dict:
 def composed_row(name: str | None, row: str, suite: str):
     """The row's config from ``sweeps/<name>.yaml`` (``conf/train.yaml`` for None), composed once for all its
     seeds (a Hydra compose is most of a results page's time), unresolved."""
-    from dfx.config import compose_config, compose_sweep
-
     overrides = row_overrides(row, "0", suite)
     return compose_sweep(name, overrides) if name else compose_config("train", overrides)
 
@@ -249,8 +247,6 @@ def expected_runs(sweep_dir: Path) -> list[list[str]]:
     """Override combinations any launch of the sweep asked for, without hydra.* keys: every launch
     recorded in ``launches.yaml``, else (older sweeps, fixtures) the last launch's ``multirun.yaml``."""
     from omegaconf import OmegaConf
-
-    from dfx.sweep import expand_overrides, sweep_overrides
 
     launches, path = read_launches(sweep_dir), sweep_dir / MULTIRUN
     if launches is not None:
@@ -388,18 +384,17 @@ def problems_of(sweep_dir: Path, runs: list[Run]) -> list[str]:
 def environment_notes(runs: list[Run]) -> list[str]:
     """One line when the table's finished runs were trained with different package versions (their
     ``environment.txt``): such runs may differ for that reason alone. Runs without the file are skipped."""
-    from dfx.run_environment import TOOLING, differences, parse
-
     envs: dict[tuple, list[Run]] = {}
     for run in runs:
         path = RunDir(run.path).environment_path
         if run.done and path.is_file():
-            packages = {k: v for k, v in parse(path.read_text()).items()
-                        if k not in ("platform", "cpu") and k not in TOOLING}
+            packages = {k: v for k, v in run_environment.parse(path.read_text()).items()
+                        if k not in ("platform", "cpu") and k not in run_environment.TOOLING}
             envs.setdefault(tuple(sorted(packages.items())), []).append(run)
     if len(envs) < 2:
         return []
     (first, first_runs), *others = envs.items()
-    changed = sorted({line.split(":")[0] for other, _ in others for line in differences(dict(first), dict(other))})
+    changed = sorted({line.split(":")[0] for other, _ in others
+                      for line in run_environment.differences(dict(first), dict(other))})
     return [f"runs trained in {len(envs)} package environments (differing: {', '.join(changed)}; "
             f"`python -m dfx.provenance {first_runs[0].path} {others[0][1][0].path}`)"]

@@ -17,7 +17,8 @@ from __future__ import annotations
 
 import math
 
-from dfx.report.tables import FULL_SEEDS
+from dfx.eval.paired import holm
+from dfx.report.protocol import FULL_SEEDS
 
 GROUPS = ("above", "not separated from", "below")
 
@@ -31,8 +32,6 @@ def side(paired) -> str:
 def survives_holm(paired: dict, alpha: float = 0.05) -> dict:
     """(row, nfe, suite) → whether that Δ stays separated under Holm's correction over every comparison in
     ``paired`` (the family its Holm line counts)."""
-    from dfx.eval.paired import holm
-
     adjusted = holm({k: p.p_value for k, p in paired.items() if not math.isnan(p.p_value)})
     return {k: p < alpha for k, p in adjusted.items()}
 

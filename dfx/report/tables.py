@@ -7,9 +7,10 @@ import math
 import numpy as np
 import pandas as pd
 
+from dfx.eval.paired import lopsided
+from dfx.report.cells import LATENCY_COLUMNS
+from dfx.report.protocol import EQUIVALENCE_MARGIN, FULL_SEEDS, NO_EFFECT  # noqa: F401 - FULL_SEEDS re-exported
 from dfx.report.render import latex_table, markdown_table
-
-FULL_SEEDS = 3  # a table cell is a mean over 3 seeds; other counts are marked (n=k), verdicts on fewer "provisional"
 
 
 def fmt_cell(cell) -> str:
@@ -40,7 +41,6 @@ def columns(suites, table) -> list[tuple[str, str]]:
         if f"delta:{s}" in table:
             cols += [(f"delta:{s}", f"Δ {s} [95% CI]"), (f"p_imp:{s}", f"P(>ref) {s}")]
     cols.append(("average", "avg"))
-    from dfx.report.cells import LATENCY_COLUMNS
 
     # under latency: what each call cost in control steps against the chunk it had, and how long the robot held
     charged = [(key, label) for key, label in LATENCY_COLUMNS if key in table]
@@ -55,7 +55,6 @@ def render(value, key) -> str:
         if value is None or math.isnan(value.delta):
             return "—"
         lo, hi = value.ci
-        from dfx.eval.paired import lopsided
 
         mark = " ‡" if lopsided(value.per_seed) else ""  # one seed apart from the rest (dfx.coverage)
         return f"{100 * value.delta:+.1f} [{100 * lo:+.1f}, {100 * hi:+.1f}]{mark}"
@@ -161,8 +160,6 @@ def to_markdown(table, suites, title, problems, paired=None, refs=None, verdicts
         if seeds:
             lines += ["", "Per-seed paired Δ (points; the seeds both rows share, in order):", *seeds]
     if verdicts:
-        from dfx.report.verdict import EQUIVALENCE_MARGIN, NO_EFFECT
-
         lines += ["", "#### Paper vs dfx", "", *verdicts, "",
                   "Verdict: agrees / disagrees where dfx's 95% interval excludes 0 on the paper's side / the other "
                   "side, not separated where it contains 0; then whether the paper's number lies inside the interval "

@@ -21,11 +21,9 @@ from __future__ import annotations
 
 import math
 
+from dfx.eval.paired import holm
+from dfx.report.protocol import EQUIVALENCE_MARGIN, FULL_SEEDS, NO_EFFECT
 from dfx.report.render import markdown_table
-from dfx.report.tables import FULL_SEEDS
-
-NO_EFFECT = 0.5  # points: the paper's +0.1 for the predicted source is "no difference", not "better"
-EQUIVALENCE_MARGIN = 3.0  # points: "no effect" is confirmed when the whole 95% interval lies within ±3
 
 
 def claimed_sign(claim) -> int:
@@ -82,8 +80,6 @@ def verdict(claim, paired) -> str:
 
 def holm_line(paired: dict, keys: list, family: str = "this table", alpha: float = 0.05) -> str:
     """One line: which of the table's compared rows stay separated under Holm's correction."""
-    from dfx.eval.paired import holm
-
     pvals = {k: paired[k].p_value for k in keys if k in paired and not math.isnan(paired[k].p_value)}
     if not pvals:
         return ""

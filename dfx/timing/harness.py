@@ -18,6 +18,7 @@ import torch
 
 from dfx.methods import short_label
 from dfx.models.context import LayerwiseContext
+from dfx.policies.parameters import parameter_report
 
 
 @dataclass
@@ -145,8 +146,6 @@ def run_bench(cases: list[Case], device, calls: int, warmup: int, e2e: bool = Tr
                 full[id(c)].append(f)
     rows = []
     for c in cases:
-        from dfx.policies.parameters import parameter_report
-
         report = parameter_report(c.policy)
         a50, a95 = percentiles(action[id(c)])
         e50, e95 = percentiles(full[id(c)]) if e2e and not c.setting.cuda_graphs else (float("nan"),) * 2

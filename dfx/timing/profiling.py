@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import torch
 
+from dfx.timing.harness import Timer
+
 
 def profile_passes(df, fm, state, tasks, context, device, calls: int = 20) -> str:
     """Where the time goes: per-pass and per-operator CPU time of DF@2 and FM@2 (torch.profiler)."""
@@ -32,8 +34,6 @@ def pass_times(df, fm, state_dim: int, batch_sizes, calls: int, warmup: int, dev
     cost of two baseline steps there."""
     import statistics
     from functools import partial
-
-    from dfx.timing.harness import Timer
 
     timer = Timer(device)
     tasks = "pick up the puck and place it at the goal"

@@ -4,22 +4,20 @@ from __future__ import annotations
 
 import torch
 
+from dfx.config import compose_config
+from dfx.methods import baseline, proposed
+from dfx.policies.checkpoint import load_policy
+from dfx.policies.factory import build_policy
+
 
 def twin_model(model_cfg) -> str:
     """The other method's preset of the same scale: df_small ↔ fm_small (``model.scale``)."""
-    from dfx.methods import baseline, proposed
-
     other = baseline().name if model_cfg.method == proposed().name else proposed().name
     return f"{other}_{model_cfg.scale}"
 
 
 def build_pair(cfg, device):
     """DF and baseline policies of the same scale (random weights, or the given checkpoints)."""
-    from dfx.config import compose_config
-    from dfx.methods import baseline, proposed
-    from dfx.policies.checkpoint import load_policy
-    from dfx.policies.factory import build_policy
-
     other = compose_config("bench", [*cfg.bench_overrides, f"model={twin_model(cfg.model)}"])
     policies = {}
     for c in (cfg, other):

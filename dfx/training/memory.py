@@ -13,6 +13,10 @@ from __future__ import annotations
 import os
 from dataclasses import dataclass
 
+from dfx.errors import ConfigError
+from dfx.methods import method
+from dfx.policies.parameters import meta_policy, parameter_report
+
 GiB = 1024**3
 HEADROOM = 0.9  # the run may use this share of the machine or device; the rest is the OS, CUDA context...
 
@@ -49,7 +53,6 @@ def layer_tokens(cfg) -> list[tuple[int, int, int]]:
     """(layers, tokens per sample, hidden width) of each stack the backward pass keeps activations of."""
     m = cfg.model
     horizon, action_dim = cfg.data.horizon, cfg.task.action_dim
-    from dfx.methods import method
 
     repeats = int(m.get("repeats", 1) or 1)
     paths = method(m.method).paths
@@ -103,10 +106,6 @@ def available_bytes(cfg) -> tuple[float, str]:
 def check_fits(cfg) -> MemoryEstimate | None:
     """Refuse, in one line, a run whose estimate exceeds the machine or device (None for LeRobot peers
     and methods without a DiT preset, which count themselves)."""
-    from dfx.errors import ConfigError
-    from dfx.methods import method
-    from dfx.policies.parameters import meta_policy, parameter_report
-
     if not method(cfg.model.method).dit:  # LeRobot peers and plugins without a DiT preset
         return None
     est = estimate(cfg, parameter_report(meta_policy(cfg))["total"])

@@ -16,12 +16,17 @@ import lightning as L
 from lightning.pytorch.utilities.exceptions import SIGTERMException
 from omegaconf import DictConfig, OmegaConf
 
+from dfx.config import PROJECT_DIR
 from dfx.data.datamodule import ChunkDataModule, make_datamodule  # noqa: F401 - make_datamodule re-exported
 from dfx.data.root import dataset_root  # noqa: F401 - re-exported (tests, older callers)
-from dfx.errors import ConfigError
+from dfx.errors import CheckpointError, ConfigError
 from dfx.identity import ARCHITECTURE_KEYS
+from dfx.methods import method
+from dfx.policies.checkpoint import read_checkpoint
 from dfx.policies.parameters import parameter_report
-from dfx.rundir import RunDir
+from dfx.run_environment import record_commit, record_environment
+from dfx.rundir import COMMIT, RunDir
+from dfx.threads import choose_threads
 from dfx.training.module import PolicyModule
 
 log = logging.getLogger(__name__)
@@ -51,9 +56,6 @@ def resume_path(cfg: DictConfig, run_dir: Path) -> str | None:
 def checked_checkpoint_step(path: str, cfg: DictConfig | None = None) -> int:
     """Global step stored in a checkpoint; a clear error (nothing deleted) if it cannot be read or
     holds another model than ``cfg`` builds."""
-    from dfx.errors import CheckpointError
-    from dfx.policies.checkpoint import read_checkpoint
-
     fix = "Nothing was deleted: move it away to start this run afresh, or pass ckpt_path=<another checkpoint>."
     try:
         ckpt = read_checkpoint(path)
@@ -104,7 +106,6 @@ def quiet_lightning() -> None:
 def make_strategy(cfg: DictConfig):
     """DDP needs find_unused_parameters only when a branch is idle (orders d2d and c2c train one branch)."""
     strategy = cfg.trainer.strategy
-    from dfx.methods import method
 
     if strategy == "ddp" and method(cfg.model.method).df_knobs and cfg.order.name != "d2c":
         from lightning.pytorch.strategies import DDPStrategy
@@ -155,11 +156,6 @@ def make_module(cfg: DictConfig, data: ChunkDataModule) -> PolicyModule:
 def train(cfg: DictConfig, run_dir: Path) -> dict:
     """Train (or resume) the run in ``run_dir`` and return its metrics (also written to metrics.json)."""
     from lightning.pytorch.utilities import rank_zero_only
-
-    from dfx.config import PROJECT_DIR
-    from dfx.run_environment import record_commit, record_environment
-    from dfx.rundir import COMMIT
-    from dfx.threads import choose_threads
 
     run_dir = Path(run_dir)
     start = time.time()

@@ -21,7 +21,9 @@ import lightning as L
 import torch
 from omegaconf import DictConfig, open_dict
 
+from dfx.report.render import markdown_table
 from dfx.training.module import make_optimizer
+from dfx.training.run import make_callbacks, make_datamodule, make_module, make_trainer, quiet_lightning
 
 
 class BatchClock(L.Callback):
@@ -55,8 +57,6 @@ def block_config(cfg: DictConfig, steps: int) -> DictConfig:
 
 def lightning_block(cfg: DictConfig, data, module) -> list[float]:
     """``cfg.trainer.max_steps`` steps of dfx's own trainer (make_trainer, its callbacks and logger)."""
-    from dfx.training.run import make_callbacks, make_trainer, quiet_lightning
-
     clock = BatchClock()
     quiet_lightning()
     logging.getLogger("lightning.pytorch").setLevel(logging.WARNING)  # no "GPU available" lines per block
@@ -96,8 +96,6 @@ def summary(times: list[float]) -> dict:
 
 def measure(cfg: DictConfig, root: Path, steps: int, rounds: int, skip: int) -> dict:
     """Alternate ``rounds`` Lightning and bare blocks of ``steps`` steps; drop each block's first ``skip``."""
-    from dfx.training.run import make_datamodule, make_module
-
     if steps <= skip + 1:
         raise ValueError(f"train_steps={steps} must exceed train_skip={skip} + 1 (the warm-up steps dropped per block)")
     cfg = block_config(cfg, steps)
@@ -115,8 +113,6 @@ def measure(cfg: DictConfig, root: Path, steps: int, rounds: int, skip: int) -> 
 
 
 def report(cfg: DictConfig, result: dict, threads: int) -> str:
-    from dfx.report.render import markdown_table
-
     stats = ("median_ms", "p10_ms", "p90_ms")
     cells = [[name, *(f"{result[name][k]:.1f}" for k in stats)] for name in ("lightning", "bare")]
     return (

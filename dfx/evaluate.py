@@ -15,6 +15,7 @@ from dfx.cli import compose_cli
 from dfx.config import to_plain
 from dfx.errors import report_errors
 from dfx.eval.checkpoint_eval import evaluate_checkpoint
+from dfx.eval.spec import EvalSpec, Output
 
 
 def print_results(results: dict) -> None:
@@ -33,15 +34,12 @@ def print_results(results: dict) -> None:
 def main(argv: list[str] | None = None) -> None:
     logging.basicConfig(level=logging.INFO, format="[%(name)s] %(message)s")
     cfg = compose_cli("evaluate", argv)
-    results = evaluate_checkpoint(
-        cfg.ckpt, cfg.get("task"), cfg.nfe, cfg.episodes_per_task, cfg.batch_size, cfg.max_steps, cfg.out,
-        overwrite=bool(cfg.overwrite),
-        reevaluation=True,  # never onto the training run's own results.json unless out= says so
-        latency=to_plain(cfg.get("latency")),
-        unfinished=bool(cfg.unfinished),
-        latency_mode=cfg.latency_mode,
-        control_hz=cfg.control_hz,
-    )
+    spec = EvalSpec(nfe=to_plain(cfg.nfe), episodes_per_task=cfg.episodes_per_task, batch_size=cfg.batch_size,
+                    max_steps=cfg.max_steps, latency=to_plain(cfg.get("latency")), latency_mode=cfg.latency_mode,
+                    control_hz=cfg.control_hz)
+    # reevaluation: never onto the training run's own results.json unless out= says so
+    output = Output(cfg.out, reevaluation=True, overwrite=bool(cfg.overwrite), unfinished=bool(cfg.unfinished))
+    results = evaluate_checkpoint(cfg.ckpt, spec, cfg.get("task"), output)
     print_results(results)
 
 

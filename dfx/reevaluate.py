@@ -25,7 +25,7 @@ log = logging.getLogger("dfx.reevaluate")
 
 
 def results_name(latency, name: str | None, latency_mode: str = DEFAULT_MODE, control_hz=None) -> str:
-    from dfx.eval.checkpoint_eval import latency_tag
+    from dfx.eval.spec import latency_tag
 
     if name:
         return name
@@ -82,9 +82,10 @@ def reevaluate(sweep: Path, latency=None, nfe=None, episodes_per_task: int | Non
     settings is refused, naming both, before any rollout (``overwrite=True`` redoes it). ``nfe`` is a
     baseline's list that other methods keep their own NFE for (:func:`own_nfes`), or with ``exact_nfe``
     (a table's ``extra_eval``, e.g. DF@1, 3 and 5) the settings every run is evaluated at."""
-    from dfx.eval.checkpoint_eval import describe_settings, evaluate_checkpoint, evaluation_settings, request_header
+    from dfx.eval.checkpoint_eval import describe_settings, evaluate_checkpoint, evaluation_settings
     from dfx.eval.closed_loop import nfe_list
     from dfx.eval.latency import check_mode
+    from dfx.eval.spec import EvalSpec, Output
 
     check_mode(latency_mode, control_hz)  # before any file name or rollout is made of them
     plan, conflicts = [], []
@@ -96,12 +97,14 @@ def reevaluate(sweep: Path, latency=None, nfe=None, episodes_per_task: int | Non
         nfes = wanted or nfe_list(to_plain(cfg.eval.nfe), cfg.model.eval_nfe[0])
         episodes = episodes_per_task or cfg.eval.episodes_per_task  # None: the training evaluation's
         out = record.eval_path(results_name(latency, name, latency_mode, control_hz))
+        spec = EvalSpec(nfe=nfes, episodes_per_task=episodes, batch_size=batch_size,
+                        max_steps=cfg.task.max_episode_steps, latency=latency, latency_mode=latency_mode,
+                        control_hz=control_hz)
         if out.is_file() and not overwrite:
             import json
 
             old = evaluation_settings(json.loads(out.read_text()))
-            header = request_header(cfg.task.name, episodes, cfg.task.max_episode_steps, batch_size,
-                                    latency, latency_mode, control_hz)
+            header = spec.header(cfg.task.name)
             # the checkpoint's step is the run's, not the request's
             wanted = evaluation_settings({**header, "by_nfe": dict.fromkeys(nfes), "global_step": old["global_step"]})
             if wanted == old:
@@ -113,7 +116,7 @@ def reevaluate(sweep: Path, latency=None, nfe=None, episodes_per_task: int | Non
                 f"{describe_settings({k: wanted[k] for k in sorted(differ)})}"
             )
             continue
-        plan.append((record, cfg, nfes, episodes, out))
+        plan.append((record, cfg, spec, out))
     if conflicts:
         raise ConfigError(
             f"{len(conflicts)} results file(s) were made with other settings than this request:\n  "
@@ -121,12 +124,8 @@ def reevaluate(sweep: Path, latency=None, nfe=None, episodes_per_task: int | Non
             + "\npass overwrite=true to redo them, or name=<another file name> to keep both"
         )
     written = []
-    for record, cfg, nfes, episodes, out in plan:
-        evaluate_checkpoint(
-            record.last_checkpoint, cfg.task, nfes, episodes,
-            batch_size, cfg.task.max_episode_steps, out, tensorboard=False, overwrite=overwrite, latency=latency,
-            latency_mode=latency_mode, control_hz=control_hz,
-        )
+    for record, cfg, spec, out in plan:
+        evaluate_checkpoint(record.last_checkpoint, spec, cfg.task, Output(out, tensorboard=False, overwrite=overwrite))
         written.append(out)
     return written
 

@@ -21,7 +21,6 @@ from omegaconf import DictConfig
 
 from dfx.config import CONF_DIR, check_overrides, to_plain, validate_train_config
 from dfx.errors import BusyError, report_errors
-from dfx.eval.latency import DEFAULT_MODE
 from dfx.rundir import LOCK, RunDir
 
 log = logging.getLogger("dfx.train")
@@ -111,20 +110,12 @@ def run(cfg: DictConfig, run_dir: Path) -> None:
     if cfg.task.env is not None and cfg.eval.episodes_per_task > 0:
         from dfx.eval.checkpoint_eval import evaluate_checkpoint
         from dfx.eval.closed_loop import without_episode_details
+        from dfx.eval.spec import EvalSpec, Output
 
         started = time.time()
-        results = evaluate_checkpoint(
-            metrics["checkpoint"],
-            cfg.task,
-            cfg.eval.nfe,
-            cfg.eval.episodes_per_task,
-            cfg.eval.batch_size,
-            cfg.task.max_episode_steps,
-            latency=to_plain(cfg.eval.get("latency")),
-            latency_mode=cfg.eval.get("latency_mode", DEFAULT_MODE),
-            control_hz=cfg.eval.get("control_hz"),
-            run_state="finished",  # training has just ended in this process, which holds the run's lock
-        )
+        # run_state: training has just ended in this process, which holds the run's lock
+        results = evaluate_checkpoint(metrics["checkpoint"], EvalSpec.of_run(cfg), cfg.task,
+                                      Output(run_state="finished"))
         metrics["eval"] = {nfe: without_episode_details(r) for nfe, r in results["by_nfe"].items()}
         metrics["eval_wall_s"] = time.time() - started  # with train_wall_s: what the run cost (dfx.queue)
     record.write_metrics(metrics)

@@ -14,6 +14,8 @@ import time
 import numpy as np
 import torch
 
+from dfx.eval.spec import EvalSpec
+
 
 def median_ms(times: list[float], skip: int) -> float:
     return 1000 * statistics.median(times[skip:])
@@ -79,10 +81,14 @@ def main() -> None:
     for name, policy in policies.items():  # the evaluator's rollouts: 5 episodes batched, as 50 are in tables
         image = (64, "corner") if name.endswith("_pixels") else None
         t = time.perf_counter()
-        out = evaluate_policy(policy, ["reach-v3"], 5, nfe=2, batch_size=5, max_steps=500, image=image)
+        out = evaluate_policy(
+            policy, ["reach-v3"], EvalSpec(episodes_per_task=5, batch_size=5, max_steps=500), nfe=2, image=image
+        )
         steps = sum(e["steps"] for e in out["tasks"]["reach-v3"]["episodes_detail"])
-        print(f"{name}: rollout at NFE 2 {(time.perf_counter() - t) / 5:.1f} s per episode ({steps / 5:.0f} steps, "
-              f"{out['policy_calls']} batched calls)")
+        print(
+            f"{name}: rollout at NFE 2 {(time.perf_counter() - t) / 5:.1f} s per episode ({steps / 5:.0f} steps, "
+            f"{out['policy_calls']} batched calls)"
+        )
 
 
 if __name__ == "__main__":

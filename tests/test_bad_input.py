@@ -100,6 +100,7 @@ def test_resuming_from_a_checkpoint_of_another_model_names_both(reach, tmp_path)
 
 def test_evaluate_refuses_bad_settings_and_keeps_the_results_file(reach):
     from dfx.eval.checkpoint_eval import evaluate_checkpoint
+    from dfx.eval.spec import EvalSpec
     from dfx.rundir import RunDir
 
     _, ckpts = reach
@@ -108,7 +109,7 @@ def test_evaluate_refuses_bad_settings_and_keeps_the_results_file(reach):
     for kwargs, match in (({"nfe": []}, r"nfe=\[\] is empty"), ({"nfe": [0]}, "integers >= 1"),
                           ({"episodes_per_task": 0}, "episodes_per_task=0")):
         with pytest.raises(ConfigError, match=match):
-            evaluate_checkpoint(ckpts["df_tiny"], **kwargs)
+            evaluate_checkpoint(ckpts["df_tiny"], EvalSpec(**kwargs))
     assert json.loads(results.read_text()) == {"kept": True}
     proc = run_main("dfx.evaluate", f"ckpt={ckpts['df_tiny']}", "nfe=[]", check=False)
     one_clear_line(proc, "nfe=[] is empty")

@@ -7,7 +7,6 @@ writes ``<run dir>/evals/<suite>-nfe<...>-<N>ep[-latency_<setting>].json`` besid
 
 from __future__ import annotations
 
-import json
 import logging
 from pathlib import Path
 
@@ -19,8 +18,9 @@ from dfx.atomic import check_writable, write_json
 from dfx.config import checked_nfes, to_plain
 from dfx.data.demos import default_root, demo_settings
 from dfx.errors import CheckpointError, ConfigError
-from dfx.eval.closed_loop import PROTOCOL, evaluate_policy, nfe_list
-from dfx.eval.latency import DEFAULT_MODE, LATENCY_RULE, check_mode, parse
+from dfx.eval.closed_loop import evaluate_policy, nfe_list
+from dfx.eval.latency import parse
+from dfx.eval.spec import EvalSpec, Output, latency_tag  # noqa: F401 - latency_tag re-exported
 from dfx.locks import path_lock
 from dfx.policies.checkpoint import check_compatible, load_policy
 from dfx.rundir import RunDir
@@ -109,44 +109,6 @@ def is_final(state: str | None, step: int | None, max_steps: int | None) -> bool
     return True
 
 
-def reevaluation_path(run_dir: Path, suite: str, nfes: list[int], episodes_per_task: int, latency=None,
-                      latency_mode: str = DEFAULT_MODE, control_hz=None) -> Path:
-    """Where ``dfx.evaluate`` writes by default: beside the training record, named by its settings."""
-    tag = "" if latency in (None, "none") else f"-latency_{latency_tag(latency, latency_mode, control_hz)}"
-    return RunDir(run_dir).eval_path(f"{suite}-nfe{'_'.join(map(str, nfes))}-{episodes_per_task}ep{tag}")
-
-
-def latency_tag(latency, latency_mode: str = DEFAULT_MODE, control_hz=None) -> str:
-    """``measured``, ``25ms``, ``paper``, or a short hash of a latency mapping (file names); ``-async`` and
-    ``-<hz>hz`` when not the defaults (sync at the task's own rate)."""
-    if isinstance(latency, dict):
-        import hashlib
-
-        tag = "model" + hashlib.sha1(json.dumps(latency, sort_keys=True).encode()).hexdigest()[:6]
-    elif latency in ("measured", "paper", "paper_action", "paper_e2e"):
-        tag = str(latency)
-    else:
-        tag = f"{float(latency):g}ms"
-    return tag + (f"-{latency_mode}" if latency_mode != "sync" else "") + (f"-{control_hz:g}hz" if control_hz else "")
-
-
-def request_header(suite: str, episodes_per_task: int, max_steps: int, batch_size: int, latency=None,
-                   latency_mode: str = DEFAULT_MODE, control_hz=None) -> dict:
-    """The settings part of a results file, as :func:`evaluate_checkpoint` writes it (and a re-evaluation
-    compares it)."""
-    charged = latency not in (None, "none")
-    return {
-        "protocol": PROTOCOL,
-        "suite": suite,
-        "episodes_per_task": episodes_per_task,
-        "max_steps": max_steps,
-        "batch_size": batch_size,
-        "latency": latency if charged else "none",
-        **({"latency_mode": latency_mode, "control_hz": control_hz, "latency_rule": LATENCY_RULE}
-           if charged else {}),
-    }
-
-
 def evaluation_settings(results: dict) -> dict:
     """What decides a results file's numbers: two files with equal settings answer the same request."""
     keys = ("protocol", "suite", "episodes_per_task", "max_steps", "latency", "latency_mode", "control_hz",
@@ -181,65 +143,46 @@ def check_model_matches_run(cfg, ckpt, record: RunDir) -> None:
         )
 
 
-def evaluate_checkpoint(
-    ckpt,
-    task_cfg=None,
-    nfe=None,
-    episodes_per_task: int = 50,
-    batch_size: int = 50,
-    max_steps: int = 500,
-    out=None,
-    tensorboard: bool = True,
-    overwrite: bool = True,
-    reevaluation: bool = False,
-    latency=None,
-    unfinished: bool = False,
-    run_state: str | None = None,
-    latency_mode: str = DEFAULT_MODE,
-    control_hz: float | None = None,
-) -> dict:
-    """Roll out ``ckpt`` and write the results to ``out``; without ``out``, to the run's ``results.json``
-    (the training record) or, with ``reevaluation``, to :func:`reevaluation_path` beside it.
+def evaluate_checkpoint(ckpt, spec: EvalSpec | None = None, task_cfg=None, output: Output | None = None) -> dict:
+    """Roll out ``ckpt`` as ``spec`` says (on ``task_cfg``, by default the run's suite) and write the results
+    to ``output.out``; without it, to the run's ``results.json`` (the training record) or, with
+    ``output.reevaluation``, to ``spec.path`` beside it.
 
-    Every argument is checked before any rollout; with ``overwrite=False`` an existing ``out`` is an error.
-    The file is written whole or not at all (temporary name, then rename) under a lock that refuses a
-    second evaluation into the same file. A checkpoint of a run that is still training is evaluated only
-    with ``unfinished=True``; the file records the checkpoint's global step and the run's state
-    (``run_state`` when the caller knows it, e.g. dfx.train's own end-of-training evaluation).
+    ``spec`` was checked when built; the rest is checked before any rollout. With ``output.overwrite=False``
+    an existing file is an error. The file is written whole or not at all (temporary name, then rename)
+    under a lock that refuses a second evaluation into the same file. A checkpoint of a run that is still
+    training is evaluated only with ``output.unfinished``; the file records the checkpoint's global step and
+    the run's state (``output.run_state`` when the caller knows it, e.g. dfx.train's own evaluation).
     """
-    for key, value in (("episodes_per_task", episodes_per_task), ("batch_size", batch_size), ("max_steps", max_steps)):
-        if isinstance(value, bool) or not isinstance(value, int) or value < 1:
-            raise ConfigError(f"{key}={value!r} must be an integer >= 1")
+    spec, output = spec or EvalSpec(), output or Output()
     policy, cfg = load_policy(ckpt)
     task_cfg = task_cfg if task_cfg is not None else cfg.task
     check_compatible(cfg, task_cfg)
     record = RunDir.of_checkpoint(ckpt)  # the one place the run is found from its checkpoint's path
     check_model_matches_run(cfg, ckpt, record)
-    nfes = nfe_list(checked_nfes(nfe, cfg.model.method, key="nfe", cfg=cfg), policy.default_nfe)
-
-    check_mode(latency_mode, control_hz)
+    nfes = nfe_list(checked_nfes(spec.nfe, cfg.model.method, key="nfe", cfg=cfg), policy.default_nfe)
     for n in nfes:  # a latency setting that cannot be charged fails before any rollout
-        parse(latency, cfg.model.method, n)
-    state = run_state or record.state()
+        parse(spec.latency, cfg.model.method, n)
+    state = output.run_state or record.state()
     step = getattr(policy, "global_step", None)
     final = is_final(state, step, OmegaConf.select(cfg, "trainer.max_steps", default=None))
-    if not final and not unfinished:
+    if not final and not output.unfinished:
         why = "is still training" if state == "training" else "was stopped before its last step"
         raise ConfigError(
             f"{ckpt} belongs to a run that {why} (checkpoint at step {step}): its numbers would not be the "
             "run's. Wait for the run to finish (a stopped run resumes when relaunched), or pass unfinished=true "
             "to evaluate this mid-training checkpoint (its file is then named by its step and says so)"
         )
-    if out:
-        out = Path(out)
-    elif reevaluation or not final:  # a mid-training evaluation never takes the final one's name
-        out = reevaluation_path(record.path, task_cfg.name, nfes, episodes_per_task, latency, latency_mode, control_hz)
+    if output.out:
+        out = Path(output.out)
+    elif output.reevaluation or not final:  # a mid-training evaluation never takes the final one's name
+        out = spec.path(record.path, task_cfg.name, nfes)
         out = out if final else out.with_name(f"{out.stem}-step{step}{out.suffix}")
     else:
         out = record.results_path
     check_writable(out.parent, f"out={out}")
     with path_lock(out.parent / f".{out.name}.lock", f"results file {out}", wait=False):
-        if out.exists() and not overwrite:
+        if out.exists() and not output.overwrite:
             raise ConfigError(f"{out} exists: pass overwrite=true to replace it, or out=<another file>")
         results = {
             "checkpoint": str(ckpt),
@@ -248,22 +191,21 @@ def evaluate_checkpoint(
             "final": final,  # False: a mid-training checkpoint's numbers, which no table reads as the run's
             "model": cfg.model.name,
             "method": cfg.model.method,
-            **request_header(task_cfg.name, episodes_per_task, max_steps, batch_size, latency, latency_mode,
-                             control_hz),
+            **spec.header(task_cfg.name),
             "by_nfe": {},
         }
         for n in nfes:
             log.info(
                 "evaluating %s at NFE=%d on %s (%d episodes per task)", cfg.model.name, n, task_cfg.name,
-                episodes_per_task,
+                spec.episodes_per_task,
             )
             results["by_nfe"][str(n)] = evaluate_policy(
-                policy, list(task_cfg.tasks), episodes_per_task, n, batch_size, max_steps, latency,
-                to_plain(task_cfg.get("env_options")), latency_mode, control_hz, task_cfg.env,
-                camera_of(task_cfg) if policy.image_keys else None,
+                policy, list(task_cfg.tasks), spec, n, env=task_cfg.env,
+                env_options=to_plain(task_cfg.get("env_options")),
+                image=camera_of(task_cfg) if policy.image_keys else None,
             )
         write_json(out, results)
     log.info("wrote %s", out)
-    if tensorboard and Path(ckpt).is_file():  # a LeRobot checkpoint folder has no dfx TensorBoard run
+    if output.tensorboard and Path(ckpt).is_file():  # a LeRobot checkpoint folder has no dfx TensorBoard run
         log_to_tensorboard(record.path / "tensorboard", results, step or 0, chunk_figure(policy, cfg, nfes))
     return results

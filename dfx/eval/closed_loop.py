@@ -20,15 +20,12 @@ import numpy as np
 import torch
 
 from dfx.envs.adapter import DEFAULT_ENV, adapter
-from dfx.eval.latency import DEFAULT_MODE, Latency, check_mode
+from dfx.eval.latency import Latency
+from dfx.eval.spec import PROTOCOL, EvalSpec
 from dfx.eval.stats import stratified_bootstrap_ci, wilson_interval
 
 log = logging.getLogger(__name__)
 
-# The evaluation protocol's version, recorded in every results file; tables never mix two.
-# 1: one noise generator per task, shared by the batch (before 2026-12-18).
-# 2: one generator per episode and policy call (episode_generator).
-PROTOCOL = 2
 
 
 @dataclass
@@ -197,30 +194,17 @@ def rollout_batch(
     return [ep.result for ep in episodes]
 
 
-def evaluate_policy(
-    policy,
-    tasks: list[str],
-    episodes_per_task: int,
-    nfe: int | None = None,
-    batch_size: int = 20,
-    max_steps: int = 500,
-    latency=None,
-    env_options: dict | None = None,
-    latency_mode: str = DEFAULT_MODE,
-    control_hz: float | None = None,
-    env: str | None = "metaworld",
-    image: tuple[int, str] | None = None,
-) -> dict:
-    """Success per task (Wilson 95%) and the suite mean (stratified bootstrap 95%).
-
-    ``latency``: an ``eval.latency`` setting (``dfx.eval.latency``); None = the world waits.
-    ``latency_mode``: ``sync`` or ``async`` (:func:`rollout_batch`); ``control_hz``: the control rate the
-    latency is converted to steps at (None: the simulator's own, Meta-World's 80 Hz). ``image``: (size,
-    camera) for a policy that reads camera frames (:func:`rollout_batch`)."""
+def evaluate_policy(policy, tasks: list[str], spec: EvalSpec, nfe: int | None = None, env: str | None = "metaworld",
+                    env_options: dict | None = None, image: tuple[int, str] | None = None) -> dict:
+    """Success per task (Wilson 95%) and the suite mean (stratified bootstrap 95%) of ``policy`` at one
+    ``nfe`` (None: its default), run as ``spec`` says (episodes, batch, steps, latency and what the robot does
+    meanwhile, :func:`rollout_batch`; latency is charged at ``spec.control_hz``, else the simulator's rate).
+    ``image``: (size, camera) for a policy that reads camera frames (:func:`rollout_batch`)."""
     sim = adapter(env)
-    check_mode(latency_mode, control_hz)
+    episodes_per_task, batch_size, max_steps = spec.episodes_per_task, spec.batch_size, spec.max_steps
+    latency_mode = spec.latency_mode
     nfe_used = nfe if nfe is not None else policy.default_nfe
-    delay = Latency(latency, policy.method, nfe_used, control_hz or sim.fps)
+    delay = Latency(spec.latency, policy.method, nfe_used, spec.control_hz or sim.fps)
     from tqdm import tqdm
 
     policy.eval()
@@ -268,7 +252,7 @@ def evaluate_policy(
     if delay.kind != "none":  # recorded only when charged, so records without latency stay as they were
         out["latency"] = delay.describe()
         out["latency_mode"] = latency_mode
-        out["control_hz"] = control_hz or sim.fps
+        out["control_hz"] = spec.control_hz or sim.fps
         details = [e for t in per_task.values() for e in t["episodes_detail"]]
         out["held_steps_mean"] = float(np.mean([e["held_steps"] for e in details]))
         out["held_share"] = sum(e["held_steps"] for e in details) / max(1, sum(e["steps"] for e in details))

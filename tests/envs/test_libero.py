@@ -13,6 +13,7 @@ import numpy as np
 import pytest
 import torch
 
+from dfx.eval.spec import EvalSpec, Output
 from tests.conftest import make_cfg
 
 SUITES = ["libero_spatial", "libero_object", "libero_goal", "libero_10", "libero_90"]
@@ -125,8 +126,11 @@ def test_a_policy_trains_on_libero_data_and_its_evaluation_says_how_to_get_the_s
         pytest.skip(f"hf-libero holds its own assets folder ({assets_dir()}): this machine can run LIBERO")
     monkeypatch.setattr(download, "download_assets_from_huggingface", lambda *a, **k: pytest.fail("went to the hub"))
     with pytest.raises(ConfigError, match=f"hf download {ASSETS_REPO} --repo-type dataset"):
-        evaluate_checkpoint(metrics["checkpoint"], episodes_per_task=1, max_steps=4, out=tmp_path / "r.json",
-                            tensorboard=False)
+        evaluate_checkpoint(
+            metrics["checkpoint"],
+            EvalSpec(episodes_per_task=1, max_steps=4),
+            output=Output(out=tmp_path / "r.json", tensorboard=False),
+        )
     assert Path(metrics["checkpoint"]).is_file() and not (tmp_path / "r.json").exists()  # nothing written is lost
 
 

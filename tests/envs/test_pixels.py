@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 import torch
 
+from dfx.eval.spec import EvalSpec, Output
 from tests.conftest import make_cfg
 
 
@@ -95,8 +96,11 @@ def test_a_pixel_suite_generates_trains_and_evaluates(tmp_path):
     metrics = train(cfg, tmp_path / "run")
     root = next(p for p in (tmp_path / "data").iterdir() if p.is_dir() and not p.name.endswith(".lock"))
     assert open_dataset(root).meta.camera_keys == ["observation.image"]
-    results = evaluate_checkpoint(metrics["checkpoint"], episodes_per_task=2, max_steps=16, out=tmp_path / "r.json",
-                                  tensorboard=False)
+    results = evaluate_checkpoint(
+        metrics["checkpoint"],
+        EvalSpec(episodes_per_task=2, max_steps=16),
+        output=Output(out=tmp_path / "r.json", tensorboard=False),
+    )
     episodes = results["by_nfe"]["2"]["tasks"]["reach-v3"]["episodes_detail"]
     assert len(episodes) == 2 and all(e["steps"] == 16 or e["success"] for e in episodes)
 

@@ -8,6 +8,7 @@ import torch
 
 from dfx.eval.checkpoint_eval import evaluate_checkpoint
 from dfx.eval.closed_loop import rollout_batch
+from dfx.eval.spec import EvalSpec, Output
 from dfx.policies.checkpoint import CheckpointError
 from dfx.training.run import train
 from tests.conftest import make_cfg, run_main
@@ -45,10 +46,14 @@ def test_tiny_evaluation_writes_well_formed_results(tiny_mw_checkpoint, tmp_path
 
 def test_evaluation_is_paired_and_deterministic(tiny_mw_checkpoint, tmp_path):
     a = evaluate_checkpoint(
-        tiny_mw_checkpoint, episodes_per_task=2, max_steps=16, out=tmp_path / "a.json", tensorboard=False
+        tiny_mw_checkpoint,
+        EvalSpec(episodes_per_task=2, max_steps=16),
+        output=Output(out=tmp_path / "a.json", tensorboard=False),
     )
     b = evaluate_checkpoint(
-        tiny_mw_checkpoint, episodes_per_task=2, max_steps=16, out=tmp_path / "b.json", tensorboard=False
+        tiny_mw_checkpoint,
+        EvalSpec(episodes_per_task=2, max_steps=16),
+        output=Output(out=tmp_path / "b.json", tensorboard=False),
     )
     da, db = (x["by_nfe"]["2"]["tasks"]["reach-v3"]["episodes_detail"] for x in (a, b))
     assert da == db
@@ -60,8 +65,11 @@ def test_an_episodes_noise_does_not_depend_on_its_batch(tiny_mw_checkpoint, tmp_
     from dfx.eval.closed_loop import PROTOCOL
 
     runs = [
-        evaluate_checkpoint(tiny_mw_checkpoint, episodes_per_task=3, max_steps=24, batch_size=bs,
-                            out=tmp_path / f"bs{bs}.json", tensorboard=False)
+        evaluate_checkpoint(
+            tiny_mw_checkpoint,
+            EvalSpec(episodes_per_task=3, batch_size=bs, max_steps=24),
+            output=Output(out=tmp_path / f"bs{bs}.json", tensorboard=False),
+        )
         for bs in (1, 3)
     ]
     one, three = (r["by_nfe"]["2"]["tasks"]["reach-v3"]["episodes_detail"] for r in runs)
@@ -143,12 +151,22 @@ def test_chunk_paths_figure():
 
 
 def test_evaluate_takes_every_kind_of_latency_setting(tiny_mw_checkpoint, tmp_path):
-    cases = {"measured": "measured", "30": "30 ms (3 steps)", "{df:{2:30}}": "30 ms (3 steps)",
-             "paper": "24.91 ms (2 steps)"}
+    cases = {
+        "measured": "measured",
+        "30": "30 ms (3 steps)",
+        "{df:{2:30}}": "30 ms (3 steps)",
+        "paper": "24.91 ms (2 steps)",
+    }
     for i, (setting, charged) in enumerate(cases.items()):
         out = tmp_path / f"{i}.json"
-        run_main("dfx.evaluate", f"ckpt={tiny_mw_checkpoint}", "episodes_per_task=1", "max_steps=16",
-                f"latency={setting}", f"out={out}")
+        run_main(
+            "dfx.evaluate",
+            f"ckpt={tiny_mw_checkpoint}",
+            "episodes_per_task=1",
+            "max_steps=16",
+            f"latency={setting}",
+            f"out={out}",
+        )
         assert json.loads(out.read_text())["by_nfe"]["2"]["latency"] == charged
     bad = run_main("dfx.evaluate", f"ckpt={tiny_mw_checkpoint}", "latency={fm:{10:145}}", check=False)
     assert bad.returncode == 1 and "no entry for df at NFE 2" in bad.stdout + bad.stderr

@@ -15,6 +15,7 @@ from dfx.data.demos import ensure_demos
 from dfx.envs.twin_goal import TWIN_SLOTS, position_between
 from dfx.eval.checkpoint_eval import evaluate_checkpoint
 from dfx.eval.diagnostics import ChunkErrors, describe
+from dfx.eval.spec import EvalSpec, Output
 from dfx.training.run import train
 from tests.conftest import make_cfg
 
@@ -55,8 +56,17 @@ def twin_run(tmp_path_factory):
                    f"data.root={root}")
     checkpoint = train(cfg, base / "run")["checkpoint"]
     # the end-of-training evaluation, as dfx.train runs it: the run's results.json
-    evaluate_checkpoint(checkpoint, cfg.task, cfg.eval.nfe, cfg.eval.episodes_per_task, cfg.eval.batch_size,
-                        cfg.task.max_episode_steps, run_state="finished")
+    evaluate_checkpoint(
+        checkpoint,
+        EvalSpec(
+            nfe=cfg.eval.nfe,
+            episodes_per_task=cfg.eval.episodes_per_task,
+            batch_size=cfg.eval.batch_size,
+            max_steps=cfg.task.max_episode_steps,
+        ),
+        task_cfg=cfg.task,
+        output=Output(run_state="finished"),
+    )
     return base / "run"
 
 

@@ -7,6 +7,7 @@ import torch
 from dfx.errors import ConfigError
 from dfx.eval.closed_loop import rollout_batch
 from dfx.eval.latency import Latency, parse
+from dfx.eval.spec import EvalSpec
 
 PERIOD_MS = 12.5  # Meta-World at 80 Hz
 
@@ -141,19 +142,29 @@ def test_an_evaluation_under_latency_records_its_mode_rate_and_held_steps(mode):
 
     policy = SteadyPolicy()
     policy.horizon, policy.eval = 8, lambda: None
-    out = evaluate_policy(policy, ["reach-v3"], episodes_per_task=1, nfe=10, max_steps=24, latency="paper",
-                          latency_mode=mode)
+    out = evaluate_policy(
+        policy,
+        ["reach-v3"],
+        EvalSpec(episodes_per_task=1, batch_size=20, max_steps=24, latency="paper", latency_mode=mode),
+        nfe=10,
+    )
     # FM@10 in the paper: 145.46 ms = 12 steps at 80 Hz, longer than a chunk of 8: the robot still acts
     assert out["latency"] == "145.46 ms (12 steps)" and out["latency_steps_mean"] == 12.0
     assert out["latency_mode"] == mode and out["control_hz"] == 80 and 0 < out["held_share"] < 1
     episode = out["tasks"]["reach-v3"]["episodes_detail"][0]
     assert episode["held_steps"] >= 12 and episode["chunk_steps"]
-    slow_robot = evaluate_policy(policy, ["reach-v3"], episodes_per_task=1, nfe=10, max_steps=24, latency="paper",
-                                 latency_mode=mode, control_hz=20)
+    slow_robot = evaluate_policy(
+        policy,
+        ["reach-v3"],
+        EvalSpec(episodes_per_task=1, batch_size=20, max_steps=24, latency="paper", latency_mode=mode, control_hz=20),
+        nfe=10,
+    )
     assert slow_robot["latency_steps_mean"] == 3.0  # 145.46 ms at 20 Hz
-    quick = evaluate_policy(policy, ["reach-v3"], episodes_per_task=1, nfe=10, max_steps=24, latency=25)
+    quick = evaluate_policy(
+        policy, ["reach-v3"], EvalSpec(episodes_per_task=1, batch_size=20, max_steps=24, latency=25), nfe=10
+    )
     assert quick["latency_steps_mean"] == 2.0
-    plain = evaluate_policy(policy, ["reach-v3"], episodes_per_task=1, nfe=10, max_steps=24)
+    plain = evaluate_policy(policy, ["reach-v3"], EvalSpec(episodes_per_task=1, batch_size=20, max_steps=24), nfe=10)
     assert "held_steps" not in plain["tasks"]["reach-v3"]["episodes_detail"][0]  # records without latency unchanged
 
 
@@ -164,8 +175,11 @@ def test_latency_settings_name_what_they_charge():
     assert parse({"ms_per_nfe": 2.5, "fixed_ms": 4}, "fm", 10) == ("fixed", 29.0)
     with pytest.raises(ConfigError, match="unknown keys"):
         parse({"ms_per_nfe": 2.5, "fixed": 4}, "fm", 10)
-    for mode, hz, words in (("later", None, "latency_mode='later' must be one of sync, async"),
-                            ("sync", 0, "control_hz=0 must be a rate"), ("async", -5, "control_hz=-5")):
+    for mode, hz, words in (
+        ("later", None, "latency_mode='later' must be one of sync, async"),
+        ("sync", 0, "control_hz=0 must be a rate"),
+        ("async", -5, "control_hz=-5"),
+    ):
         with pytest.raises(ConfigError, match=words):
             check_mode(mode, hz)
 
@@ -186,8 +200,9 @@ class HorizonPolicy(RecordingPolicy):
 def run_one(delay: int, horizon: int, mode: str, max_steps: int):
     env = RecordingEnv()
     latency = Latency(delay * PERIOD_MS, "fm", 10, 80)
-    result = rollout_batch(HorizonPolicy(horizon), [env], [1], "reach", 10, max_steps, None, [], latency=latency,
-                           mode=mode)[0]
+    result = rollout_batch(
+        HorizonPolicy(horizon), [env], [1], "reach", 10, max_steps, None, [], latency=latency, mode=mode
+    )[0]
     return env.executed, result
 
 
@@ -197,8 +212,9 @@ def test_async_waits_as_sync_once_the_delay_reaches_the_chunk(delay):
     that must arrive stale: it executes what sync executes, hold for hold."""
     for mode in ("async", "sync"):
         done, result = run_one(delay, 8, mode, 3 * (delay + 8))
-        assert done == ([0] * delay + list(range(8)) + [0] * delay + list(range(100, 108))
-                        + [0] * delay + list(range(200, 208)))
+        assert done == (
+            [0] * delay + list(range(8)) + [0] * delay + list(range(100, 108)) + [0] * delay + list(range(200, 208))
+        )
         assert result.held_steps == 3 * delay
 
 
@@ -206,8 +222,9 @@ def test_lerobots_client_blends_the_overlap_and_asks_at_half_a_chunk():
     """lerobot_async at k = 3 < H = 8: the call starts with 4 (half a chunk) queued; 3 run during it; the
     new chunk from index 3 meets the queue's last action, 0.3 · 7 + 0.7 · 103; the rest is the new chunk's."""
     done, result = run_one(3, 8, "lerobot_async", 18)
-    assert done == pytest.approx([0, 0, 0, 0, 1, 2, 3, 4, 5, 6, 0.3 * 7 + 0.7 * 103, 104, 105, 106,
-                                  0.3 * 107 + 0.7 * 203, 204, 205, 206])
+    assert done == pytest.approx(
+        [0, 0, 0, 0, 1, 2, 3, 4, 5, 6, 0.3 * 7 + 0.7 * 103, 104, 105, 106, 0.3 * 107 + 0.7 * 203, 204, 205, 206]
+    )
     assert result.held_steps == 3
 
 
@@ -217,8 +234,8 @@ def test_lerobots_client_at_and_beyond_the_chunk_runs_half_chunks(delay, share):
     k = H it acts as much as sync (8 of 16), beyond it less (4 of 12 against sync's 8 of 20)."""
     done, result = run_one(delay, 8, "lerobot_async", delay + 8 + 10 * delay)
     acted = len(done) - result.held_steps
-    tail = done[delay + 8:]  # after the first call and its chunk's first half
-    assert tail[: delay - 4] == [0] * (delay - 4) and tail[delay - 4: delay] == [104, 105, 106, 107]
+    tail = done[delay + 8 :]  # after the first call and its chunk's first half
+    assert tail[: delay - 4] == [0] * (delay - 4) and tail[delay - 4 : delay] == [104, 105, 106, 107]
     assert acted / len(done) == pytest.approx(share, abs=0.06)
 
 
@@ -235,7 +252,8 @@ def test_async_acts_at_least_as_often_as_sync_at_every_delay_and_chunk_length():
 
 def test_a_call_costs_the_steps_it_reaches_into_ceil_as_real_time_chunking_charges():
     """At 80 Hz (12.5 ms a step) the paper's action / end-to-end latencies (Table 5)."""
-    steps = {ms: Latency(ms, "df", 2, 80).fixed_steps
-             for ms in (24.91, 145.46, 58.05, 29.20, 78.95, 200.43, 119.86, 93.29)}
+    steps = {
+        ms: Latency(ms, "df", 2, 80).fixed_steps for ms in (24.91, 145.46, 58.05, 29.20, 78.95, 200.43, 119.86, 93.29)
+    }
     assert steps == {24.91: 2, 145.46: 12, 58.05: 5, 29.20: 3, 78.95: 7, 200.43: 17, 119.86: 10, 93.29: 8}
     assert Latency(37.5, "df", 2, 80).fixed_steps == 3 and Latency(37.6, "df", 2, 80).fixed_steps == 4

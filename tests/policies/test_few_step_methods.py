@@ -7,6 +7,7 @@ from __future__ import annotations
 import pytest
 import torch
 
+from dfx.eval.spec import EvalSpec, Output
 from dfx.models.context import LayerwiseContext
 from tests.conftest import make_cfg
 
@@ -175,7 +176,7 @@ def test_each_few_step_method_trains_and_evaluates(tmp_path):
                        "debug=smoke", "task.max_episode_steps=60", f"paths.data_dir={tmp_path / 'data'}",
                        f"eval.nfe=[{nfe}]")
         ckpt = train(cfg, tmp_path / model)["checkpoint"]
-        results = evaluate_checkpoint(ckpt, episodes_per_task=2, max_steps=24, out=tmp_path / f"{model}.json",
-                                      tensorboard=False)
+        results = evaluate_checkpoint(ckpt, EvalSpec(episodes_per_task=2, max_steps=24),
+                                      output=Output(out=tmp_path / f"{model}.json", tensorboard=False))
         episodes = results["by_nfe"][nfe]["tasks"]["reach-v3"]["episodes_detail"]
         assert list(results["by_nfe"]) == [nfe] and results["method"] == model and len(episodes) == 2

@@ -6,6 +6,7 @@ import pytest
 import torch
 
 from dfx.eval.checkpoint_eval import evaluate_checkpoint
+from dfx.eval.spec import EvalSpec, Output
 from dfx.policies.checkpoint import load_policy
 from dfx.policies.factory import build_policy
 from tests.conftest import make_cfg, run_cli, run_main
@@ -75,7 +76,9 @@ def test_peer_rolls_out_in_dfx_evaluator(tmp_path):
     cfg = make_cfg("model=lerobot_act", "task=reach-v3", "task.episodes_per_task=2", f"paths.data_dir={tmp_path}",
                    "debug=smoke")
     ckpt = train(cfg, tmp_path / "run")["checkpoint"]
-    result = evaluate_checkpoint(ckpt, episodes_per_task=1, max_steps=16, out=tmp_path / "r.json", tensorboard=False)
+    result = evaluate_checkpoint(
+        ckpt, EvalSpec(episodes_per_task=1, max_steps=16), output=Output(out=tmp_path / "r.json", tensorboard=False)
+    )
     task = result["by_nfe"]["1"]["tasks"]["reach-v3"]
     assert task["episodes"] == 1 and 0 < task["episodes_detail"][0]["steps"] <= 16
     bad = run_main("dfx.evaluate", f"ckpt={ckpt}", "nfe=2", check=False)
@@ -84,8 +87,11 @@ def test_peer_rolls_out_in_dfx_evaluator(tmp_path):
 
 def test_bench_times_a_peer_next_to_df(tmp_path):
     out = run_main("dfx.bench", "model=lerobot_act", "calls=3", "warmup=1", f"out={tmp_path}").stdout
-    rows = [line for line in (tmp_path / "bench.md").read_text().splitlines() if line.startswith("| lerobot_act")
-            or line.startswith("| df_small")]
+    rows = [
+        line
+        for line in (tmp_path / "bench.md").read_text().splitlines()
+        if line.startswith("| lerobot_act") or line.startswith("| df_small")
+    ]
     assert "End-to-end latency, model=lerobot_act vs DF@2" in out and len(rows) == 2
     assert all(float(r.split(" | ")[2]) > 0 for r in rows)
 

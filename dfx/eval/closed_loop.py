@@ -20,6 +20,7 @@ import numpy as np
 import torch
 
 from dfx.envs.adapter import DEFAULT_ENV, adapter
+from dfx.eval.executors import executor
 from dfx.eval.latency import Latency
 from dfx.eval.spec import PROTOCOL, EvalSpec
 from dfx.eval.stats import stratified_bootstrap_ci, wilson_interval
@@ -37,35 +38,6 @@ class EpisodeResult:
     done: bool = False
     held_steps: int = 0  # steps the robot held still waiting for a chunk (latency)
     chunk_steps: list[int] = field(default_factory=list)  # how many actions of each chunk ran (latency)
-
-
-ASYNC_MARGIN = 1  # async: ask for the next chunk when the queue holds (expected delay + 1) actions
-# lerobot 0.6.1 RobotClientConfig defaults: chunk_size_threshold, and weighted_average's weight of the old action
-LEROBOT_THRESHOLD, LEROBOT_OLD_WEIGHT = 0.5, 0.3
-
-
-def async_keep(delay: int, horizon: int) -> int:
-    """``async``: how many actions of a new chunk stay queued when the next call starts, for an expected
-    delay of ``delay`` steps and chunks of ``horizon`` actions.
-
-    With q actions queued at the call, the robot acts q steps of it and holds ``delay − q``; the new chunk
-    replaces the queue from index q. In steady state a cycle acts ``H − q`` of ``H − 2q + delay`` steps, whose
-    derivative in q has the sign of ``H − delay``: while a chunk can cover its call (delay < H) asking
-    earlier pays, up to q = delay + margin (the robot never holds) or H / 2 (earlier, the new chunk's
-    unrun part would be shorter than the queue it must outlast); once it cannot (delay ≥ H), any q > 0 only
-    makes chunks arrive stale, so the next call waits for an empty queue, which is ``sync``. Never fewer
-    acting steps than sync, at any delay and H (tested over a grid)."""
-    if delay <= 0 or delay >= horizon:
-        return 0
-    return min(delay + ASYNC_MARGIN, horizon // 2)
-
-
-def lerobot_merge(queue: list, new: list) -> list:
-    """LeRobot's async client (lerobot 0.6.1, ``aggregate_fn_name=weighted_average``): where the new chunk
-    and the queue cover the same steps, 0.3 · old + 0.7 · new; beyond them, whichever has actions."""
-    n = min(len(queue), len(new))
-    w = LEROBOT_OLD_WEIGHT
-    return [w * old + (1 - w) * fresh for old, fresh in zip(queue[:n], new[:n])] + new[n:] + queue[n:]
 
 
 def episode_generator(task: str, index: int, call: int) -> torch.Generator:
@@ -125,19 +97,11 @@ def rollout_batch(
 
     ``noise_keys``: one ``(task, evaluation index)`` per episode (its noise: :func:`episode_generator`),
     or None for torch's global generator. ``latency`` (:class:`dfx.eval.latency.Latency`) charges each
-    call ``k`` control steps; ``mode`` says what the robot does meanwhile:
-
-    - ``sync``: it holds still for ``k`` steps (the adapter's ``hold_action``), then runs the new chunk from its
-      first action;
-    - ``async``: it keeps running the actions it has queued (holding still if the queue runs dry, those
-      steps counted); the new chunk replaces the queue from the index of the first action not yet
-      covered (the actions run during the call), and the next call starts when the queue is down to
-      :func:`async_keep` actions of the expected delay (a fixed latency's, else the last call's): the delay
-      + ``ASYNC_MARGIN`` while a chunk covers its call, at most half a chunk, and none (wait, as sync)
-      once the delay reaches the chunk;
-    - ``lerobot_async``: LeRobot's async client: the same switch at the first action not covered, the
-      queue's overlap with the new chunk blended (:func:`lerobot_merge`), the next call when the queue is
-      down to ``LEROBOT_THRESHOLD`` of a chunk.
+    call ``k`` control steps; ``mode`` says what the robot does meanwhile, each mode an executor of
+    ``dfx.eval.executors``: ``sync`` holds still for ``k`` steps, then runs the new chunk from its first action;
+    ``async`` keeps running its queue during the call and switches at the first action not covered, asking
+    again at ``async_keep`` queued actions; ``lerobot_async`` is LeRobot's async client (blended overlap,
+    the next call at half a chunk).
 
     Without latency (or at 0 steps) both modes run every chunk whole, as an evaluation without latency.
     ``sim``: the simulator's adapter (``dfx.envs.adapter``; default: ``DEFAULT_ENV``'s). ``image``: (size,
@@ -145,6 +109,7 @@ def rollout_batch(
     [0, 1] as LeRobotDataset gives it in training), or None.
     """
     sim = sim or adapter(DEFAULT_ENV)
+    execute = executor(mode)
     episodes = [RunningEpisode(env, s, max_steps, sim) for env, s in zip(envs, seeds)]
     running = list(range(len(episodes)))
     # async: the delay the next call is expected to cost (steps): a fixed latency's, else the last call's
@@ -168,22 +133,7 @@ def rollout_batch(
         dim = chunk.shape[-1]
         for row, i in enumerate(list(running)):
             ep = episodes[i]
-            if mode in ("async", "lerobot_async"):
-                covered = ep.run(ep.queue[:k])  # the call runs while the robot works through its queue
-                if ep.result.chunk_steps:
-                    ep.result.chunk_steps[-1] += covered
-                ep.hold(k - covered, dim)
-                new = list(chunk[row][covered:])
-                if mode == "async":
-                    keep = async_keep(expected or k, len(chunk[row]))
-                else:
-                    new = lerobot_merge(ep.queue[covered:], new) if k > 0 else new
-                    keep = int(LEROBOT_THRESHOLD * len(chunk[row])) if max(expected, k) > 0 else 0
-                ran = ep.run(new[: max(0, len(new) - keep)])
-                ep.queue = new[max(0, len(new) - keep):]
-            else:
-                ep.hold(k, dim)
-                ran = ep.run(list(chunk[row]))
+            ran = execute.run(ep, chunk[row], k, expected, dim)
             if latency is not None:
                 ep.result.chunk_steps.append(ran)
             if ep.result.done:

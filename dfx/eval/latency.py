@@ -20,7 +20,7 @@ after the period's start misses that step, as real-time chunking charges it (``L
 before 2026-12-22 rounded). What the robot does meanwhile is ``eval.latency_mode``
 (``dfx.eval.closed_loop.rollout_batch``): ``sync`` holds still and then runs the new chunk from its start;
 ``async`` keeps running its queue and asks for the next chunk early, by a rule never worse than waiting
-(:func:`dfx.eval.closed_loop.async_keep`); ``lerobot_async`` is LeRobot's async client (asks when its
+(:func:`dfx.eval.executors.async_keep`); ``lerobot_async`` is LeRobot's async client (asks when its
 queue is down to half a chunk, blends overlapping actions 0.3 old + 0.7 new).
 """
 
@@ -30,9 +30,10 @@ import math
 from collections.abc import Mapping
 
 from dfx.errors import ConfigError
+from dfx.eval.executors import EXECUTORS
 from dfx.methods import paper_latency
 
-MODES = ("sync", "async", "lerobot_async")
+MODES = tuple(EXECUTORS)  # sync, async, lerobot_async: one executor each (dfx.eval.executors)
 DEFAULT_MODE = MODES[0]  # eval.latency_mode's default, the one place it is written in Python (conf/*.yaml: sync)
 LATENCY_RULE = "ceil"  # how a call's time becomes steps (results files record it; before 2026-12-22: round)
 

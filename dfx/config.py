@@ -13,7 +13,7 @@ from dfx.errors import ConfigError, is_int, require
 from dfx.eval.latency import DEFAULT_MODE, check_mode, parse
 from dfx.methods import method
 from dfx.models.vlm_config import check_vlm_config
-from dfx.policies.configuration import policy_config
+from dfx.policies.configuration import MODEL_DEFAULTS, model_defaults, policy_config
 
 PROJECT_DIR = str(Path(__file__).resolve().parent.parent)
 CONF_DIR = str(Path(PROJECT_DIR) / "conf")
@@ -82,6 +82,14 @@ def register_resolvers() -> None:
         OmegaConf.register_new_resolver("dfx_project_dir", lambda: PROJECT_DIR)
 
 
+def register_model_defaults(classes: dict[str, type] | None = None) -> None:
+    """``conf/model/_df_defaults`` and ``_fm_defaults``: the policy configs' defaults, the base of every preset."""
+    from hydra.core.config_store import ConfigStore
+
+    for name, cls in (classes or MODEL_DEFAULTS).items():
+        ConfigStore.instance().store(group="model", name=name, node=model_defaults(cls))
+
+
 def register_single_tasks() -> None:
     """``task=<any task a simulator offers alone>`` (e.g. ``task=reach-wall-v3``): a one-task suite per name."""
     from hydra.core.config_store import ConfigStore
@@ -93,6 +101,7 @@ def register_single_tasks() -> None:
 
 register_resolvers()
 register_single_tasks()
+register_model_defaults()
 
 
 def to_plain(value):

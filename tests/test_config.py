@@ -198,3 +198,26 @@ def test_the_default_run_is_the_main_sweeps_mt10_df_small_seed_0():
 
     assert training_of(compose_config("train", [])) == training_of(
         compose_sweep("main", ["seed=0", "task=mt10", "model=df_small"]))
+
+
+def test_a_policy_config_default_is_the_composed_configs_own(monkeypatch):
+    """The dataclass is the one home of a default: a DF config whose lambda_1step default changes composes
+    to a run config with the new value in every df preset, and policy_config reads it back."""
+    from dataclasses import dataclass
+
+    from dfx.config import register_model_defaults
+    from dfx.policies.configuration import MODEL_DEFAULTS, DiscreteForcingConfig, policy_config
+
+    @dataclass(frozen=True)
+    class Changed(DiscreteForcingConfig):
+        lambda_1step: float = 0.25
+
+    try:
+        register_model_defaults({"_df_defaults": Changed})
+        for model in ("df_tiny", "df_small", "df_base"):
+            cfg = make_cfg(f"model={model}")
+            assert cfg.model.lambda_1step == 0.25 and policy_config(cfg).lambda_1step == 0.25
+        assert make_cfg("model=df_small", "model.lambda_1step=0").model.lambda_1step == 0  # overrides still win
+    finally:
+        register_model_defaults(MODEL_DEFAULTS)
+    assert make_cfg("model=df_small").model.lambda_1step == DiscreteForcingConfig.lambda_1step == 0.5

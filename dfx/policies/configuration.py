@@ -4,7 +4,8 @@ default (the paper's / SPEC's) and its check, in one place.
 A run's composed config (``conf/model/_df.yaml`` / ``_fm.yaml``, the preset, and the top-level knobs
 ``shared_layers``, ``alpha``, ``order``, ``source``, ``train_source``, ``comm``) is read into one of these
 by :func:`policy_config`; validation is constructing it, and the policy and its network take it whole.
-The YAML files show the same defaults for ``--cfg job`` (``tests/test_config.py`` keeps them equal).
+The defaults are the dataclasses' alone: ``conf/model/_df.yaml`` and ``_fm.yaml`` start from them
+(:func:`model_defaults`, registered with Hydra by ``dfx.config``) and the presets set what differs.
 Errors name the run-config key, so they read the same from the command line as from Python.
 """
 
@@ -110,6 +111,18 @@ class DiscreteForcingConfig(ExpertConfig):
         for key in ("lambda_1step", "lambda_disc", "w_vis"):
             require(getattr(self, key) >= 0, f"model.{key}={getattr(self, key)!r} must be >= 0")
         require(0.0 <= self.p_1step <= 1.0, f"model.p_1step={self.p_1step!r} must be in [0, 1]")
+
+
+TABLE_KNOBS = ("shared_layers", "alpha", "order", "source", "train_source", "branch_comm")  # at the run config's top
+
+
+def model_defaults(config_cls: type) -> dict:
+    """A policy config's defaults as the ``model`` group's base (``conf/model/_df.yaml`` and ``_fm.yaml``
+    start from it, so the dataclass is the one home of each default; the table knobs sit at the top)."""
+    return {f.name: f.default for f in fields(config_cls) if f.name not in TABLE_KNOBS}
+
+
+MODEL_DEFAULTS = {"_df_defaults": DiscreteForcingConfig, "_fm_defaults": FlowMatchingConfig}  # conf/model nodes
 
 
 def policy_config(cfg) -> DiscreteForcingConfig | FlowMatchingConfig:

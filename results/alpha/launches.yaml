@@ -6,3 +6,13 @@
   runs:
   - - seed=0
     - alpha=0.7
+- time: '2026-12-24T05:38:07'
+  runs:
+  - - seed=0
+    - task=twin
+    - alpha=0.15
+- time: '2026-12-24T06:09:53'
+  runs:
+  - - seed=0
+    - task=twin
+    - alpha=0.5

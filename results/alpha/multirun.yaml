@@ -11,7 +11,8 @@ hydra:
     max_batch_size: null
     params:
       seed: 0,1,2
-      alpha: 0.5,0.7
+      task: twin,hard_mixed
+      alpha: 0.15,0.5,0.7
   help:
     app_name: python -m dfx.train
     header: '${hydra.help.app_name} is powered by Hydra.
@@ -117,11 +118,12 @@ hydra:
     hydra: []
     task:
     - seed=0
-    - alpha=0.7
+    - task=twin
+    - alpha=0.5
   job:
     name: train
     chdir: false
-    override_dirname: alpha=0.7
+    override_dirname: alpha=0.5,task=twin
     id: ???
     num: ???
     config_name: alpha
@@ -151,15 +153,15 @@ hydra:
   runtime:
     version: 1.3.8
     version_base: '1.3'
-    cwd: /work/run
+    cwd: /work/streams
     config_sources:
     - path: hydra.conf
       schema: pkg
       provider: hydra
-    - path: /work/run/conf
+    - path: /work/streams/conf
       schema: file
       provider: main
-    - path: /work/run/sweeps
+    - path: /work/streams/sweeps
       schema: file
       provider: command-line
     - path: ''
@@ -175,7 +177,7 @@ hydra:
       trainer: cpu
       callbacks: default
       data: lerobot
-      task: hard_mixed
+      task: twin
       source: discrete_guided
       comm: 'off'
       order: d2c
@@ -229,20 +231,18 @@ source:
   name: discrete_guided
 task:
   env: metaworld
-  expert: mixed
-  episodes_per_task: 50
+  expert: bimodal
+  episodes_per_task: 100
   state_dim: 39
   agent_state_dim: 4
   action_dim: 4
   fps: 80
   max_episode_steps: 500
-  name: hard_mixed
+  name: twin
   tasks:
-  - assembly-v3
-  - pick-out-of-hole-v3
-  - pick-place-v3
-  - push-v3
-  - push-back-v3
+  - reach-twin-v3
+  env_options:
+    min_separation: 0.16
 data:
   root: null
   repo_id: null
@@ -299,7 +299,7 @@ paths:
   output_dir: ${.project_dir}/outputs
 seed: 0
 shared_layers: ${oc.select:model.default_shared_layers,null}
-alpha: 0.7
+alpha: 0.5
 train_source: gt
 optim:
   optimizer:
@@ -323,11 +323,15 @@ ckpt_path: last
 table:
   include:
   - main
+  - field_twin
   include_rows:
     model=df_small: alpha=0.3
   include_suites:
   - hard_mixed
+  - twin
   delta_vs: alpha=0.3
+  across:
+    alpha=0.7@2: alpha=0.5@2
   paper_source: Table 7, LIBERO-Long
   paper:
     alpha=0.5: -2.0

@@ -13,3 +13,8 @@
   - - seed=0
     - task=twin
     - shared_layers=3
+- time: '2026-12-24T06:10:15'
+  runs:
+  - - seed=0
+    - task=twin
+    - shared_layers=4

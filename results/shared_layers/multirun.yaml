@@ -119,11 +119,11 @@ hydra:
     task:
     - seed=0
     - task=twin
-    - shared_layers=3
+    - shared_layers=4
   job:
     name: train
     chdir: false
-    override_dirname: shared_layers=3,task=twin
+    override_dirname: shared_layers=4,task=twin
     id: ???
     num: ???
     config_name: shared_layers
@@ -298,7 +298,7 @@ paths:
   data_dir: ${.project_dir}/data
   output_dir: ${.project_dir}/outputs
 seed: 0
-shared_layers: 3
+shared_layers: 4
 alpha: 0.3
 train_source: gt
 optim:

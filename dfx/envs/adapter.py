@@ -33,6 +33,8 @@ class Simulator:
     generator_version = 1      # bump when its expert writes other data for the same settings
     render_version = 1         # bump when render() draws other frames (names the datasets that store frames)
     stores_environment_state = False  # its datasets keep the scene's state apart (task.agent_state_dim splits it)
+    reward_stages = 0          # > 0: its reward counts stages 1..n of a task (success = n); dfx.diagnose reports
+    #                            the highest stage each episode reaches
 
     def known_tasks(self) -> tuple[str, ...]:
         raise NotImplementedError

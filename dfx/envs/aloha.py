@@ -94,6 +94,7 @@ class Aloha:
 
 class AlohaAdapter(Simulator):
     name = "aloha"
+    reward_stages = 4  # gym-aloha's staged reward (cube transfer: touched, lifted, handed over, held = success)
     stores_environment_state = True  # datasets keep the object poses apart: observation.environment_state
 
     @property

@@ -7,7 +7,10 @@ Two kinds of figure, per NFE setting of a checkpoint:
   observation watched. On the same machine and packages it reproduces the record's successes episode by
   episode; ``differs_from_record`` counts the episodes that ended otherwise. On ``twin`` it also says how
   soon the hand picks a goal (the first step with |f| > 0.5, f of :func:`dfx.envs.twin_goal.position_between`)
-  and where failures end (|f| < 0.5: between the goals, where the demonstrations' mean heads).
+  and where failures end (|f| < 0.5: between the goals, where the demonstrations' mean heads). On a
+  simulator whose reward counts stages (``reward_stages``: ALOHA's 4, cube transfer: the right gripper
+  touches the cube, lifts it, the left touches it, holds it off the table) it counts the episodes that reach
+  each stage, and the physics faults.
 - ``chunks``: offline, on the run's validation chunks (the episodes its training held out), against the
   demonstrated chunk in normalized units: the MSE, and the within-chunk jitter (mean squared second
   difference of consecutive actions) as a multiple of the demonstrations'. For DF (d2c) also pass 1's token
@@ -37,7 +40,7 @@ class WatchedEnv:
 
     def __init__(self, env, twin: bool):
         self.env, self.twin = env, twin
-        self.steps, self.picked, self.end = 0, None, None
+        self.steps, self.picked, self.end, self.stage = 0, None, None, 0
 
     def __getattr__(self, name):  # seed, reset, close, _did_see_sim_exception, ... are the env's
         return getattr(self.env, name)
@@ -45,6 +48,7 @@ class WatchedEnv:
     def step(self, action):
         out = self.env.step(action)
         self.steps += 1
+        self.stage = max(self.stage, int(out[1]))  # a staged reward's highest stage (reward_stages)
         if self.twin:
             self.end = position_between(out[0])
             if self.picked is None and abs(self.end) > PICKED:
@@ -58,7 +62,7 @@ def rollouts(policy, cfg, nfe: int, episodes_per_task: int, batch_size: int, rec
     image = camera_of(cfg.task) if policy.image_keys else None  # a pixel policy sees the frames it was evaluated on
     sim, options = adapter(cfg.task.env), cfg.task.get("env_options")
     options = dict(options) if options else None
-    successes, differs, picks, ends, total = 0, 0, [], [], 0
+    successes, differs, picks, ends, total, stages, faults = 0, 0, [], [], 0, [], 0
     policy.eval()
     for task in sim.check_tasks(list(cfg.task.tasks)):
         twin = task in TWIN_TASKS
@@ -74,6 +78,8 @@ def rollouts(policy, cfg, nfe: int, episodes_per_task: int, batch_size: int, rec
             for env, result in zip(envs, results):
                 total += 1
                 successes += result.success
+                faults += bool(result.fault)
+                stages.append(env.stage)
                 if result.seed in recorded and recorded[result.seed] != result.success:
                     differs += 1
                 if twin:
@@ -82,7 +88,9 @@ def rollouts(policy, cfg, nfe: int, episodes_per_task: int, batch_size: int, rec
                         ends.append(env.end)
                 sim.close(env.env)
     out = {"episodes": total, "successes": successes,
-           "differs_from_record": differs if record is not None else None}
+           "differs_from_record": differs if record is not None else None, "faults": faults}
+    if sim.reward_stages:
+        out["reached_stage"] = {str(s): sum(best >= s for best in stages) for s in range(1, sim.reward_stages + 1)}
     if picks:
         picked = [p for p in picks if p is not None]
         out |= {"picks_a_goal": len(picked), "median_pick_step": float(np.median(picked)) if picked else None,
@@ -179,6 +187,9 @@ def describe(nfe: int, method: str, figures: dict) -> str:
             median = "-" if r["median_pick_step"] is None else f"{r['median_pick_step']:.0f}"
             text += (f"; picks a goal in {r['picks_a_goal']}/{r['episodes']} (median step {median}); of "
                      f"{r['failures']} failures {r['failures_between_goals']} end between the goals (|f| < 0.5)")
+        if "reached_stage" in r:
+            reached = " ".join(f"≥{s}: {n}" for s, n in r["reached_stage"].items())
+            text += f"; highest reward stage reached {reached}; physics faults {r.get('faults', 0)}"
         lines.append(text)
     if c:
         text = (f"{label} on validation chunks: MSE {c['mse']:.5f}, "

@@ -9,7 +9,7 @@ import json
 import numpy as np
 import pytest
 
-from tests.conftest import run_cli, run_main, run_script
+from tests.conftest import run_cli, run_main
 
 
 def adapter():
@@ -55,8 +55,10 @@ def test_the_scripted_expert_writes_demonstrations_a_dfx_policy_trains_on_and_is
     assert json.loads((run / "metrics.json").read_text())["suite"] == "aloha_transfer_cube"
     # The diagnostics read the same run: stages from the evaluator's own episodes (so the record's successes),
     # and DF's passes offline on its validation chunks.
-    stages = run_script("scripts/aloha_stages.py", f"{run}@2", "--episodes", "2")
-    assert "0/2 succeed; highest stage reached ≥1:" in stages and "physics faults 0" in stages
+    stages = run_main("dfx.diagnose", f"run={run}", "nfe=2", "chunks=false",
+                      f"out={tmp_path / 'stages.json'}").stdout
+    assert "0/2 succeed (0 episodes end otherwise than the record); highest reward stage reached ≥1:" in stages
+    assert "≥4: 0" in stages and "physics faults 0" in stages, stages
     passes = run_main("dfx.diagnose", f"run={run}", "nfe=[1,2]", "rollouts=false", "val_batches=1").stdout
     assert "DF@1 on validation chunks: MSE" in passes and "DF@2 on validation chunks: MSE" in passes, passes
     assert "pass-1 tokens" in passes and "DF@2 from oracle tokens MSE" in passes and "jitter" in passes

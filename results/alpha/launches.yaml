@@ -16,3 +16,8 @@
   - - seed=0
     - task=twin
     - alpha=0.5
+- time: '2026-12-24T06:41:20'
+  runs:
+  - - seed=0
+    - task=twin
+    - alpha=0.7

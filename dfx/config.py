@@ -13,7 +13,7 @@ from dfx.errors import ConfigError, is_int, require
 from dfx.eval.latency import DEFAULT_MODE, check_mode, parse
 from dfx.methods import method
 from dfx.models.vlm_config import check_vlm_config
-from dfx.policies.configuration import MODEL_DEFAULTS, model_defaults, policy_config
+from dfx.policies.configuration import MODEL_DEFAULTS, TABLE_KNOBS, model_defaults, policy_config
 
 PROJECT_DIR = str(Path(__file__).resolve().parent.parent)
 CONF_DIR = str(Path(PROJECT_DIR) / "conf")
@@ -235,7 +235,8 @@ def validate_run_settings(cfg: DictConfig) -> None:
         parse(to_plain(ev.get("latency")), m.method, n)
 
 
-DF_ONLY = ("shared_layers", "alpha", "train_source", "order", "comm", "source", "variant")  # DF's table knobs
+# DF's table knobs: its config's top-level fields (branch_comm is set by the comm group) and the named variants
+DF_ONLY = tuple({"branch_comm": "comm"}.get(k, k) for k in TABLE_KNOBS) + ("variant",)
 
 
 def override_key(override: str) -> str:

@@ -1,0 +1,3 @@
+- seed=0
+- task=twin
+- alpha=0.7

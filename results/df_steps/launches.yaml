@@ -18,3 +18,13 @@
   - - seed=2
     - task=twin
     - model=df_small
+- time: '2026-12-24T06:41:25'
+  runs:
+  - - seed=3
+    - task=twin
+    - model=df_small
+- time: '2026-12-24T07:07:03'
+  runs:
+  - - seed=4
+    - task=twin
+    - model=df_small

@@ -136,8 +136,8 @@ def main(cfg: DictConfig) -> None:
         from dfx.policies.contract import check_method_contract
         from dfx.training.memory import check_fits
 
-        check_method_contract(cfg)  # before any data: a preset missing a key, a policy that cannot count itself
-        check_fits(cfg)  # before any data or model is built: a run that cannot fit says so now
+        # before any data: a preset missing a key, a policy that cannot count itself, a run that cannot fit
+        check_fits(cfg, check_method_contract(cfg))
         if launcher_rank() != 0:  # a DDP worker: rank 0 holds the run directory's lock
             return run(cfg, run_dir)
         with path_lock(RunDir(run_dir).lock_path, f"run directory {run_dir}", wait=False):

@@ -20,7 +20,7 @@ from dfx.data.demos import default_root, demo_settings
 from dfx.errors import CheckpointError, ConfigError
 from dfx.eval.closed_loop import evaluate_policy, nfe_list
 from dfx.eval.latency import parse
-from dfx.eval.spec import EvalSpec, Output, latency_tag  # noqa: F401 - latency_tag re-exported
+from dfx.eval.spec import EvalSpec, Output
 from dfx.locks import path_lock
 from dfx.policies.checkpoint import check_compatible, load_policy
 from dfx.rundir import RunDir

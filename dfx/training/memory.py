@@ -103,12 +103,13 @@ def available_bytes(cfg) -> tuple[float, str]:
     return float(avail), f"this machine's available memory, {avail / GiB:.0f} GiB"
 
 
-def check_fits(cfg) -> MemoryEstimate | None:
+def check_fits(cfg, policy=None) -> MemoryEstimate | None:
     """Refuse, in one line, a run whose estimate exceeds the machine or device (None for LeRobot peers
-    and methods without a DiT preset, which count themselves)."""
+    and methods without a DiT preset, which count themselves). ``policy``: ``cfg``'s policy on the meta
+    device if the caller has built it (dfx.train's contract check), else built here."""
     if not method(cfg.model.method).dit:  # LeRobot peers and plugins without a DiT preset
         return None
-    est = estimate(cfg, parameter_report(meta_policy(cfg))["total"])
+    est = estimate(cfg, parameter_report(policy if policy is not None else meta_policy(cfg))["total"])
     avail, what = available_bytes(cfg)
     if est.total_bytes > HEADROOM * avail:
         advice = ("a smaller preset (model=df_small or df_base on a CPU)" if avail < 64 * GiB or "CUDA" in what

@@ -61,7 +61,7 @@ hydra:
       $CONFIG
 
       ${hydra.help.footer}
-  output_subdir: null        # dfx.train writes .hydra/ itself, once it holds the run's lock (dfx/train.py)
+  output_subdir: null        # dfx.train writes .hydra/ itself, once it holds the run's lock (dfx/cli/train.py)
   job_logging:
     handlers:
       file:

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 import yaml
 
-from dfx.aggregate import aggregate
+from dfx.cli.aggregate import aggregate
 from dfx.errors import ConfigError
 
 
@@ -184,7 +184,7 @@ def test_a_row_may_stand_in_for_another_sweeps_identical_runs_and_is_refused_whe
     """sweeps/shared_layers.yaml: its L_s=1 row is the main sweep's df_small on hard_mixed, checked config by config."""
     from omegaconf import OmegaConf
 
-    from dfx.cli import compose_sweep
+    from dfx.cli.compose import compose_sweep
 
     main, shared = tmp_path / "main", tmp_path / "shared_layers"
     for sweep, config_name in ((main, "main"), (shared, "shared_layers")):
@@ -230,8 +230,8 @@ def test_a_row_may_stand_in_for_another_sweeps_identical_runs_and_is_refused_whe
                                        ("shared_layers", "shared_layers=1"), ("scaling", "model=df_small")])
 def test_the_reference_rows_taken_from_main_compose_to_mains_training(name, row):
     """Every sweep that takes main's df_small on hard_mixed for one of its rows would train exactly that run."""
-    from dfx.cli import compose_sweep
-    from dfx.identity import training_of
+    from dfx.cli.compose import compose_sweep
+    from dfx.run_identity import training_of
 
     for seed in (0, 2):
         main = training_of(compose_sweep("main", ["model=df_small", f"seed={seed}", "task=hard_mixed"]))
@@ -242,7 +242,7 @@ def test_included_runs_are_filtered_by_suite_and_checked_against_the_sweep_that_
     """sweeps/scaling.yaml takes main's df_small/fm_small on hard_mixed only, each checked."""
     from omegaconf import OmegaConf
 
-    from dfx.cli import compose_sweep
+    from dfx.cli.compose import compose_sweep
     from dfx.report.runs import sweep_runs, sweep_table_spec
 
     main, scaling = tmp_path / "main", tmp_path / "scaling"
@@ -292,8 +292,8 @@ def test_a_run_its_own_sweep_now_trains_otherwise_is_listed_as_stale_not_average
     training into the row it now names; it lists the run with what changed, and dfx.queue says to retrain it."""
     from omegaconf import OmegaConf
 
-    from dfx.cli import compose_sweep
-    from dfx.queue import queue_lines
+    from dfx.cli.compose import compose_sweep
+    from dfx.cli.queue import queue_lines
 
     main = tmp_path / "main"
     write_multirun(main, "main")
@@ -498,7 +498,7 @@ def test_an_evaluation_under_latency_shows_each_rows_delay_chunk_and_held_steps(
 
 
 def test_a_table_with_a_bench_file_shows_each_rows_batch_1_call(tmp_path, monkeypatch):
-    import dfx.aggregate as agg
+    import dfx.cli.aggregate as agg
 
     sweep = write_sweep(tmp_path)
     spec = yaml.safe_load((sweep / "multirun.yaml").read_text())

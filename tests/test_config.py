@@ -168,7 +168,7 @@ def test_run_identity_reads_the_one_list_hydra_uses():
     from hydra import compose, initialize_config_dir
 
     from dfx.config import CONF_DIR
-    from dfx.identity import default_suite, excluded_keys
+    from dfx.run_identity import default_suite, excluded_keys
 
     with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
         cfg = compose(config_name="train", return_hydra_config=True)
@@ -194,7 +194,7 @@ def test_a_few_step_presets_own_settings_show_its_policy_configs_defaults(model)
 def test_the_default_run_is_the_main_sweeps_mt10_df_small_seed_0():
     """docs/runs.md quotes that record as the default run's success: they must train identically."""
     from dfx.config import compose_config, compose_sweep
-    from dfx.identity import training_of
+    from dfx.run_identity import training_of
 
     assert training_of(compose_config("train", [])) == training_of(
         compose_sweep("main", ["seed=0", "task=mt10", "model=df_small"]))

@@ -7,8 +7,13 @@ from dfx.config import PROJECT_DIR
 
 DFX = Path(PROJECT_DIR) / "dfx"
 FIXTURES = Path(__file__).parent / "fixtures" / "layers"
-CLI = {"train", "evaluate", "generate", "params", "structure", "bench", "aggregate", "reevaluate", "record", "results",
-       "diagnose", "coverage", "provenance", "queue"}
+# The commands: dfx/cli/<name>.py each, run as ``python -m dfx.<name>`` through a shim dfx/<name>.py
+COMMANDS = {p.stem for p in (DFX / "cli").glob("*.py")} - {"__init__", "compose"}
+
+
+def is_entry_point(module: str) -> bool:
+    """The command-line layer: dfx.cli's modules and the root shims that forward to them."""
+    return module == "dfx.cli" or module.startswith("dfx.cli.") or module.removeprefix("dfx.") in COMMANDS
 
 
 def imports_of(path: Path) -> set[str]:
@@ -84,7 +89,7 @@ def layer_problems(module: str, source: str) -> list[str]:
     tree = ast.parse(source)
     problems = [f"{module} imports {t} (a floor above or beside it)"
                 for t in sorted(upward(module, imports_of_tree(tree)))]
-    if module.removeprefix("dfx.") not in CLI | {"cli"}:
+    if not is_entry_point(module):
         problems += [f"{module} imports {t} inside a function: import it at the top, or add it to DEFERRED with why"
                      for t in sorted(deferred_imports(tree)) if (module, t) not in DEFERRED and t != module]
     return problems
@@ -109,11 +114,24 @@ def test_the_layer_check_catches_an_upward_import_made_inside_a_function():
 
 
 def test_library_code_never_imports_a_command_line_module():
-    cli_modules = {f"dfx.{name}" for name in CLI}
     for module, targets in edges().items():
-        if module in cli_modules:
+        if is_entry_point(module):
             continue
-        assert not (targets & cli_modules), (module, targets & cli_modules)
+        assert not {t for t in targets if is_entry_point(t)}, (module, {t for t in targets if is_entry_point(t)})
+
+
+def test_the_package_root_holds_library_modules_and_one_shim_per_command():
+    """Every command lives in dfx/cli/ and keeps its ``python -m dfx.<name>``: the root's file of that name
+    only forwards to it; no other root module is a command."""
+    assert {"train", "evaluate", "generate", "aggregate", "results", "diagnose", "bench"} <= COMMANDS
+    for path in DFX.glob("*.py"):
+        tree = ast.parse(path.read_text())
+        if path.stem in COMMANDS:
+            imports = [n for n in tree.body if isinstance(n, (ast.Import, ast.ImportFrom))]
+            assert [(n.module, [a.name for a in n.names]) for n in imports] == [(f"dfx.cli.{path.stem}", ["main"])], path
+            assert len(tree.body) == 3, f"{path}: a shim holds its docstring, the import and the __main__ call"
+        else:
+            assert "__main__" not in path.read_text(), f"{path} is a command: move it to dfx/cli/ and leave a shim"
 
 
 def test_only_the_environment_adapters_import_a_simulator():
@@ -182,13 +200,12 @@ def test_no_module_imports_itself_back_at_import_time():
 
 
 def test_one_checkpoint_reader_one_compose_helper_one_training_entry():
-    cli_modules = {f"dfx.{name}" for name in CLI} | {"dfx.cli"}
     for path in DFX.rglob("*.py"):
         module, text = module_name(path), path.read_text()
         if module != "dfx.policies.checkpoint":
             assert "torch.load(" not in text, f"{module} reads a checkpoint itself: use dfx.policies.checkpoint"
         targets = imports_of(path)
-        if module not in cli_modules:
-            assert "dfx.cli" not in targets, f"{module} imports the CLI helper: compose with dfx.config"
-        if not module.startswith("dfx.training") and module != "dfx.train":
+        if not is_entry_point(module):
+            assert "dfx.cli.compose" not in targets, f"{module} imports the CLI helper: compose with dfx.config"
+        if not module.startswith("dfx.training") and module != "dfx.cli.train":
             assert not any(t.startswith("dfx.training.run") for t in targets), module

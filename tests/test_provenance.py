@@ -5,7 +5,7 @@ import logging
 
 import pytest
 
-from dfx.provenance import environment_lines, main, parse, record_environment
+from dfx.cli.provenance import environment_lines, main, parse, record_environment
 
 
 def test_first_start_writes_every_package_version(tmp_path):

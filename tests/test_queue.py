@@ -4,7 +4,7 @@ import pytest
 import yaml
 
 from dfx.errors import ConfigError
-from dfx.queue import main, queue_lines
+from dfx.cli.queue import main, queue_lines
 
 TRAIN = ".venv/bin/python -m dfx.train --config-dir sweeps --config-name latency_chunk"
 

@@ -3,8 +3,8 @@
 import gzip
 import json
 
-from dfx.aggregate import aggregate
-from dfx.record import record_sweep
+from dfx.cli.aggregate import aggregate
+from dfx.cli.record import record_sweep
 from tests.test_aggregate_paired import write_sweep
 
 
@@ -43,7 +43,7 @@ def test_recorded_sweep_gives_the_same_table_and_holds_no_checkpoint(tmp_path):
 def test_a_run_without_commit_txt_keeps_the_commit_its_first_record_found(tmp_path, monkeypatch):
     """Runs from before commit.txt are recorded with their project folder's commit at the time; recording
     them again later (the folder at another commit) must not rewrite that guess."""
-    from dfx import record
+    from dfx.cli import record
 
     (tmp_path / "outputs").mkdir()
     sweep = write_sweep(tmp_path / "outputs")
@@ -103,7 +103,7 @@ def test_a_record_killed_at_any_point_leaves_the_old_record_or_the_whole_new_one
     """A kill while the results are gzipped (the new record half assembled) leaves the old record as it was;
     one between the two renames leaves the old one aside, put back by the next record; no folder is read as a
     run meanwhile; a run retrained since is recorded whole, ``done`` and all."""
-    from dfx import record
+    from dfx.cli import record
     from dfx.report.runs import find_runs
 
     (tmp_path / "outputs").mkdir()

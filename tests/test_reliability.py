@@ -362,8 +362,8 @@ def test_each_latency_component_must_be_at_least_zero():
 
 
 def test_a_where_that_matches_no_run_and_an_eval_file_no_run_has_are_errors(tmp_path):
-    from dfx.aggregate import aggregate
-    from dfx.reevaluate import sweep_runs
+    from dfx.cli.aggregate import aggregate
+    from dfx.cli.reevaluate import sweep_runs
     from tests.test_aggregate_paired import write_sweep
 
     sweep = write_sweep(tmp_path)
@@ -376,8 +376,8 @@ def test_a_where_that_matches_no_run_and_an_eval_file_no_run_has_are_errors(tmp_
 
 
 def test_the_queue_refuses_a_value_training_would_refuse_and_coverage_needs_replications():
-    from dfx.coverage import main as coverage
-    from dfx.queue import queue_lines
+    from dfx.cli.coverage import main as coverage
+    from dfx.cli.queue import queue_lines
 
     with pytest.raises(ConfigError, match=r"alpha=1.5 is out of range"):
         queue_lines("alpha", ["alpha=1.5"], Path("/nonexistent"))

@@ -5,7 +5,7 @@ from pathlib import Path
 import numpy as np
 
 from dfx.config import PROJECT_DIR
-from dfx.results import render_page
+from dfx.cli.results import render_page
 from tests.test_aggregate_paired import write_multirun, write_run
 
 
@@ -37,7 +37,7 @@ def test_a_recorded_sweep_becomes_a_section_and_its_claims_rows_at_a_glance(tmp_
 def test_the_numerics_section_says_when_a_number_moved(tmp_path):
     import json
 
-    from dfx.results import numerics_section
+    from dfx.cli.results import numerics_section
 
     run = {"losses": [1.0, 0.5], "episodes": {"2": [[1, True, 40], [2, False, 500]]}}
     moved = {**run, "losses": [1.0, 0.5000001]}
@@ -80,7 +80,7 @@ def test_a_record_of_the_default_suite_counts_as_the_grids_run_of_that_suite(tmp
     ``task=hard_mixed`` runs, not "not yet recorded"; the twin runs are."""
     import yaml
 
-    from dfx.results import not_yet_recorded
+    from dfx.cli.results import not_yet_recorded
 
     for alpha in ("0.15", "0.5", "0.7"):
         run = tmp_path / "alpha" / f"alpha={alpha}" / "seed=0"

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import yaml
 
-from dfx.aggregate import aggregate
+from dfx.cli.aggregate import aggregate
 from dfx.config import PROJECT_DIR
 from dfx.rundir import LAUNCHES, record_launch
 from dfx.sweep import expand_overrides

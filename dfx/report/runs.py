@@ -17,7 +17,7 @@ import yaml
 from dfx import run_environment
 from dfx.config import PROJECT_DIR, compose_config, compose_sweep
 from dfx.errors import ConfigError
-from dfx.identity import NOT_IDENTITY, default_suite, differences, training_of, with_added_keys
+from dfx.run_identity import NOT_IDENTITY, default_suite, differences, training_of, with_added_keys
 from dfx.rundir import MULTIRUN, RunDir, has_json, multirun_config, read_json, read_launches, staged
 from dfx.sweep import expand_overrides, sweep_overrides
 

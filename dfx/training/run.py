@@ -20,7 +20,7 @@ from dfx.config import PROJECT_DIR
 from dfx.data.datamodule import ChunkDataModule, make_datamodule  # noqa: F401 - make_datamodule re-exported
 from dfx.data.root import dataset_root  # noqa: F401 - re-exported (tests, older callers)
 from dfx.errors import CheckpointError, ConfigError
-from dfx.identity import ARCHITECTURE_KEYS
+from dfx.run_identity import ARCHITECTURE_KEYS
 from dfx.methods import method
 from dfx.policies.checkpoint import read_checkpoint
 from dfx.policies.parameters import parameter_report

@@ -63,7 +63,7 @@ def test_the_camera_encoder_turns_each_frame_into_tokens_and_needs_them():
 def test_a_pixel_policy_is_timed_on_random_frames_by_sweep_planning_and_the_bench(tmp_path):
     from omegaconf import open_dict
 
-    from dfx.bench import calls_bench
+    from dfx.cli.bench import calls_bench
     from dfx.config import compose_config
     from dfx.sweep import measure_step_ms
 

@@ -5,7 +5,7 @@ import json
 
 import pytest
 
-from dfx.bench import COLUMNS
+from dfx.cli.bench import COLUMNS
 from dfx.training.run import train
 from tests.conftest import make_cfg, run_main
 

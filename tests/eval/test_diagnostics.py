@@ -71,7 +71,7 @@ def twin_run(tmp_path_factory):
 
 
 def test_diagnose_replays_the_records_episodes_and_says_how_twin_fails(twin_run, capsys):
-    from dfx.diagnose import main
+    from dfx.cli.diagnose import main
 
     main([f"run={twin_run}", "val_batches=1"])
     out = capsys.readouterr().out
@@ -88,7 +88,7 @@ def test_diagnose_replays_the_records_episodes_and_says_how_twin_fails(twin_run,
         assert c["mse"] > 0 and c["jitter_vs_demos"] > 0 and 0 <= c["token_exact"] <= c["token_within_4"] <= 1
         assert describe(int(nfe), "df", figures).splitlines()[0] in out
     assert "DF@3: " in out and "episodes end otherwise than the record" in out
-    from dfx.diagnose import diagnose
+    from dfx.cli.diagnose import diagnose
 
     with pytest.raises(ConfigError, match="diagnose.json exists: pass overwrite=true"):
         diagnose(twin_run)
@@ -96,14 +96,14 @@ def test_diagnose_replays_the_records_episodes_and_says_how_twin_fails(twin_run,
 
 
 def test_diagnose_refuses_a_folder_without_a_checkpoint(tmp_path):
-    from dfx.diagnose import diagnose
+    from dfx.cli.diagnose import diagnose
 
     with pytest.raises(ConfigError, match="has no checkpoints/last.ckpt"):
         diagnose(tmp_path)
 
 
 def test_a_sweep_is_diagnosed_run_by_run_where_a_checkpoint_and_no_diagnosis_lie(tmp_path):
-    from dfx.diagnose import undiagnosed_runs
+    from dfx.cli.diagnose import undiagnosed_runs
     from tests.test_aggregate_paired import write_sweep
 
     sweep = write_sweep(tmp_path)  # 6 finished runs on suite "toy", none with a checkpoint

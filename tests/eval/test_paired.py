@@ -96,7 +96,7 @@ def test_the_coverage_simulation_uses_the_tables_interval_and_keeps_95_percent()
     replications: 95% ± 2.2 points is within 2 standard errors)."""
     from scipy import stats
 
-    from dfx.coverage import coverage, simulate
+    from dfx.cli.coverage import coverage, simulate
     from dfx.eval.paired import t_interval
 
     rng = np.random.default_rng(0)
@@ -133,7 +133,7 @@ def test_a_seed_apart_from_the_rest_is_flagged_by_the_stated_rule():
 def test_the_skewed_scenarios_have_a_negative_truth_and_the_flag_splits_coverage():
     """One seed in three worse by 2 logits: the expected Δ is negative; flagged samples hold the bad seed and
     their t interval is wide, unflagged ones often miss it (the coverage the page shows)."""
-    from dfx.coverage import skewed_coverage
+    from dfx.cli.coverage import skewed_coverage
 
     c = skewed_coverage(3, 0.0, reps=300, rng=np.random.default_rng(0), bad_share=1 / 3, bad_logits=2.0)
     assert c["truth"] < -0.08 and 0.3 < c["flagged"] < 0.9

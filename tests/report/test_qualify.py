@@ -47,7 +47,7 @@ def test_a_malformed_rule_is_refused(spec):
 
 
 def test_the_aggregated_table_says_whether_each_suite_qualifies(tmp_path):
-    from dfx.aggregate import aggregate
+    from dfx.cli.aggregate import aggregate
     from tests.test_aggregate_paired import write_multirun, write_run
 
     sweep = tmp_path / "cand"

@@ -1,5 +1,5 @@
-"""The shared start of the compose-API command-line tools (generate, evaluate, params, structure, bench,
-reevaluate): one place composes ``conf/<name>.yaml`` with overrides (``dfx.train`` is ``@hydra.main``)."""
+"""The shared start of the compose-API commands (generate, evaluate, params, structure, bench, reevaluate,
+diagnose): one place composes ``conf/<name>.yaml`` with overrides (``dfx.train`` is ``@hydra.main``)."""
 
 from __future__ import annotations
 
@@ -43,8 +43,9 @@ def help_text(config_name: str) -> str:
     """The CLI's own docstring, then its options: ``conf/<config_name>.yaml``, whose comments explain each."""
     from pathlib import Path
 
-    main = sys.modules.get("__main__")
-    doc = (getattr(main, "__doc__", None) or "").strip()
+    # the command's module (``python -m dfx.<name>`` runs a shim whose own docstring only points there)
+    command = sys.modules.get(f"dfx.cli.{config_name}") or sys.modules.get("__main__")
+    doc = (getattr(command, "__doc__", None) or "").strip()
     options = (Path(CONF_DIR) / f"{config_name}.yaml").read_text().strip()
     return (f"{doc}\n\n== Options (key=value on the command line; conf/{config_name}.yaml) ==\n\n{options}\n\n"
             "--cfg job prints the composed configuration; HYDRA_FULL_ERROR=1 shows tracebacks")

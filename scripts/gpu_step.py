@@ -16,7 +16,7 @@ import torch
 
 
 def main(argv: list[str]) -> dict:
-    from dfx.cli import compose_config
+    from dfx.cli.compose import compose_config
     from dfx.policies.factory import build_policy
     from dfx.policies.parameters import parameter_report
     from dfx.training.memory import GiB, estimate

@@ -1,4 +1,4 @@
-"""``python -m dfx.aggregate``: the command is :mod:`dfx.cli.aggregate` (the package root keeps each command's name)."""
+"""``python -m dfx.aggregate``: a shim; the command lives in :mod:`dfx.cli.aggregate`."""
 
 from dfx.cli.aggregate import main
 

@@ -1,4 +1,4 @@
-"""``python -m dfx.bench``: the command is :mod:`dfx.cli.bench` (the package root keeps each command's name)."""
+"""``python -m dfx.bench``: a shim; the command lives in :mod:`dfx.cli.bench`."""
 
 from dfx.cli.bench import main
 

@@ -1,4 +1,4 @@
-"""``python -m dfx.coverage``: the command is :mod:`dfx.cli.coverage` (the package root keeps each command's name)."""
+"""``python -m dfx.coverage``: a shim; the command lives in :mod:`dfx.cli.coverage`."""
 
 from dfx.cli.coverage import main
 

@@ -1,4 +1,4 @@
-"""``python -m dfx.diagnose``: the command is :mod:`dfx.cli.diagnose` (the package root keeps each command's name)."""
+"""``python -m dfx.diagnose``: a shim; the command lives in :mod:`dfx.cli.diagnose`."""
 
 from dfx.cli.diagnose import main
 

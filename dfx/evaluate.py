@@ -1,4 +1,4 @@
-"""``python -m dfx.evaluate``: the command is :mod:`dfx.cli.evaluate` (the package root keeps each command's name)."""
+"""``python -m dfx.evaluate``: a shim; the command lives in :mod:`dfx.cli.evaluate`."""
 
 from dfx.cli.evaluate import main
 

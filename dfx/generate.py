@@ -1,4 +1,4 @@
-"""``python -m dfx.generate``: the command is :mod:`dfx.cli.generate` (the package root keeps each command's name)."""
+"""``python -m dfx.generate``: a shim; the command lives in :mod:`dfx.cli.generate`."""
 
 from dfx.cli.generate import main
 

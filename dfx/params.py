@@ -1,4 +1,4 @@
-"""``python -m dfx.params``: the command is :mod:`dfx.cli.params` (the package root keeps each command's name)."""
+"""``python -m dfx.params``: a shim; the command lives in :mod:`dfx.cli.params`."""
 
 from dfx.cli.params import main
 

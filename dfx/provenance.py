@@ -1,4 +1,4 @@
-"""``python -m dfx.provenance``: the command is :mod:`dfx.cli.provenance` (the package root keeps each command's name)."""
+"""``python -m dfx.provenance``: a shim; the command lives in :mod:`dfx.cli.provenance`."""
 
 from dfx.cli.provenance import main
 

@@ -1,4 +1,4 @@
-"""``python -m dfx.queue``: the command is :mod:`dfx.cli.queue` (the package root keeps each command's name)."""
+"""``python -m dfx.queue``: a shim; the command lives in :mod:`dfx.cli.queue`."""
 
 from dfx.cli.queue import main
 

@@ -1,4 +1,4 @@
-"""``python -m dfx.record``: the command is :mod:`dfx.cli.record` (the package root keeps each command's name)."""
+"""``python -m dfx.record``: a shim; the command lives in :mod:`dfx.cli.record`."""
 
 from dfx.cli.record import main
 

@@ -1,4 +1,4 @@
-"""``python -m dfx.reevaluate``: the command is :mod:`dfx.cli.reevaluate` (the package root keeps each command's name)."""
+"""``python -m dfx.reevaluate``: a shim; the command lives in :mod:`dfx.cli.reevaluate`."""
 
 from dfx.cli.reevaluate import main
 

@@ -1,4 +1,4 @@
-"""``python -m dfx.results``: the command is :mod:`dfx.cli.results` (the package root keeps each command's name)."""
+"""``python -m dfx.results``: a shim; the command lives in :mod:`dfx.cli.results`."""
 
 from dfx.cli.results import main
 

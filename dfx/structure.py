@@ -1,4 +1,4 @@
-"""``python -m dfx.structure``: the command is :mod:`dfx.cli.structure` (the package root keeps each command's name)."""
+"""``python -m dfx.structure``: a shim; the command lives in :mod:`dfx.cli.structure`."""
 
 from dfx.cli.structure import main
 

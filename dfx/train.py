@@ -1,4 +1,4 @@
-"""``python -m dfx.train``: the command is :mod:`dfx.cli.train` (the package root keeps each command's name)."""
+"""``python -m dfx.train``: a shim; the command lives in :mod:`dfx.cli.train`."""
 
 from dfx.cli.train import main
 

@@ -1,6 +1,6 @@
 # DF against the baseline from camera frames (issue 34): reach_pixels (reach-v3 with the corner camera's 64×64
 # frame besides the state, a small CNN stem from random init in the observation encoder), at the state presets'
-# mt10 hyperparameters. A training step costs about twice a state run's (scripts/pixel_cost.py); pilot one seed.
+# mt10 hyperparameters. A training step costs about twice a state run's (`dfx.bench mode=pixels`); pilot one seed.
 # reach_pixels' state holds the goal, so its frame is redundant there; reach_pixels_proprio (issue 58) gives the
 # policy only the hand's and gripper's entries, so the frame must show the goal: the suite that needs its pixels.
 #   make table-pixels

@@ -48,17 +48,6 @@ def run_cli(
     return proc
 
 
-def run_script(path: str, *args: str, check: bool = True, timeout: float = 600) -> str:
-    """``PYTHONPATH=. python <path> <args>`` (a diagnostic under scripts/) in the project folder: its stdout
-    and stderr together."""
-    env = {**os.environ, "PYTHONPATH": str(PROJECT_DIR), "PYTHONUNBUFFERED": "1"}
-    proc = subprocess.run([sys.executable, path, *args], cwd=PROJECT_DIR, capture_output=True, text=True,
-                          timeout=timeout, env=env)
-    if check and proc.returncode != 0:
-        raise AssertionError(f"{path} {args} failed ({proc.returncode}):\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}")
-    return proc.stdout + proc.stderr
-
-
 def run_main(module: str, *args: str, check: bool = True) -> subprocess.CompletedProcess:
     """``python -m <module> <args>`` without a new interpreter: the CLI's own ``main(argv)`` (parsing,
     error report, exit status) in this process, its stdout, and its stderr with its log lines.

@@ -128,7 +128,8 @@ def test_the_package_root_holds_library_modules_and_one_shim_per_command():
         tree = ast.parse(path.read_text())
         if path.stem in COMMANDS:
             imports = [n for n in tree.body if isinstance(n, (ast.Import, ast.ImportFrom))]
-            assert [(n.module, [a.name for a in n.names]) for n in imports] == [(f"dfx.cli.{path.stem}", ["main"])], path
+            names = [(n.module, [a.name for a in n.names]) for n in imports]
+            assert names == [(f"dfx.cli.{path.stem}", ["main"])], path
             assert len(tree.body) == 3, f"{path}: a shim holds its docstring, the import and the __main__ call"
         else:
             assert "__main__" not in path.read_text(), f"{path} is a command: move it to dfx/cli/ and leave a shim"

@@ -3,8 +3,8 @@
 import pytest
 import yaml
 
-from dfx.errors import ConfigError
 from dfx.cli.queue import main, queue_lines
+from dfx.errors import ConfigError
 
 TRAIN = ".venv/bin/python -m dfx.train --config-dir sweeps --config-name latency_chunk"
 

@@ -4,8 +4,8 @@ from pathlib import Path
 
 import numpy as np
 
-from dfx.config import PROJECT_DIR
 from dfx.cli.results import render_page
+from dfx.config import PROJECT_DIR
 from tests.test_aggregate_paired import write_multirun, write_run
 
 

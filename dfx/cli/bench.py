@@ -83,8 +83,10 @@ def main(argv: list[str] | None = None) -> None:
     if cfg.mode == "calls":
         return calls_bench(cfg, device, list(cfg.models), "each model at each NFE it evaluates",
                            only=to_plain(cfg.calls_nfe))
+    if cfg.mode in COSTS:
+        return costs_bench(cfg)
     if cfg.mode != "latency":
-        raise ConfigError(f"mode={cfg.mode!r} is not one of latency, train, passes, calls")
+        raise ConfigError(f"mode={cfg.mode!r} is not one of latency, train, passes, calls, {', '.join(COSTS)}")
     if method(cfg.model.method).peer:
         return peer_bench(cfg, device)
     torch.manual_seed(0)
@@ -196,6 +198,31 @@ def calls_bench(cfg, device, models: list[str], title: str, only: dict | None = 
     print(text)
     print(f"wrote {out / 'bench.md'} and {out / 'calls.json'}")
     return medians
+
+
+COSTS = ("pixels", "aloha_step")  # what a frame / a simulator step costs (dfx.timing.costs)
+
+
+def costs_bench(cfg) -> dict:
+    """``mode=pixels`` / ``mode=aloha_step``: the figures of :mod:`dfx.timing.costs`, printed and written to
+    ``<out>/<mode>.json``."""
+    from dfx.timing import costs
+
+    if cfg.mode == "pixels":
+        result = costs.pixel_costs(frames=cfg.calls, train_steps=cfg.pixel_train_steps, calls=cfg.calls,
+                                   batch=cfg.pixel_batch, episodes=cfg.pixel_episodes, max_steps=cfg.pixel_max_steps,
+                                   warmup=cfg.warmup)
+        lines = costs.pixel_lines(result)
+    else:
+        result = costs.aloha_step_costs(steps=cfg.calls, warmup=cfg.warmup)
+        lines = costs.aloha_lines(result)
+    where = f"CPU, {torch.get_num_threads()} threads"
+    out = Path(cfg.out) if cfg.out else Path(PROJECT_DIR) / "outputs" / "bench" / cfg.mode
+    out.mkdir(parents=True, exist_ok=True)
+    (out / f"{cfg.mode}.json").write_text(json.dumps({"where": where, **result}, indent=1) + "\n")
+    print(f"### {cfg.mode} ({where}; medians)\n\n" + "\n".join(lines))
+    print(f"wrote {out / f'{cfg.mode}.json'}")
+    return result
 
 
 def train_bench(cfg) -> None:

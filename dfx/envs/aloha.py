@@ -9,7 +9,7 @@ the cube; or the peg, then the socket), which dfx's data loader joins: a state p
 (LeRobot's hub ALOHA datasets hold camera frames instead). An action is the 14 joint targets in the same
 layout. Success is the task's top reward (4): the cube held by the left gripper off the table; the peg
 touching the socket's pin. Camera frames are rendered only when asked (``render``): gym-aloha's own env
-renders three 480 × 640 cameras every step, this one only the physics (``scripts/aloha_step_cost.py``:
+renders three 480 × 640 cameras every step, this one only the physics (``dfx.bench mode=aloha_step``:
 0.80 against 254 ms a step here).
 """
 

@@ -61,7 +61,7 @@ def render(env, size: int, camera: str = "corner") -> np.ndarray:
     renderer per env and size, kept on the env (building one costs more than a frame).
 
     Shadows are off (``RENDER_VERSION`` 2): Mesa's software renderer spends about four fifths of a 64×64 frame
-    on Meta-World's 4096² shadow map, and at 64 px the frame barely changes (``scripts/pixel_cost.py``)."""
+    on Meta-World's 4096² shadow map, and at 64 px the frame barely changes (``dfx.bench mode=pixels``)."""
     import mujoco
 
     renderers = env.__dict__.setdefault("_dfx_renderers", {})

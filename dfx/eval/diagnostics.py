@@ -10,7 +10,9 @@ Two kinds of figure, per NFE setting of a checkpoint:
   and where failures end (|f| < 0.5: between the goals, where the demonstrations' mean heads). On a
   simulator whose reward counts stages (``reward_stages``: ALOHA's 4, cube transfer: the right gripper
   touches the cube, lifts it, the left touches it, holds it off the table) it counts the episodes that reach
-  each stage, and the physics faults.
+  each stage, and the physics faults. On a moving goal (``reach-moving-v3``) it follows the hand-goal
+  distance (the hand's state[:3] to the goal's state[-3:]): how close each episode gets and when, and how far
+  off failures end (success is reach-v3's gripper centre within 5 cm, so the two differ by its offset).
 - ``chunks``: offline, on the run's validation chunks (the episodes its training held out), against the
   demonstrated chunk in normalized units: the MSE, and the within-chunk jitter (mean squared second
   difference of consecutive actions) as a multiple of the demonstrations'. For DF (d2c) also pass 1's token
@@ -26,6 +28,7 @@ import numpy as np
 import torch
 
 from dfx.envs.adapter import adapter
+from dfx.envs.moving_goal import MOVING_TASKS
 from dfx.envs.twin_goal import TWIN_TASKS, position_between
 from dfx.eval.checkpoint_eval import camera_of
 from dfx.eval.closed_loop import rollout_batch
@@ -36,11 +39,13 @@ PICKED = 0.5  # |f| beyond which the hand has committed to one goal
 
 
 class WatchedEnv:
-    """An env whose steps are seen: the first step with |f| > PICKED and f after the last step (twin)."""
+    """An env whose steps are seen: the first step with |f| > PICKED and f after the last step (twin); the
+    hand-goal distance, its minimum and when (a moving goal)."""
 
-    def __init__(self, env, twin: bool):
-        self.env, self.twin = env, twin
+    def __init__(self, env, twin: bool, moving: bool = False):
+        self.env, self.twin, self.moving = env, twin, moving
         self.steps, self.picked, self.end, self.stage = 0, None, None, 0
+        self.distance, self.closest, self.closest_step = None, None, None
 
     def __getattr__(self, name):  # seed, reset, close, _did_see_sim_exception, ... are the env's
         return getattr(self.env, name)
@@ -53,6 +58,10 @@ class WatchedEnv:
             self.end = position_between(out[0])
             if self.picked is None and abs(self.end) > PICKED:
                 self.picked = self.steps
+        if self.moving:
+            self.distance = float(np.linalg.norm(out[0][:3] - out[0][-3:]))
+            if self.closest is None or self.distance < self.closest:
+                self.closest, self.closest_step = self.distance, self.steps
         return out
 
 
@@ -63,15 +72,16 @@ def rollouts(policy, cfg, nfe: int, episodes_per_task: int, batch_size: int, rec
     sim, options = adapter(cfg.task.env), cfg.task.get("env_options")
     options = dict(options) if options else None
     successes, differs, picks, ends, total, stages, faults = 0, 0, [], [], 0, [], 0
+    closest, closest_steps, missed_by = [], [], []
     policy.eval()
     for task in sim.check_tasks(list(cfg.task.tasks)):
-        twin = task in TWIN_TASKS
+        twin, moving = task in TWIN_TASKS, task in MOVING_TASKS
         seeds = [sim.episode_seed(task, "eval", i) for i in range(episodes_per_task)]
         recorded = {int(e["seed"]): bool(e["success"]) for e in
                     ((record or {}).get("tasks", {}).get(task, {}).get("episodes_detail") or [])}
         for b in range(0, len(seeds), batch_size):
             batch = seeds[b: b + batch_size]
-            envs = [WatchedEnv(sim.make(task, options), twin) for _ in batch]
+            envs = [WatchedEnv(sim.make(task, options), twin, moving) for _ in batch]
             keys = [(task, j) for j in range(b, b + len(batch))]
             results = rollout_batch(policy, envs, batch, sim.instruction(task), nfe, cfg.task.max_episode_steps,
                                     keys, [], sim=sim, image=image)
@@ -86,6 +96,11 @@ def rollouts(policy, cfg, nfe: int, episodes_per_task: int, batch_size: int, rec
                     picks.append(env.picked)
                     if not result.success:
                         ends.append(env.end)
+                if moving and env.closest is not None:
+                    closest.append(env.closest)
+                    closest_steps.append(env.closest_step)
+                    if not result.success:
+                        missed_by.append(env.distance)
                 sim.close(env.env)
     out = {"episodes": total, "successes": successes,
            "differs_from_record": differs if record is not None else None, "faults": faults}
@@ -96,6 +111,10 @@ def rollouts(policy, cfg, nfe: int, episodes_per_task: int, batch_size: int, rec
         out |= {"picks_a_goal": len(picked), "median_pick_step": float(np.median(picked)) if picked else None,
                 "failures": len(ends), "failures_between_goals": sum(abs(f) < PICKED for f in ends),
                 "failure_ends": sorted(round(f, 3) for f in ends)}
+    if closest:
+        out |= {"median_closest_cm": 100 * float(np.median(closest)),
+                "median_closest_step": float(np.median(closest_steps)), "failures": len(missed_by),
+                "failure_end_cm": sorted(round(100 * d, 1) for d in missed_by)}
     return out
 
 
@@ -190,6 +209,10 @@ def describe(nfe: int, method: str, figures: dict) -> str:
         if "reached_stage" in r:
             reached = " ".join(f"≥{s}: {n}" for s, n in r["reached_stage"].items())
             text += f"; highest reward stage reached {reached}; physics faults {r.get('faults', 0)}"
+        if "median_closest_cm" in r:
+            ends = ", ".join(f"{d:.1f}" for d in r["failure_end_cm"]) or "-"
+            text += (f"; the hand comes within {r['median_closest_cm']:.1f} cm of the moving goal (median, at step "
+                     f"{r['median_closest_step']:.0f}); its {r['failures']} failures end {ends} cm from it")
         lines.append(text)
     if c:
         text = (f"{label} on validation chunks: MSE {c['mse']:.5f}, "

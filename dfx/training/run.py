@@ -20,11 +20,11 @@ from dfx.config import PROJECT_DIR
 from dfx.data.datamodule import ChunkDataModule, make_datamodule  # noqa: F401 - make_datamodule re-exported
 from dfx.data.root import dataset_root  # noqa: F401 - re-exported (tests, older callers)
 from dfx.errors import CheckpointError, ConfigError
-from dfx.run_identity import ARCHITECTURE_KEYS
 from dfx.methods import method
 from dfx.policies.checkpoint import read_checkpoint
 from dfx.policies.parameters import parameter_report
 from dfx.run_environment import record_commit, record_environment
+from dfx.run_identity import ARCHITECTURE_KEYS
 from dfx.rundir import COMMIT, RunDir
 from dfx.threads import choose_threads
 from dfx.training.module import PolicyModule

@@ -87,3 +87,21 @@ def test_structure_refuses_swapped_checkpoints(df_and_fm_checkpoints, tmp_path):
         check=False,
     )
     assert proc.returncode != 0 and "must be a DF checkpoint" in proc.stderr
+
+
+def test_the_cost_modes_time_a_frame_a_simulator_step_and_the_pixel_policy_against_the_state_one(tmp_path):
+    """mode=pixels and mode=aloha_step (what docs/suites.md quotes) at tiny sizes: every figure is there and
+    positive, the rollouts keep to their step limit, and the JSON says what was printed."""
+    out = run_main("dfx.bench", "mode=pixels", "calls=2", "warmup=0", "pixel_train_steps=1", "pixel_batch=2",
+                   "pixel_episodes=1", "pixel_max_steps=10", f"out={tmp_path}").stdout
+    costs = json.loads((tmp_path / "pixels.json").read_text())
+    assert costs["frame_ms"] > 0 and costs["sim_step_ms"] > 0
+    assert set(costs["models"]) == {"df_small", "df_small_pixels"}
+    for name, m in costs["models"].items():
+        assert m["train_step_ms"] > 0 and m["call_ms"] > 0 and 0 < m["steps_per_episode"] <= 10
+        assert f"{name}: training step (batch 2) {m['train_step_ms']:.0f} ms" in out
+    out = run_main("dfx.bench", "mode=aloha_step", "calls=3", "warmup=1", f"out={tmp_path}").stdout
+    steps = json.loads((tmp_path / "aloha_step.json").read_text())
+    assert steps["dfx adapter"] > 0 and f"ratio {steps['gym-aloha env'] / steps['dfx adapter']:.0f}x" in out
+    assert "mode='nope' is not one of latency, train, passes, calls, pixels, aloha_step" in run_main(
+        "dfx.bench", "mode=nope", check=False).stderr

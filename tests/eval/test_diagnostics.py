@@ -12,6 +12,7 @@ import torch
 
 from dfx.config import ConfigError
 from dfx.data.demos import ensure_demos
+from dfx.envs.adapter import adapter
 from dfx.envs.twin_goal import TWIN_SLOTS, position_between
 from dfx.eval.checkpoint_eval import evaluate_checkpoint
 from dfx.eval.diagnostics import ChunkErrors, describe
@@ -93,6 +94,29 @@ def test_diagnose_replays_the_records_episodes_and_says_how_twin_fails(twin_run,
     with pytest.raises(ConfigError, match="diagnose.json exists: pass overwrite=true"):
         diagnose(twin_run)
     print(out)
+
+
+def test_on_a_moving_goal_the_replay_follows_the_hand_goal_distance():
+    """reach-moving-v3: each episode's closest approach and where failures end, from the observations the
+    policy saw (hand state[:3], goal state[-3:]); an untrained policy over 12 steps fails every episode."""
+    from dfx.eval.diagnostics import WatchedEnv, rollouts
+    from dfx.policies.factory import build_policy
+
+    sim = adapter("metaworld")
+    env = WatchedEnv(sim.make("reach-moving-v3", {"goal_radius": 0.08, "goal_period_s": 4.0}), False, moving=True)
+    sim.reset(env, 0)
+    seen = [env.step(np.zeros(4, np.float32))[0] for _ in range(5)]
+    distances = [float(np.linalg.norm(o[:3] - o[-3:])) for o in seen]
+    assert env.distance == pytest.approx(distances[-1]) and env.closest == pytest.approx(min(distances))
+    assert env.closest_step == 1 + int(np.argmin(distances))
+    sim.close(env.env)
+    cfg = make_cfg("task=moving", "model=df_tiny", "task.max_episode_steps=12")
+    policy = build_policy(cfg)
+    policy.fit_normalizers(-torch.ones(2, 39), torch.ones(2, 4))
+    r = rollouts(policy, cfg, 2, 2, 2, None)
+    assert r["episodes"] == 2 and r["failures"] == 2 - r["successes"] == len(r["failure_end_cm"])
+    assert 0 < r["median_closest_cm"] <= max(r["failure_end_cm"]) and 1 <= r["median_closest_step"] <= 12
+    assert "of the moving goal (median, at step" in describe(2, "df", {"rollouts": r})
 
 
 def test_diagnose_refuses_a_folder_without_a_checkpoint(tmp_path):

@@ -38,3 +38,13 @@
   - - seed=0
     - task=twin
     - variant=predicted_source
+- time: '2026-12-24T16:34:55'
+  runs:
+  - - seed=1
+    - task=twin
+    - variant=d2d
+- time: '2026-12-24T16:35:16'
+  runs:
+  - - seed=1
+    - task=twin
+    - variant=c2c

@@ -117,13 +117,13 @@ hydra:
   overrides:
     hydra: []
     task:
-    - seed=0
+    - seed=1
     - task=twin
-    - variant=predicted_source
+    - variant=c2c
   job:
     name: train
     chdir: false
-    override_dirname: task=twin,variant=predicted_source
+    override_dirname: task=twin,variant=c2c
     id: ???
     num: ???
     config_name: ablation
@@ -170,7 +170,7 @@ hydra:
     output_dir: ???
     choices:
       debug: null
-      variant: predicted_source
+      variant: c2c
       launcher: null
       paths: default
       logger: tensorboard
@@ -180,7 +180,7 @@ hydra:
       task: twin
       source: discrete_guided
       comm: 'off'
-      order: d2c
+      order: c2c
       model: df_small
       hydra/env: default
       hydra/callbacks: null
@@ -193,25 +193,25 @@ hydra:
       hydra/output: default
   verbose: false
 model:
-  method: df
+  dim: 128
+  depth: 4
+  heads: 4
+  mlp_ratio: 4.0
+  interleave: true
   repeats: 2
+  time_s: 0.999
+  num_bins: 255
   w_vis: 0.0
   lambda_1step: 0.5
   lambda_disc: 0.1
   p_1step: 1.0
-  time_s: 0.999
-  num_bins: 255
-  mlp_ratio: 4.0
-  interleave: true
+  method: df
   eval_nfe:
   - 2
   betas:
   - 0.9
   - 0.95
   weight_decay: 1.0e-08
-  dim: 128
-  depth: 4
-  heads: 4
   default_shared_layers: 1
   encoder:
     dim: 128
@@ -224,7 +224,7 @@ model:
   scale: small
   name: df_small
 order:
-  name: d2c
+  name: c2c
 comm:
   branch_comm: false
 source:
@@ -297,10 +297,10 @@ paths:
   project_dir: ${dfx_project_dir:}
   data_dir: ${.project_dir}/data
   output_dir: ${.project_dir}/outputs
-seed: 0
+seed: 1
 shared_layers: ${oc.select:model.default_shared_layers,null}
 alpha: 0.3
-train_source: predicted
+train_source: gt
 optim:
   optimizer:
     _target_: torch.optim.AdamW

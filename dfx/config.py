@@ -235,8 +235,8 @@ def validate_run_settings(cfg: DictConfig) -> None:
         parse(to_plain(ev.get("latency")), m.method, n)
 
 
-# DF's table knobs: its config's top-level fields (branch_comm is set by the comm group) and the named variants
-DF_ONLY = tuple({"branch_comm": "comm"}.get(k, k) for k in TABLE_KNOBS) + ("variant",)
+# DF's table knobs: the top-level keys they are read from (order, source, comm: groups) and the named variants
+DF_ONLY = tuple(path.split(".")[0] for path in TABLE_KNOBS.values()) + ("variant",)
 
 
 def override_key(override: str) -> str:

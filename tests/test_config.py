@@ -221,3 +221,42 @@ def test_a_policy_config_default_is_the_composed_configs_own(monkeypatch):
     finally:
         register_model_defaults(MODEL_DEFAULTS)
     assert make_cfg("model=df_small").model.lambda_1step == DiscreteForcingConfig.lambda_1step == 0.5
+
+
+def test_a_field_methods_defaults_live_in_its_dataclass_and_its_preset_holds_only_what_differs():
+    """model=meanflow's interval_fraction comes from MeanFlowConfig (changed there, the composed config has it);
+    no field preset repeats a default of its config, and its node carries only the fields FM lacks."""
+    from dataclasses import dataclass, fields
+
+    import yaml
+
+    from dfx.config import register_model_defaults
+    from dfx.policies.configuration import (
+        MODEL_DEFAULTS,
+        FlowMatchingConfig,
+        MeanFlowConfig,
+        model_defaults,
+        policy_config,
+    )
+
+    @dataclass(frozen=True)
+    class Changed(MeanFlowConfig):
+        interval_fraction: float = 0.5
+
+    try:
+        register_model_defaults({"_meanflow_defaults": Changed})
+        cfg = make_cfg("model=meanflow")
+        assert cfg.model.interval_fraction == 0.5 and policy_config(cfg).interval_fraction == 0.5
+    finally:
+        register_model_defaults(MODEL_DEFAULTS)
+    assert make_cfg("model=meanflow").model.interval_fraction == MeanFlowConfig.interval_fraction == 0.25
+    assert set(model_defaults(MeanFlowConfig)) == {"interval_fraction", "weight_power", "weight_eps", "time_mu",
+                                                    "time_sigma"}
+    for node, cls in MODEL_DEFAULTS.items():
+        preset = Path(CONF_DIR) / "model" / f"{node.removeprefix('_').removesuffix('_defaults')}.yaml"
+        if cls is FlowMatchingConfig or not preset.is_file():
+            continue
+        own = yaml.safe_load(preset.read_text())
+        assert f"_{preset.stem}_defaults" in own["defaults"], preset
+        repeated = {f.name for f in fields(cls) if f.name in own and own[f.name] == f.default}
+        assert not repeated, f"{preset} repeats its config's defaults {sorted(repeated)}: drop them"

@@ -49,11 +49,8 @@ FLOORS = {"dfx.models": 1, "dfx.envs": 1, "dfx.data": 2, "dfx.policies": 2, "dfx
 # argument answer before torch is imported.
 DEFERRED = {
     ("dfx.errors", "dfx.methods"): "dfx.methods imports dfx.errors: report_errors loads the plugins when called",
-    ("dfx.eval.checkpoint_eval", "dfx.data.datamodule"): "Lightning: only the chunk-paths figure reads a dataset",
-    ("dfx.eval.checkpoint_eval", "dfx.data.root"): "Lightning (data.root imports the DataModule): the same figure",
     ("dfx.eval.checkpoint_eval", "dfx.eval.chunk_paths"): "matplotlib: only the chunk-paths figure draws",
     ("dfx.eval.diagnostics", "dfx.data.datamodule"): "Lightning: only the chunk figures read the validation split",
-    ("dfx.eval.diagnostics", "dfx.data.root"): "Lightning (data.root imports the DataModule): the same figures",
 }
 
 

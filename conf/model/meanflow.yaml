@@ -4,13 +4,9 @@
 defaults:
   - _fm
   - _small
+  - _meanflow_defaults   # its own fields' defaults (dfx/policies/configuration.py)
   - _self_
 name: meanflow
 method: meanflow
-interval_fraction: 0.25
-weight_power: 1.0
-weight_eps: 1.0e-3
-time_mu: -0.4
-time_sigma: 1.0
 eval_nfe: [2, 1]
 lr: 1.0e-3

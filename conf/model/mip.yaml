@@ -4,9 +4,9 @@
 defaults:
   - _fm
   - _small
+  - _mip_defaults   # its own fields' defaults (dfx/policies/configuration.py)
   - _self_
 name: mip
 method: mip
-t_star: 0.9
 eval_nfe: [2]
 lr: 1.0e-3

@@ -4,10 +4,9 @@
 defaults:
   - _fm
   - _small
+  - _shortcut_defaults   # its own fields' defaults (dfx/policies/configuration.py)
   - _self_
 name: shortcut
 method: shortcut
-bootstrap_fraction: 0.25
-min_step_inverse: 128
 eval_nfe: [4, 2, 1]
 lr: 1.0e-3

@@ -22,7 +22,8 @@ from dfx.eval.structure_metrics import direction_similarity, normalized_path, sh
 
 def sample_chunks(cfg, tasks: int = 5, per_task: int = 40, seed: int = 0):
     """(states, actions, instructions) of ``tasks × per_task`` demonstration chunks without padding."""
-    from dfx.data.datamodule import materialize, open_dataset
+    from dfx.data.chunks import materialize
+    from dfx.data.datasets import open_dataset
     from dfx.data.root import dataset_root
 
     root = dataset_root(cfg)

@@ -109,7 +109,7 @@ def run(cfg: DictConfig, run_dir: Path) -> None:
         return  # under DDP only rank 0 evaluates and writes the run's records
     if cfg.task.env is not None and cfg.eval.episodes_per_task > 0:
         from dfx.eval.checkpoint_eval import evaluate_checkpoint
-        from dfx.eval.closed_loop import without_episode_details
+        from dfx.eval.records import without_episode_details
         from dfx.eval.spec import EvalSpec, Output
 
         started = time.time()

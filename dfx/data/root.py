@@ -7,7 +7,7 @@ from pathlib import Path
 
 from omegaconf import DictConfig
 
-from dfx.data.datamodule import open_dataset, require_dataset, task_names
+from dfx.data.datasets import open_dataset, require_dataset, task_names
 from dfx.data.demos import ensure_demos
 from dfx.data.writer import VIDEO_BACKEND
 from dfx.envs.adapter import adapter

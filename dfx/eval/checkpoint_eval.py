@@ -16,7 +16,9 @@ from omegaconf import OmegaConf
 
 from dfx.atomic import check_writable, write_json
 from dfx.config import checked_nfes, to_plain
+from dfx.data.datasets import joined_state, open_dataset
 from dfx.data.demos import default_root, demo_settings
+from dfx.data.root import hub_dataset
 from dfx.errors import CheckpointError, ConfigError
 from dfx.eval.closed_loop import evaluate_policy, nfe_list
 from dfx.eval.latency import parse
@@ -38,9 +40,7 @@ def camera_of(task_cfg) -> tuple[int, str]:
 
 def demo_chunks(cfg, n: int = 6, seed: int = 0):
     """A few demonstration chunks (states, actions, instructions) of the checkpoint's dataset, or None."""
-    from dfx.data.datamodule import joined_state, open_dataset
     if cfg.data.get("repo_id"):  # the hub dataset it trained on, in LeRobot's cache since then
-        from dfx.data.root import hub_dataset
         try:
             root = hub_dataset(str(cfg.data.repo_id))
         except ConfigError as err:  # the figure is an extra: never a reason to fail an evaluation

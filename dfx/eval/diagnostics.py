@@ -3,7 +3,7 @@
 Two kinds of figure, per NFE setting of a checkpoint:
 
 - ``rollouts``: the run's own closed-loop evaluation again (its suite, episodes, batch size and noise:
-  :func:`dfx.eval.closed_loop.rollout_batch` with the evaluator's per-episode generators), each step's
+  :func:`dfx.eval.rollout.rollout_batch` with the evaluator's per-episode generators), each step's
   observation watched. On the same machine and packages it reproduces the record's successes episode by
   episode; ``differs_from_record`` counts the episodes that ended otherwise. On ``twin`` it also says how
   soon the hand picks a goal (the first step with |f| > 0.5, f of :func:`dfx.envs.twin_goal.position_between`)
@@ -27,11 +27,12 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from dfx.data.root import dataset_root
 from dfx.envs.adapter import adapter
 from dfx.envs.moving_goal import MOVING_TASKS
 from dfx.envs.twin_goal import TWIN_TASKS, position_between
 from dfx.eval.checkpoint_eval import camera_of
-from dfx.eval.closed_loop import rollout_batch
+from dfx.eval.rollout import RolloutSpec, rollout_batch
 from dfx.methods import method as entry
 from dfx.policies.discrete_forcing import DiscreteForcingPolicy
 
@@ -83,8 +84,8 @@ def rollouts(policy, cfg, nfe: int, episodes_per_task: int, batch_size: int, rec
             batch = seeds[b: b + batch_size]
             envs = [WatchedEnv(sim.make(task, options), twin, moving) for _ in batch]
             keys = [(task, j) for j in range(b, b + len(batch))]
-            results = rollout_batch(policy, envs, batch, sim.instruction(task), nfe, cfg.task.max_episode_steps,
-                                    keys, [], sim=sim, image=image)
+            how = RolloutSpec(sim.instruction(task), cfg.task.max_episode_steps, nfe, sim=sim, image=image)
+            results = rollout_batch(policy, envs, batch, how, keys)
             for env, result in zip(envs, results):
                 total += 1
                 successes += result.success
@@ -185,7 +186,6 @@ def chunk_figures(policy, batches: list[dict], nfes: list[int]) -> dict[int, dic
 def validation_batches(cfg, root: Path | None, limit: int) -> list[dict]:
     """The first ``limit`` validation batches of the run's data split (``root``: a copy of its dataset)."""
     from dfx.data.datamodule import make_datamodule
-    from dfx.data.root import dataset_root
 
     if root is not None:
         cfg.data.root = str(root)

@@ -1,6 +1,6 @@
 """What the robot does while the policy computes its next chunk: one executor per ``eval.latency_mode``.
 
-Each executor takes an episode (``dfx.eval.closed_loop.RunningEpisode``: ``run``, ``hold``, its ``queue``)
+Each executor takes an episode (``dfx.eval.rollout.RunningEpisode``: ``run``, ``hold``, its ``queue``)
 and the chunk a call returned after costing ``k`` control steps, runs what it runs of it, and returns how
 many of the new chunk's actions ran before the next call. The rollout engine calls them alike.
 """

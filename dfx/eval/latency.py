@@ -18,7 +18,7 @@ A call costs ``ceil(latency / control period)`` steps at ``eval.control_hz`` (de
 rate, Meta-World's 80 Hz; a slower robot makes the same latency cheaper in steps): a chunk that arrives
 after the period's start misses that step, as real-time chunking charges it (``LATENCY_RULE``; records
 before 2026-12-22 rounded). What the robot does meanwhile is ``eval.latency_mode``
-(``dfx.eval.closed_loop.rollout_batch``): ``sync`` holds still and then runs the new chunk from its start;
+(``dfx.eval.rollout.rollout_batch``): ``sync`` holds still and then runs the new chunk from its start;
 ``async`` keeps running its queue and asks for the next chunk early, by a rule never worse than waiting
 (:func:`dfx.eval.executors.async_keep`); ``lerobot_async`` is LeRobot's async client (asks when its
 queue is down to half a chunk, blends overlapping actions 0.3 old + 0.7 new).

@@ -30,7 +30,7 @@ class EvalSpec:
     batch_size: int = 50                # episodes of a task stepped together in one policy call
     max_steps: int = 500
     latency: object = None              # an eval.latency setting (dfx.eval.latency); None: the world waits
-    latency_mode: str = DEFAULT_MODE    # what the robot does during a call (dfx.eval.closed_loop)
+    latency_mode: str = DEFAULT_MODE    # what the robot does during a call (dfx.eval.rollout)
     control_hz: float | None = None     # the rate latency is charged at; None: the simulator's own
 
     def __post_init__(self):

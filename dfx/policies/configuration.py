@@ -13,6 +13,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, fields
 
+from omegaconf import OmegaConf
+
 from dfx.errors import is_int, require
 from dfx.methods import method
 
@@ -113,25 +115,73 @@ class DiscreteForcingConfig(ExpertConfig):
         require(0.0 <= self.p_1step <= 1.0, f"model.p_1step={self.p_1step!r} must be in [0, 1]")
 
 
-TABLE_KNOBS = ("shared_layers", "alpha", "order", "source", "train_source", "branch_comm")  # at the run config's top
+# The few-step field's methods: flow matching's config and what each adds (their modules: dfx/policies/<name>.py)
+
+
+@dataclass(frozen=True)
+class MIPConfig(FlowMatchingConfig):
+    t_star: float = 0.9  # model.t_star: the second pass's noise level is 1 − t*
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        require(0.0 < self.t_star < 1.0, f"model.t_star={self.t_star!r} must be in (0, 1)")
+
+
+@dataclass(frozen=True)
+class MeanFlowConfig(FlowMatchingConfig):
+    interval_fraction: float = 0.25  # model.interval_fraction: rows with r ≠ t (paper: 25%)
+    weight_power: float = 1.0        # model.weight_power: p of the adaptive weight (paper: 1)
+    weight_eps: float = 1.0e-3       # model.weight_eps: c of the adaptive weight
+    time_mu: float = -0.4            # model.time_mu / time_sigma: the logit-normal of (t, r) (paper's)
+    time_sigma: float = 1.0
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        require(0.0 <= self.interval_fraction <= 1.0,
+                f"model.interval_fraction={self.interval_fraction!r} must be in [0, 1]")
+        require(self.weight_power >= 0 and self.weight_eps > 0,
+                f"model.weight_power={self.weight_power!r} must be >= 0 and model.weight_eps > 0")
+        require(self.time_sigma > 0, f"model.time_sigma={self.time_sigma!r} must be > 0")
+
+
+@dataclass(frozen=True)
+class ShortcutConfig(FlowMatchingConfig):
+    bootstrap_fraction: float = 0.25  # model.bootstrap_fraction: rows trained for self-consistency (paper: 1/4)
+    min_step_inverse: int = 128       # model.min_step_inverse: M, the finest step is 1/M (paper: 128)
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        require(0.0 <= self.bootstrap_fraction < 1.0,
+                f"model.bootstrap_fraction={self.bootstrap_fraction!r} must be in [0, 1)")
+        m = self.min_step_inverse
+        require(is_int(m) and m >= 2 and m & (m - 1) == 0, f"model.min_step_inverse={m!r} must be a power of 2 >= 2")
+
+
+# The paper's table knobs: fields of DF's config that sit at the run config's top, not under model (where each
+# is read; order, source and comm are config groups)
+TABLE_KNOBS = {"shared_layers": "shared_layers", "alpha": "alpha", "order": "order.name", "source": "source.name",
+               "train_source": "train_source", "branch_comm": "comm.branch_comm"}
 
 
 def model_defaults(config_cls: type) -> dict:
-    """A policy config's defaults as the ``model`` group's base (``conf/model/_df.yaml`` and ``_fm.yaml``
-    start from it, so the dataclass is the one home of each default; the table knobs sit at the top)."""
-    return {f.name: f.default for f in fields(config_cls) if f.name not in TABLE_KNOBS}
+    """A policy config's defaults as a ``model`` group node (``conf/model/_df.yaml`` and ``_fm.yaml`` start from
+    DF's and FM's, a field method's preset adds its own fields' on top of ``_fm``), so the dataclass is the one
+    home of each default; the table knobs sit at the run config's top."""
+    field_method = config_cls is not FlowMatchingConfig and issubclass(config_cls, FlowMatchingConfig)
+    inherited = {f.name: f.default for f in fields(FlowMatchingConfig)} if field_method else {}
+    return {f.name: f.default for f in fields(config_cls)
+            if f.name not in TABLE_KNOBS and (f.name not in inherited or f.default != inherited[f.name])}
 
 
-MODEL_DEFAULTS = {"_df_defaults": DiscreteForcingConfig, "_fm_defaults": FlowMatchingConfig}  # conf/model nodes
+# conf/model nodes: the base of DF's and FM's presets, and each field method's own fields (its preset adds them)
+MODEL_DEFAULTS = {"_df_defaults": DiscreteForcingConfig, "_fm_defaults": FlowMatchingConfig, "_mip_defaults": MIPConfig,
+                  "_meanflow_defaults": MeanFlowConfig, "_shortcut_defaults": ShortcutConfig}
 
 
 def policy_config(cfg) -> DiscreteForcingConfig | FlowMatchingConfig:
     """The policy config a composed run config describes (``model.method`` df or fm); checks every value."""
     m = cfg.model
     kind = method(m.method).config_class()
-    top = {  # the paper's table knobs live at the top of the run config, not under model
-        "shared_layers": cfg.get("shared_layers"), "alpha": cfg.get("alpha"), "order": cfg.order.name,
-        "source": cfg.source.name, "train_source": cfg.get("train_source"), "branch_comm": cfg.comm.branch_comm,
-    }
+    top = {knob: OmegaConf.select(cfg, path) for knob, path in TABLE_KNOBS.items()}
     values = {f.name: top[f.name] if f.name in top else m.get(f.name, f.default) for f in fields(kind)}
     return kind(**values)

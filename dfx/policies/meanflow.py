@@ -16,34 +16,14 @@ The JVP runs attention through PyTorch's math kernel (the fused CPU kernel has n
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import torch
 
-from dfx.errors import require
 from dfx.methods import Method, register
 from dfx.models.context import LayerwiseContext
 from dfx.models.dit import TwoTimeFlowDiT
 from dfx.policies.base import NetworkPolicy
-from dfx.policies.configuration import FlowMatchingConfig
+from dfx.policies.configuration import MeanFlowConfig
 from dfx.policies.factory import build_network_policy
-
-
-@dataclass(frozen=True)
-class MeanFlowConfig(FlowMatchingConfig):
-    interval_fraction: float = 0.25  # model.interval_fraction: rows with r ≠ t (paper: 25%)
-    weight_power: float = 1.0        # model.weight_power: p of the adaptive weight (paper: 1)
-    weight_eps: float = 1.0e-3       # model.weight_eps: c of the adaptive weight
-    time_mu: float = -0.4            # model.time_mu / time_sigma: the logit-normal of (t, r) (paper's)
-    time_sigma: float = 1.0
-
-    def __post_init__(self) -> None:
-        super().__post_init__()
-        require(0.0 <= self.interval_fraction <= 1.0,
-                f"model.interval_fraction={self.interval_fraction!r} must be in [0, 1]")
-        require(self.weight_power >= 0 and self.weight_eps > 0,
-                f"model.weight_power={self.weight_power!r} must be >= 0 and model.weight_eps > 0")
-        require(self.time_sigma > 0, f"model.time_sigma={self.time_sigma!r} must be > 0")
 
 
 class MeanFlowPolicy(NetworkPolicy):

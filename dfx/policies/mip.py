@@ -15,26 +15,14 @@ parameters per path; no noise at sampling, so evaluation is deterministic.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import torch
 
-from dfx.errors import require
 from dfx.methods import Method, register
 from dfx.models.context import LayerwiseContext
 from dfx.models.dit import FlowMatchingDiT
 from dfx.policies.base import NetworkPolicy, masked_mean
-from dfx.policies.configuration import FlowMatchingConfig
+from dfx.policies.configuration import MIPConfig
 from dfx.policies.factory import build_network_policy
-
-
-@dataclass(frozen=True)
-class MIPConfig(FlowMatchingConfig):
-    t_star: float = 0.9  # model.t_star: the second pass's noise level is 1 − t*
-
-    def __post_init__(self) -> None:
-        super().__post_init__()
-        require(0.0 < self.t_star < 1.0, f"model.t_star={self.t_star!r} must be in (0, 1)")
 
 
 class MIPPolicy(NetworkPolicy):

@@ -1,7 +1,7 @@
 """Gaussian noise for one policy call, from one generator or from one generator per batch row.
 
 Evaluation passes one generator per running episode (keyed by task, evaluation index and call
-index, ``dfx.eval.closed_loop.episode_generators``), so an episode's noise never depends on which
+index, ``dfx.eval.rollout.episode_generator``), so an episode's noise never depends on which
 other episodes share its batch: two checkpoints evaluated on one layout see the same noise.
 """
 

@@ -15,31 +15,15 @@ Sampling with K steps: d = 1/K from τ = 1, ``x ← x − d·s(x, τ, d)``; dfx 
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import torch
 
-from dfx.errors import is_int, require
 from dfx.methods import Method, register
 from dfx.models.context import LayerwiseContext
 from dfx.models.dit import TwoTimeFlowDiT
 from dfx.policies.base import NetworkPolicy, masked_mean
-from dfx.policies.configuration import FlowMatchingConfig
+from dfx.policies.configuration import ShortcutConfig
 from dfx.policies.factory import build_network_policy
 from dfx.policies.schedules import sample_flow_time
-
-
-@dataclass(frozen=True)
-class ShortcutConfig(FlowMatchingConfig):
-    bootstrap_fraction: float = 0.25  # model.bootstrap_fraction: rows trained for self-consistency (paper: 1/4)
-    min_step_inverse: int = 128       # model.min_step_inverse: M, the finest step is 1/M (paper: 128)
-
-    def __post_init__(self) -> None:
-        super().__post_init__()
-        require(0.0 <= self.bootstrap_fraction < 1.0,
-                f"model.bootstrap_fraction={self.bootstrap_fraction!r} must be in [0, 1)")
-        m = self.min_step_inverse
-        require(is_int(m) and m >= 2 and m & (m - 1) == 0, f"model.min_step_inverse={m!r} must be a power of 2 >= 2")
 
 
 class ShortcutPolicy(NetworkPolicy):

@@ -69,7 +69,7 @@ def collect(runs: list[Run], eval_file: str | None = None, extra_evals: dict | N
                 "params_per_path": params.get("continuous_path", params.get("path")),
             }
             call_ms.setdefault((run.row, int(nfe)), []).append(ev["policy_call_ms"])
-            if "latency" in ev:  # an evaluation with latency charged (dfx.eval.closed_loop)
+            if "latency" in ev:  # an evaluation with latency charged (dfx.eval.records)
                 got = charged.setdefault((run.row, int(nfe)), {})
                 for key in ("latency_steps_mean", "held_share", "chunk_steps_mean"):
                     got.setdefault(key, []).append(float(ev.get(key, math.nan)))

@@ -2,7 +2,9 @@
 
 import torch
 
-from dfx.data.datamodule import ChunkDataModule, horizon_timestamps, materialize, open_dataset
+from dfx.data.chunks import materialize
+from dfx.data.datamodule import ChunkDataModule
+from dfx.data.datasets import horizon_timestamps, open_dataset
 
 
 def test_materialized_chunks_equal_lerobot_items(synthetic_root):

@@ -79,7 +79,7 @@ def test_bimodal_expert_goes_around_the_wall_on_both_sides():
 
 
 def test_bimodal_demos_show_each_layout_with_both_routes(tmp_path):
-    from dfx.data.datamodule import open_dataset
+    from dfx.data.datasets import open_dataset
     from dfx.data.demos import ensure_demos
     from tests.conftest import make_cfg
 

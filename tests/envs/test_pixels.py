@@ -87,7 +87,7 @@ def test_a_camera_encoder_on_a_suite_without_frames_is_refused():
 
 @pytest.mark.slow  # renders every demonstration and evaluation frame
 def test_a_pixel_suite_generates_trains_and_evaluates(tmp_path):
-    from dfx.data.datamodule import open_dataset
+    from dfx.data.datasets import open_dataset
     from dfx.eval.checkpoint_eval import evaluate_checkpoint
     from dfx.training.run import train
 

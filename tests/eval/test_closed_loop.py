@@ -7,7 +7,7 @@ import pytest
 import torch
 
 from dfx.eval.checkpoint_eval import evaluate_checkpoint
-from dfx.eval.closed_loop import rollout_batch
+from dfx.eval.rollout import RolloutSpec, rollout_batch
 from dfx.eval.spec import EvalSpec, Output
 from dfx.policies.checkpoint import CheckpointError
 from dfx.training.run import train
@@ -62,7 +62,7 @@ def test_evaluation_is_paired_and_deterministic(tiny_mw_checkpoint, tmp_path):
 def test_an_episodes_noise_does_not_depend_on_its_batch(tiny_mw_checkpoint, tmp_path):
     """Protocol 2: episode j draws its noise from (task, j, call), so batch size (which episodes share a
     call) changes nothing, and the record says which protocol made it."""
-    from dfx.eval.closed_loop import PROTOCOL
+    from dfx.eval.spec import PROTOCOL
 
     runs = [
         evaluate_checkpoint(
@@ -78,7 +78,7 @@ def test_an_episodes_noise_does_not_depend_on_its_batch(tiny_mw_checkpoint, tmp_
 
 
 def test_episode_generators_are_keyed_by_task_index_and_call():
-    from dfx.eval.closed_loop import episode_generator
+    from dfx.eval.rollout import episode_generator
     from dfx.policies.noise import randn
 
     draw = lambda *key: torch.randn(3, generator=episode_generator(*key))  # noqa: E731
@@ -112,7 +112,7 @@ def test_a_fault_fails_one_episode_and_the_others_go_on():
     from dfx.envs.metaworld_env import make_env
 
     envs = [make_env("reach-v3") for _ in range(2)]
-    results = rollout_batch(NaNPolicy(), envs, [1, 2], "reach", None, 16, None, [])
+    results = rollout_batch(NaNPolicy(), envs, [1, 2], RolloutSpec("reach", 16))
     assert results[0].fault and "non-finite" in results[0].fault and not results[0].success
     assert results[1].fault is None and results[1].steps == 16
 

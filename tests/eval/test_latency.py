@@ -5,8 +5,8 @@ import pytest
 import torch
 
 from dfx.errors import ConfigError
-from dfx.eval.closed_loop import rollout_batch
 from dfx.eval.latency import Latency, parse
+from dfx.eval.rollout import RolloutSpec, rollout_batch
 from dfx.eval.spec import EvalSpec
 
 PERIOD_MS = 12.5  # Meta-World at 80 Hz
@@ -44,8 +44,7 @@ class RecordingEnv:
 def rollout(latency_steps: int, max_steps: int = 24, mode: str = "sync"):
     envs = [RecordingEnv(), RecordingEnv()]
     latency = Latency(latency_steps * PERIOD_MS, "fm", 10, 80) if latency_steps is not None else None
-    results = rollout_batch(RecordingPolicy(), envs, [1, 2], "reach", 10, max_steps, None, [], latency=latency,
-                            mode=mode)
+    results = rollout_batch(RecordingPolicy(), envs, [1, 2], RolloutSpec("reach", max_steps, 10, latency, mode))
     return [env.executed for env in envs], results
 
 
@@ -121,7 +120,7 @@ def test_latency_none_gives_todays_results_on_a_real_env():
 
     def run(latency):
         envs = [make_env("reach-v3") for _ in range(2)]
-        out = rollout_batch(SteadyPolicy(), envs, [5, 6], "reach", 10, 24, None, [], latency=latency)
+        out = rollout_batch(SteadyPolicy(), envs, [5, 6], RolloutSpec("reach", 24, 10, latency))
         return [(r.success, r.steps, r.fault) for r in out], [e.data.qpos.copy() for e in envs]
 
     base, with_none, with_zero = run(None), run(Latency("none", "fm", 10, 80)), run(Latency(0, "fm", 10, 80))
@@ -200,9 +199,7 @@ class HorizonPolicy(RecordingPolicy):
 def run_one(delay: int, horizon: int, mode: str, max_steps: int):
     env = RecordingEnv()
     latency = Latency(delay * PERIOD_MS, "fm", 10, 80)
-    result = rollout_batch(
-        HorizonPolicy(horizon), [env], [1], "reach", 10, max_steps, None, [], latency=latency, mode=mode
-    )[0]
+    result = rollout_batch(HorizonPolicy(horizon), [env], [1], RolloutSpec("reach", max_steps, 10, latency, mode))[0]
     return env.executed, result
 
 

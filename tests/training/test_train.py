@@ -13,7 +13,8 @@ import pytest
 import torch
 
 from dfx.config import PROJECT_DIR
-from dfx.data.datamodule import ChunkDataModule, DatasetNotFoundError
+from dfx.data.datamodule import ChunkDataModule
+from dfx.data.datasets import DatasetNotFoundError
 from dfx.training.module import PolicyModule
 from dfx.training.run import dataset_root, train
 from tests.conftest import make_cfg, run_cli
@@ -96,7 +97,7 @@ def test_chunks_come_from_delta_timestamps_with_padding(synthetic_root):
 
 
 def test_train_val_split_is_by_episode_and_disjoint():
-    from dfx.data.datamodule import split_episodes
+    from dfx.data.sampling import split_episodes
 
     train, val = split_episodes(40, 0.1)
     assert len(val) == 4 and not set(train) & set(val) and sorted(train + val) == list(range(40))

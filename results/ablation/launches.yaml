@@ -48,3 +48,8 @@
   - - seed=1
     - task=twin
     - variant=c2c
+- time: '2026-12-24T17:06:37'
+  runs:
+  - - seed=1
+    - task=twin
+    - variant=no_guided_source

@@ -119,11 +119,11 @@ hydra:
     task:
     - seed=1
     - task=twin
-    - variant=c2c
+    - variant=no_guided_source
   job:
     name: train
     chdir: false
-    override_dirname: task=twin,variant=c2c
+    override_dirname: task=twin,variant=no_guided_source
     id: ???
     num: ???
     config_name: ablation
@@ -170,7 +170,7 @@ hydra:
     output_dir: ???
     choices:
       debug: null
-      variant: c2c
+      variant: no_guided_source
       launcher: null
       paths: default
       logger: tensorboard
@@ -178,9 +178,9 @@ hydra:
       callbacks: default
       data: lerobot
       task: twin
-      source: discrete_guided
+      source: gaussian
       comm: 'off'
-      order: c2c
+      order: d2c
       model: df_small
       hydra/env: default
       hydra/callbacks: null
@@ -224,11 +224,11 @@ model:
   scale: small
   name: df_small
 order:
-  name: c2c
+  name: d2c
 comm:
   branch_comm: false
 source:
-  name: discrete_guided
+  name: gaussian
 task:
   env: metaworld
   expert: bimodal

@@ -1,0 +1,331 @@
+hydra:
+  run:
+    dir: ${paths.output_dir}/runs/${dfx_run_name:${hydra.job.override_dirname}}/seed=${seed}
+  sweep:
+    dir: ${paths.output_dir}/sweeps/${hydra.job.config_name}
+    subdir: ${dfx_run_name:${hydra.job.override_dirname}}/seed=${seed}
+  launcher:
+    _target_: hydra._internal.core_plugins.basic_launcher.BasicLauncher
+  sweeper:
+    _target_: hydra._internal.core_plugins.basic_sweeper.BasicSweeper
+    max_batch_size: null
+    params:
+      seed: 0,1,2
+      task: twin,mt10,hard_mixed
+      model: lerobot_diffusion,lerobot_act
+  help:
+    app_name: python -m dfx.train
+    header: '${hydra.help.app_name} is powered by Hydra.
+
+      '
+    footer: 'Powered by Hydra (https://hydra.cc)
+
+      Use --hydra-help to view Hydra specific help
+
+      '
+    template: '${hydra.help.header}
+
+      == Configuration groups ==
+
+      Compose your configuration from those groups (group=option)
+
+
+      ${dfx_config_groups:}
+
+
+      == Config ==
+
+      Override anything in the config (foo.bar=value)
+
+
+      $CONFIG
+
+
+      ${hydra.help.footer}
+
+      '
+  hydra_help:
+    template: 'Hydra (${hydra.runtime.version})
+
+      See https://hydra.cc for more info.
+
+
+      == Flags ==
+
+      $FLAGS_HELP
+
+
+      == Configuration groups ==
+
+      Compose your configuration from those groups (For example, append hydra/job_logging=disabled
+      to command line)
+
+
+      $HYDRA_CONFIG_GROUPS
+
+
+      Use ''--cfg hydra'' to Show the Hydra config.
+
+      '
+    hydra_help: ???
+  hydra_logging:
+    version: 1
+    formatters:
+      simple:
+        format: '[%(asctime)s][HYDRA] %(message)s'
+    handlers:
+      console:
+        class: logging.StreamHandler
+        formatter: simple
+        stream: ext://sys.stdout
+    root:
+      level: INFO
+      handlers:
+      - console
+    loggers:
+      logging_example:
+        level: DEBUG
+    disable_existing_loggers: false
+  job_logging:
+    version: 1
+    formatters:
+      simple:
+        format: '[%(asctime)s][%(name)s][%(levelname)s] - %(message)s'
+    handlers:
+      console:
+        class: logging.StreamHandler
+        formatter: simple
+        stream: ext://sys.stdout
+      file:
+        class: logging.FileHandler
+        formatter: simple
+        filename: ${hydra.runtime.output_dir}/${hydra.job.name}.log
+        delay: true
+    root:
+      level: INFO
+      handlers:
+      - console
+      - file
+    disable_existing_loggers: false
+  env: {}
+  mode: MULTIRUN
+  searchpath: []
+  callbacks:
+    plan:
+      _target_: dfx.sweep.SweepPlan
+  output_subdir: null
+  overrides:
+    hydra: []
+    task:
+    - seed=0
+    - task=twin
+    - model=lerobot_diffusion
+  job:
+    name: train
+    chdir: false
+    override_dirname: model=lerobot_diffusion,task=twin
+    id: ???
+    num: ???
+    config_name: peers
+    env_set: {}
+    env_copy: []
+    config:
+      override_dirname:
+        kv_sep: '='
+        item_sep: ','
+        exclude_keys:
+        - seed
+        - ckpt_path
+        - launcher
+        - paths.output_dir
+        - paths.data_dir
+        - data.num_workers
+        - trainer.enable_progress_bar
+        - trainer.log_every_n_steps
+        - callbacks.checkpoint.every_n_train_steps
+        - trainer.val_check_interval
+        - eval.episodes_per_task
+        - eval.nfe
+        - eval.batch_size
+        - eval.latency
+        - eval.latency_mode
+        - eval.control_hz
+  runtime:
+    version: 1.3.8
+    version_base: '1.3'
+    cwd: /work/streams
+    config_sources:
+    - path: hydra.conf
+      schema: pkg
+      provider: hydra
+    - path: /work/streams/conf
+      schema: file
+      provider: main
+    - path: /work/streams/sweeps
+      schema: file
+      provider: command-line
+    - path: ''
+      schema: structured
+      provider: schema
+    output_dir: ???
+    choices:
+      debug: null
+      variant: null
+      launcher: null
+      paths: default
+      logger: tensorboard
+      trainer: cpu
+      callbacks: default
+      data: lerobot
+      task: twin
+      source: discrete_guided
+      comm: 'off'
+      order: d2c
+      model: lerobot_diffusion
+      hydra/env: default
+      hydra/callbacks: null
+      hydra/job_logging: default
+      hydra/hydra_logging: default
+      hydra/hydra_help: default
+      hydra/help: default
+      hydra/sweeper: basic
+      hydra/launcher: basic
+      hydra/output: default
+  verbose: false
+model:
+  name: lerobot_diffusion
+  method: diffusion
+  task_signal: onehot
+  eval_nfe:
+  - 10
+  - 2
+  lr: 0.0003
+  min_lr: 0.0
+  warmup_steps: 500
+  betas:
+  - 0.95
+  - 0.999
+  weight_decay: 1.0e-06
+  lerobot:
+    down_dims:
+    - 64
+    - 128
+    - 256
+    n_obs_steps: 1
+    noise_scheduler_type: DDIM
+    drop_n_last_frames: 0
+order:
+  name: d2c
+comm:
+  branch_comm: false
+source:
+  name: discrete_guided
+task:
+  env: metaworld
+  expert: bimodal
+  episodes_per_task: 100
+  state_dim: 39
+  agent_state_dim: 4
+  action_dim: 4
+  fps: 80
+  max_episode_steps: 500
+  name: twin
+  tasks:
+  - reach-twin-v3
+  env_options:
+    min_separation: 0.16
+data:
+  root: null
+  repo_id: null
+  image_key: null
+  horizon: 8
+  batch_size: 64
+  val_fraction: 0.1
+  num_workers: 0
+callbacks:
+  checkpoint:
+    _target_: lightning.pytorch.callbacks.ModelCheckpoint
+    dirpath: null
+    save_last: true
+    save_top_k: 0
+    every_n_train_steps: 250
+  progress:
+    _target_: dfx.training.callbacks.StepProgressBar
+    every_n_steps: ${trainer.log_every_n_steps}
+    enabled: ${trainer.enable_progress_bar}
+  step_timer:
+    _target_: dfx.training.callbacks.StepTimer
+  rank_consistency:
+    _target_: dfx.training.callbacks.RankConsistency
+  rank_seed:
+    _target_: dfx.training.callbacks.RankSeed
+    seed: ${seed}
+  rng_state:
+    _target_: dfx.training.callbacks.RngState
+trainer:
+  _target_: lightning.pytorch.Trainer
+  accelerator: cpu
+  devices: 1
+  num_nodes: 1
+  strategy: auto
+  precision: 32-true
+  max_steps: 3000
+  gradient_clip_val: 1.0
+  log_every_n_steps: 25
+  val_check_interval: 500
+  check_val_every_n_epoch: null
+  num_sanity_val_steps: 0
+  limit_val_batches: 16
+  enable_progress_bar: true
+  enable_model_summary: false
+logger:
+  _target_: lightning.pytorch.loggers.TensorBoardLogger
+  save_dir: null
+  name: tensorboard
+  version: ''
+  default_hp_metric: false
+paths:
+  project_dir: ${dfx_project_dir:}
+  data_dir: ${.project_dir}/data
+  output_dir: ${.project_dir}/outputs
+seed: 0
+shared_layers: ${oc.select:model.default_shared_layers,null}
+alpha: 0.3
+train_source: gt
+optim:
+  optimizer:
+    _target_: torch.optim.AdamW
+    _partial_: true
+    lr: ${model.lr}
+    betas: ${model.betas}
+    eps: 1.0e-08
+    weight_decay: ${model.weight_decay}
+  fused: auto
+  min_lr: ${model.min_lr}
+  warmup_steps: ${model.warmup_steps}
+eval:
+  episodes_per_task: 50
+  nfe: ${model.eval_nfe}
+  batch_size: 50
+  latency: none
+  latency_mode: sync
+  control_hz: null
+ckpt_path: last
+table:
+  include:
+  - main
+  - field_twin
+  - mode_candidates
+  include_rows:
+  - model=df_small
+  - model=fm_small
+  include_suites:
+  - twin
+  - mt10
+  - hard_mixed
+  delta_vs:
+    model=lerobot_diffusion: model=df_small@2
+    model=lerobot_act: model=df_small@2
+    model=fm_small: model=df_small@2
+  title: 'Peers: LeRobot policies vs DF (success rate, mean over seeds, 95% CI; Δ
+    vs DF@2)'

@@ -44,14 +44,58 @@ def edges() -> dict[str, set[str]]:
 # Packages by floor: a package imports only packages of lower floors (and the top-level modules of dfx/).
 FLOORS = {"dfx.models": 1, "dfx.envs": 1, "dfx.data": 2, "dfx.policies": 2, "dfx.eval": 3, "dfx.report": 4,
           "dfx.timing": 4, "dfx.training": 5}
-# Imports of dfx inside a function body, each with why it cannot sit at the module's top. Entry points (CLI)
-# are exempt by rule: they import the library once their arguments are parsed, so that --help and a bad
-# argument answer before torch is imported.
+# Imports of dfx inside a function body, each with why it cannot sit at the module's top. A command (dfx.cli)
+# may defer by rule what pulls in a heavy package at import time (HEAVY: torch, Lightning, ...), so that
+# --help and a bad argument answer before torch is imported; everything else sits at its top.
 DEFERRED = {
     ("dfx.errors", "dfx.methods"): "dfx.methods imports dfx.errors: report_errors loads the plugins when called",
     ("dfx.eval.checkpoint_eval", "dfx.eval.chunk_paths"): "matplotlib: only the chunk-paths figure draws",
     ("dfx.eval.diagnostics", "dfx.data.datamodule"): "Lightning: only the chunk figures read the validation split",
 }
+
+
+HEAVY = {"torch", "lightning", "lerobot", "matplotlib", "mujoco", "metaworld", "gymnasium", "transformers",
+         "torchdata", "datasets", "pandas", "scipy"}
+
+
+def top_level_imports(path: Path) -> set[str]:
+    """What importing ``path`` imports (its module-level imports; ``from a import b``: a, and a.b)."""
+    out = set()
+    for node in ast.parse(path.read_text()).body:
+        if isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
+            out |= {node.module} | {f"{node.module}.{a.name}" for a in node.names}
+        elif isinstance(node, ast.Import):
+            out |= {a.name for a in node.names}
+    return out
+
+
+def heavy_at_import(module: str, modules: dict[str, Path]) -> bool:
+    """Whether importing ``module`` imports a HEAVY package, through dfx's module-level imports."""
+    seen, todo = set(), [module]
+    while todo:
+        name = todo.pop()
+        if name in seen or name not in modules:
+            continue
+        seen.add(name)
+        for target in top_level_imports(modules[name]):
+            if target.split(".")[0] in HEAVY:
+                return True
+            todo.append(target)
+    return False
+
+
+def light_deferred_imports(path: Path, modules: dict[str, Path]) -> set[str]:
+    """A command's function-body imports of dfx modules that import nothing heavy: they belong at its top."""
+    light = set()
+    for func in ast.walk(ast.parse(path.read_text())):
+        if not isinstance(func, (ast.FunctionDef, ast.AsyncFunctionDef)):
+            continue
+        for node in ast.walk(func):
+            if isinstance(node, ast.ImportFrom) and node.level == 0 and (node.module or "").split(".")[0] == "dfx":
+                targets = [node.module, *(f"{node.module}.{a.name}" for a in node.names)]  # a name may be a module
+                if not any(heavy_at_import(t, modules) for t in targets):
+                    light.add(node.module)
+    return light
 
 
 def package_of(module: str) -> str | None:
@@ -97,6 +141,18 @@ def test_packages_import_only_lower_floors_and_library_imports_sit_at_the_top():
     assert not problems, "\n".join(problems)
     live = {(module_name(p), t) for p in DFX.rglob("*.py") for t in deferred_imports(ast.parse(p.read_text()))}
     assert set(DEFERRED) <= live, f"DEFERRED lists imports that are gone: {set(DEFERRED) - live}"
+
+
+def test_a_command_defers_only_the_imports_that_bring_in_a_heavy_package(tmp_path):
+    modules = {module_name(p).removesuffix(".__init__"): p for p in DFX.rglob("*.py")}
+    assert heavy_at_import("dfx.training.run", modules) and not heavy_at_import("dfx.rundir", modules)
+    command = tmp_path / "command.py"
+    command.write_text("def main():\n    from dfx.rundir import RunDir\n    from dfx.training.run import train\n"
+                       "    from dfx.timing import costs\n")
+    assert light_deferred_imports(command, modules) == {"dfx.rundir"}  # timing.costs imports torch
+    light = {f"{module_name(p)} imports {t} inside a function: it imports nothing heavy, move it to the top"
+             for p in (DFX / "cli").glob("*.py") for t in light_deferred_imports(p, modules)}
+    assert not light, "\n".join(sorted(light))
 
 
 def test_the_layer_check_catches_an_upward_import_made_inside_a_function():

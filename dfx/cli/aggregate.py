@@ -25,7 +25,9 @@ from dfx.report.cells import (
     same_row_columns,
     unmatched_references,
 )
+from dfx.report.diagnoses import diagnosis_lines
 from dfx.report.plots import nfe_plot, scaling_plot
+from dfx.report.qualify import qualify_lines, rule_text
 from dfx.report.runs import (
     check_sweep_folder,
     checked_extra_eval,
@@ -37,7 +39,9 @@ from dfx.report.runs import (
     sweep_runs,
     sweep_table_spec,
 )
+from dfx.report.standing import ACROSS_TEXT, STANDING_TEXT, standing_lines
 from dfx.report.tables import to_latex, to_markdown, to_task_markdown
+from dfx.report.verdict import holm_line, verdict_lines
 from dfx.rundir import has_json, read_json
 
 
@@ -123,23 +127,19 @@ def aggregate(
     if spec.get("bench"):  # batch-1 latency per call, measured by `python -m dfx.bench mode=calls`
         add_bench_column(table, frame, spec["bench"], problems)
     verdicts = None
-    from dfx.report.verdict import holm_line
 
     family = holm_line(paired, list(paired)) if paired else None
     if spec.get("paper") and paired and not vs_eval_file:
-        from dfx.report.verdict import verdict_lines
 
         verdicts = verdict_lines(spec["paper"], paired, suites, lambda name: row_key(name, frame),
                                  spec.get("paper_source", ""))
     qualified = None
     if spec.get("qualify") and paired and not vs_eval_file:  # a candidate suite's rule (dfx/report/qualify.py)
-        from dfx.report.qualify import qualify_lines, rule_text
 
         qualified = [*qualify_lines(spec["qualify"], paired, suites, lambda name: row_key(name, frame)), "",
                      rule_text(spec["qualify"], spec.get("delta_vs") or "the reference row")]
     standing = None
     if spec.get("standing") and paired and not vs_eval_file:  # the reading: dfx/report/standing.py
-        from dfx.report.standing import STANDING_TEXT, standing_lines
 
         standing = standing_lines(paired, refs, suites)
         if spec.get("standing_vs"):  # more readings, against rows the cells' Δ are not taken against
@@ -149,7 +149,6 @@ def aggregate(
             standing += [*standing_lines(also, more, suites), *(["", family_also] if family_also else [])]
         standing += ["", STANDING_TEXT]
     if spec.get("across") and paired and not vs_eval_file:  # differences between settings of one knob
-        from dfx.report.standing import ACROSS_TEXT, STANDING_TEXT, standing_lines
 
         more = reference_keys(spec["across"], frame)
         problems += unmatched_references("across", spec["across"], frame)
@@ -170,7 +169,6 @@ def aggregate(
     md = to_markdown(table, suites, spec["title"], problems, paired, refs, verdicts, reference,
                      notes, family, qualified, standing)
     if not eval_file and not vs_eval_file:  # how each row fails, where its runs were diagnosed
-        from dfx.report.diagnoses import diagnosis_lines
 
         diagnosis = diagnosis_lines([r for r in runs if r.done])
         md += "\n" + "\n".join(diagnosis) + "\n" if diagnosis else ""

@@ -23,6 +23,7 @@ from dfx.errors import ConfigError, report_errors
 from dfx.methods import method
 from dfx.models.context import LayerwiseContext
 from dfx.report.render import markdown_table
+from dfx.threads import choose_threads
 from dfx.timing.harness import Case, Timer, percentiles, run_bench, settings_for
 from dfx.timing.twins import build_pair
 
@@ -61,8 +62,6 @@ def ratios(rows: list[dict], setting: str) -> str:
 @report_errors
 def main(argv: list[str] | None = None) -> None:
     from omegaconf import open_dict
-
-    from dfx.threads import choose_threads
 
     print(f"[dfx.bench] {choose_threads(apply=True)[1]}", flush=True)  # before any torch work
     args = list(sys.argv[1:] if argv is None else argv)

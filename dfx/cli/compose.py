@@ -8,6 +8,7 @@ import sys
 from omegaconf import DictConfig, OmegaConf
 
 from dfx.config import CONF_DIR, compose_config, compose_sweep  # noqa: F401 - compose_sweep re-exported
+from dfx.errors import ConfigError
 
 
 def compose_cli(config_name: str, argv: list[str] | None = None) -> DictConfig:
@@ -27,7 +28,6 @@ def compose_cli(config_name: str, argv: list[str] | None = None) -> DictConfig:
     refuse_added_keys(args, config_name)
     missing = sorted(OmegaConf.missing_keys(cfg))
     if missing:
-        from dfx.errors import ConfigError
 
         raise ConfigError(
             f"{', '.join(missing)} {'is' if len(missing) == 1 else 'are'} required: python -m dfx.{config_name} "
@@ -56,8 +56,6 @@ def refuse_added_keys(args: list[str], config_name: str) -> None:
     reads (``+nfee=1``): refused, naming the nearest keys. (Inside a mapping it has, e.g. ``+calls_nfe.x``, a
     new entry is read.)"""
     import difflib
-
-    from dfx.errors import ConfigError
 
     added = [a for a in args if a.startswith("+") and not a.startswith("++") and "=" in a]
     if not added:

@@ -24,7 +24,7 @@ import argparse
 
 import numpy as np
 
-from dfx.eval.paired import bootstrap_interval
+from dfx.eval.paired import LOPSIDED_RULE, bootstrap_interval, lopsided
 
 SCENARIOS = {"episode noise only": 0.0, "small": 0.02, "moderate": 0.04, "large": 0.08, "very large": 0.16,
              "extreme": 0.30}
@@ -84,8 +84,6 @@ def skewed_coverage(seeds: int, method_sd: float, reps: int, rng, **skew) -> dic
     """The t interval's coverage of the expected Δ, overall and split by the lopsided flag."""
     from scipy import stats
 
-    from dfx.eval.paired import lopsided
-
     truth = true_delta(rng, method_sd, **skew)
     per_seed = simulate(rng, reps, seeds, method_sd, **skew).mean(axis=(2, 3))
     mean, se = per_seed.mean(1), per_seed.std(1, ddof=1) / np.sqrt(seeds)
@@ -136,7 +134,6 @@ def main(argv: list[str] | None = None) -> None:
                     else "— | —")
             print(f"| {name} ({100 * sd:.0f} pt) | {seeds} | {100 * c['spread']:.1f} | {100 * c['t']:.1f}% | "
                   f"{100 * (1 - c['t']):.1f}% | {boot} |")
-    from dfx.eval.paired import LOPSIDED_RULE
 
     print(f"\n#### Skewed per-seed Δ: coverage of the expected Δ ({args.reps} replications)\n")
     print(f"Flag ({LOPSIDED_RULE}): how often it fires, and the t interval's coverage when it does and when it "

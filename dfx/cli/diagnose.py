@@ -12,10 +12,14 @@ from __future__ import annotations
 import logging
 from pathlib import Path
 
+from dfx.atomic import write_json
 from dfx.cli.compose import compose_cli
 from dfx.config import ConfigError, checked_nfes, to_plain
 from dfx.errors import report_errors
+from dfx.methods import method
 from dfx.rundir import RunDir, has_json, read_json
+
+log = logging.getLogger("dfx.diagnose")
 
 DIAGNOSE = "diagnose.json"
 
@@ -24,7 +28,6 @@ def diagnose(run: Path, nfe=None, episodes_per_task: int | None = None, batch_si
              rollouts: bool = True, chunks: bool = True, val_batches: int = 8, root: Path | None = None,
              out: Path | None = None, overwrite: bool = False) -> dict:
     """The figures of ``dfx.eval.diagnostics`` for ``run`` at each NFE, written to ``out``."""
-    from dfx.atomic import write_json
     from dfx.eval.diagnostics import chunk_figures, validation_batches
     from dfx.eval.diagnostics import rollouts as replay
     from dfx.policies.checkpoint import load_policy
@@ -52,6 +55,10 @@ def diagnose(run: Path, nfe=None, episodes_per_task: int | None = None, batch_si
         for n in nfes:
             by_nfe[str(n)]["rollouts"] = replay(policy, cfg, n, episodes, batch_size or cfg.eval.batch_size,
                                                 results["by_nfe"].get(str(n)))
+    if chunks and method(cfg.model.method).peer:  # a LeRobot policy samples inside LeRobot: no context to sample from
+        log.info("chunk figures skipped: model.method=%s is a LeRobot peer (they need dfx's encoder and sampler)",
+                 cfg.model.method)
+        chunks = False
     if chunks:
         figures = chunk_figures(policy, validation_batches(cfg, root, val_batches), nfes)
         for n in nfes:

@@ -7,15 +7,14 @@ with the same settings; a dataset left half-written by a killed run is rebuilt).
 from __future__ import annotations
 
 from dfx.cli.compose import compose_cli
+from dfx.data.demos import ensure_demos
+from dfx.data.writer import read_manifest
 from dfx.errors import report_errors
 
 
 @report_errors
 def main(argv: list[str] | None = None) -> None:
     import logging
-
-    from dfx.data.demos import ensure_demos
-    from dfx.data.writer import read_manifest
 
     logging.basicConfig(level=logging.INFO, format="[%(name)s] %(message)s")
     cfg = compose_cli("generate", argv)

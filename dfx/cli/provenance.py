@@ -21,13 +21,12 @@ from dfx.run_environment import (  # noqa: F401 - the library half, re-exported 
     record_commit,
     record_environment,
 )
+from dfx.rundir import RunDir, has_json, read_json
 
 
 def outcome_lines(a, b) -> list[str]:
     """How two runs' outcomes compare: each final loss both record, and per NFE both evaluated the success
     rates and the paired episodes (task, evaluation seed) whose success differs."""
-    from dfx.rundir import has_json, read_json
-
     lines = []
     finals = [(r.read_metrics() if r.metrics_path.is_file() else {}).get("final") or {} for r in (a, b)]
     for key in sorted(finals[0].keys() & finals[1].keys()):
@@ -48,8 +47,6 @@ def outcome_lines(a, b) -> list[str]:
 
 
 def main(argv: list[str] | None = None) -> None:
-    from dfx.rundir import RunDir
-
     args = sys.argv[1:] if argv is None else argv
     if len(args) != 2:
         raise SystemExit("usage: python -m dfx.provenance RUN_A RUN_B  (two run directories)")

@@ -23,8 +23,10 @@ from pathlib import Path
 
 import yaml
 
-from dfx.config import PROJECT_DIR
+from dfx.config import PROJECT_DIR, compose_sweep, validate_train_config
 from dfx.errors import ConfigError, report_errors
+from dfx.run_identity import trained_otherwise
+from dfx.rundir import RunDir, staged
 
 PYTHON = ".venv/bin/python"
 
@@ -50,8 +52,6 @@ def grid(name: str, overrides: list[str]) -> list[list[str]]:
 
 def finished_runs(sweep_dir: Path) -> dict:
     """The finished runs under ``sweep_dir`` by ``run_key`` (the ``done`` marker training skips a run by)."""
-    from dfx.rundir import RunDir, staged
-
     runs = [RunDir(h.parent) for h in sweep_dir.rglob(".hydra") if not staged(h)]
     finished = {}
     for run in runs:
@@ -76,8 +76,6 @@ def shape(cfg) -> tuple:
 def recorded_hours(results_dir: Path) -> dict[tuple, list[float]]:
     """:func:`shape` → the hours of each record under ``results_dir`` (metrics.json's ``train_wall_s`` and,
     where recorded, ``eval_wall_s``; resumed runs left out, their clock started at the resume)."""
-    from dfx.rundir import RunDir
-
     hours = defaultdict(list)
     for metrics in sorted(Path(results_dir).glob("*/**/metrics.json")):
         run = RunDir(metrics.parent)
@@ -119,9 +117,6 @@ def queued(name: str, overrides: list[str], sweeps_dir: Path,
     """(``dfx.train`` command, its composed config) per run of the grid neither finished in
     ``sweeps_dir/<name>`` nor recorded, trained as the sweep trains it now, in ``results_dir/<name>``; and
     the grid's size."""
-    from dfx.config import compose_sweep, validate_train_config
-    from dfx.run_identity import trained_otherwise
-
     finished = finished_runs(sweeps_dir / name)
     recorded = finished_runs(results_dir / name) if results_dir is not None else {}
     lines, combos = [], grid(name, overrides)

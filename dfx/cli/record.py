@@ -27,9 +27,24 @@ import gzip
 import shutil
 from pathlib import Path
 
+from dfx.atomic import check_writable, write_bytes, write_text
 from dfx.config import PROJECT_DIR
 from dfx.errors import ConfigError, report_errors
-from dfx.rundir import COMMIT, CONFIG, DONE, ENVIRONMENT, LAUNCHES, METRICS, MULTIRUN, OVERRIDES, RESULTS, RunDir
+from dfx.locks import path_lock
+from dfx.run_environment import git_commit
+from dfx.rundir import (
+    COMMIT,
+    CONFIG,
+    DONE,
+    ENVIRONMENT,
+    LAUNCHES,
+    METRICS,
+    MULTIRUN,
+    OVERRIDES,
+    RESULTS,
+    RunDir,
+    read_launches,
+)
 
 PLAIN = (OVERRIDES, CONFIG, METRICS, ENVIRONMENT, DONE)
 
@@ -37,8 +52,6 @@ PLAIN = (OVERRIDES, CONFIG, METRICS, ENVIRONMENT, DONE)
 def commit_of(run: RunDir) -> str | None:
     """The run's commit.txt, else the commit its project folder is at now (runs trained before commit.txt)."""
     import yaml
-
-    from dfx.run_environment import git_commit
 
     if (run.path / COMMIT).is_file():
         return (run.path / COMMIT).read_text().strip()
@@ -50,8 +63,6 @@ def commit_of(run: RunDir) -> str | None:
 
 
 def write_gz(source: Path, target: Path) -> None:
-    from dfx.atomic import write_bytes
-
     # mtime=0: the same source gives the same bytes, so an unchanged record is no change in git
     write_bytes(target, gzip.compress(source.read_bytes(), mtime=0))
 
@@ -59,8 +70,6 @@ def write_gz(source: Path, target: Path) -> None:
 def record_run(run: RunDir, target: Path) -> None:
     """The run's record assembled beside ``target`` and renamed into place, ``done`` last: a record killed at
     any point leaves the old record (or none) or the whole new one, never a ``done`` without its files."""
-    from dfx.atomic import write_text
-
     restore_interrupted(target)
     partial, old = target.with_name(f".partial-{target.name}"), target.with_name(f".old-{target.name}")
     if partial.exists():
@@ -113,8 +122,6 @@ def record_sweep(sweep: Path, to: Path) -> tuple[list[Path], list[Path]]:
     if not (sweep / MULTIRUN).is_file():
         raise ConfigError(f"{sweep} is not a sweep folder (no {MULTIRUN}): record e.g. outputs/sweeps/main")
     target_sweep = Path(to) / sweep.name
-    from dfx.atomic import check_writable
-    from dfx.locks import path_lock
 
     check_writable(target_sweep, "dfx.record --to")
     # two records into one folder at once: one after the other, so each merges the other's launches
@@ -125,9 +132,7 @@ def record_sweep(sweep: Path, to: Path) -> tuple[list[Path], list[Path]]:
 def copy_sweep(sweep: Path, target_sweep: Path) -> tuple[list[Path], list[Path]]:
     import yaml
 
-    from dfx.atomic import write_bytes, write_text
     from dfx.report.runs import launched_config_name
-    from dfx.rundir import read_launches
 
     if (target_sweep / MULTIRUN).is_file():  # the folder holds another sweep's records under this name?
         theirs, ours = launched_config_name(target_sweep), launched_config_name(sweep)

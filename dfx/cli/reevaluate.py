@@ -18,15 +18,15 @@ from omegaconf import OmegaConf
 from dfx.cli.compose import compose_cli
 from dfx.config import checked_nfes, to_plain
 from dfx.errors import ConfigError, report_errors
-from dfx.eval.latency import DEFAULT_MODE
+from dfx.eval.latency import DEFAULT_MODE, check_mode
+from dfx.eval.spec import EvalSpec, Output, latency_tag
+from dfx.methods import method as entry
 from dfx.rundir import RunDir
 
 log = logging.getLogger("dfx.reevaluate")
 
 
 def results_name(latency, name: str | None, latency_mode: str = DEFAULT_MODE, control_hz=None) -> str:
-    from dfx.eval.spec import latency_tag
-
     if name:
         return name
     return "latency_none" if latency in (None, "none") else f"latency_{latency_tag(latency, latency_mode, control_hz)}"
@@ -65,7 +65,6 @@ def own_nfes(nfe, method: str) -> list[int] | None:
     if nfe is None:
         return None
     wanted = [nfe] if isinstance(nfe, int) else list(nfe)
-    from dfx.methods import method as entry
 
     fixed = entry(method).own_nfes or entry(method).fixed_nfes
     if fixed:
@@ -84,8 +83,6 @@ def reevaluate(sweep: Path, latency=None, nfe=None, episodes_per_task: int | Non
     (a table's ``extra_eval``, e.g. DF@1, 3 and 5) the settings every run is evaluated at."""
     from dfx.eval.checkpoint_eval import describe_settings, evaluate_checkpoint, evaluation_settings
     from dfx.eval.closed_loop import nfe_list
-    from dfx.eval.latency import check_mode
-    from dfx.eval.spec import EvalSpec, Output
 
     check_mode(latency_mode, control_hz)  # before any file name or rollout is made of them
     plan, conflicts = [], []

@@ -15,9 +15,13 @@ import os
 import tempfile
 from pathlib import Path
 
+from dfx.atomic import write_text
 from dfx.config import PROJECT_DIR
 from dfx.errors import report_errors
-from dfx.rundir import COMMIT, MULTIRUN, staged
+from dfx.report.render import markdown_table
+from dfx.report.standing import survives_holm
+from dfx.report.verdict import show_claim, verdict
+from dfx.rundir import COMMIT, MULTIRUN, RESULTS, has_json, staged
 
 ORDER = ("main", "ablation", "shared_layers", "alpha", "df_steps", "scaling", "peers", "peer_tuning", "latency")
 HEADER = """# dfx — measured results
@@ -55,8 +59,6 @@ def pct(x: float) -> str:
 def glance_rows(name: str, details: dict) -> list[list[str]]:
     """One line per (paper claim, suite) of a sweep: the paper's Δ, dfx's, its seeds and the verdict."""
     from dfx.report.cells import row_key
-    from dfx.report.standing import survives_holm
-    from dfx.report.verdict import show_claim, verdict
 
     holds = survives_holm(details["paired"])  # over the table's comparisons, as its Holm line
     rows = []
@@ -131,7 +133,6 @@ def evaluations_sections(sweep: Path, tmp: Path, spec: dict) -> str:
     episode by episode). Files not recorded yet are named."""
     from dfx.cli.aggregate import aggregate
     from dfx.report.runs import sweep_runs
-    from dfx.rundir import RESULTS, has_json
 
     text, runs = "", sweep_runs(sweep, spec) if spec.get("evaluations") else []
     for heading, eval_file in (spec.get("evaluations") or {}).items():
@@ -152,7 +153,6 @@ def numerics_section(path: Path) -> str | None:
 
     if not path.is_file():
         return None
-    from dfx.report.render import markdown_table
 
     n = json.loads(path.read_text())
     rows = []
@@ -181,8 +181,6 @@ def render_page(root: Path) -> str:
 
 
 def _render(root: Path) -> str:
-    from dfx.report.render import markdown_table
-
     sections, glance = [], []
     with tempfile.TemporaryDirectory() as tmp:
         for sweep in recorded_sweeps(root):
@@ -231,7 +229,6 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--results", type=Path, default=Path("results"), help="records folder (default results/)")
     parser.add_argument("--out", type=Path, default=Path("RESULTS.md"))
     args = parser.parse_args(argv)
-    from dfx.atomic import write_text
 
     write_text(args.out, render_page(args.results))
     print(f"wrote {args.out} from {args.results}/")

@@ -15,9 +15,12 @@ import numpy as np
 import torch
 
 from dfx.cli.compose import compose_cli
-from dfx.errors import report_errors
+from dfx.errors import CheckpointError, report_errors
 from dfx.eval.stats import bootstrap_ci
 from dfx.eval.structure_metrics import direction_similarity, normalized_path, shape_error
+from dfx.methods import baseline, proposed
+from dfx.report.render import markdown_table
+from dfx.rundir import RunDir
 
 
 def sample_chunks(cfg, tasks: int = 5, per_task: int = 40, seed: int = 0):
@@ -131,8 +134,6 @@ def trajectories_figure(gt: np.ndarray, preds: dict[str, np.ndarray], n: int = 4
 
 
 def markdown(rows: list[dict]) -> str:
-    from dfx.report.render import markdown_table
-
     cells = [
         [r["name"], str(r["nfe"]), f"{r['dir_sim']:.3f} [{r['dir_sim_lo']:.3f}, {r['dir_sim_hi']:.3f}]",
          f"{r['shape_err']:.4f} [{r['shape_err_lo']:.4f}, {r['shape_err_hi']:.4f}]"]
@@ -145,14 +146,11 @@ def markdown(rows: list[dict]) -> str:
 def main(argv: list[str] | None = None) -> None:
     from torch.utils.tensorboard import SummaryWriter
 
-    from dfx.errors import CheckpointError
     from dfx.policies.checkpoint import load_policy
-    from dfx.rundir import RunDir
 
     args = compose_cli("structure", argv)
     df, cfg = load_policy(args.ckpt)
     fm, fm_cfg = load_policy(args.baseline)
-    from dfx.methods import baseline, proposed
 
     if df.method != proposed().name or fm.method != baseline().name:
         raise CheckpointError(

@@ -19,8 +19,12 @@ import hydra
 from hydra.core.hydra_config import HydraConfig
 from omegaconf import DictConfig
 
+from dfx.atomic import write_text
 from dfx.config import CONF_DIR, check_overrides, to_plain, validate_train_config
 from dfx.errors import BusyError, report_errors
+from dfx.eval.spec import EvalSpec, Output
+from dfx.locks import path_lock
+from dfx.run_identity import trained_otherwise
 from dfx.rundir import LOCK, RunDir
 
 log = logging.getLogger("dfx.train")
@@ -58,8 +62,6 @@ def write_hydra_files(cfg: DictConfig, run_dir: Path) -> None:
     ``hydra.output_subdir: null`` so that Hydra writes nothing before the run's lock is held)."""
     from omegaconf import OmegaConf
 
-    from dfx.atomic import write_text
-
     hydra_cfg = HydraConfig.get()
     folder = run_dir / ".hydra"
     write_text(folder / "config.yaml", OmegaConf.to_yaml(cfg))
@@ -94,7 +96,6 @@ def run(cfg: DictConfig, run_dir: Path) -> None:
     if record.done:
         metrics = record.read_metrics()
         print(f"already finished (delete {run_dir} to run it again):\n{summary_table(metrics)}")
-        from dfx.run_identity import trained_otherwise
 
         differ = trained_otherwise(cfg, record.config_path, skip=("eval",))  # eval: unapplied_eval_settings
         if differ:  # e.g. a preset's lr changed since: tables list the run as stale until it is trained again
@@ -110,7 +111,6 @@ def run(cfg: DictConfig, run_dir: Path) -> None:
     if cfg.task.env is not None and cfg.eval.episodes_per_task > 0:
         from dfx.eval.checkpoint_eval import evaluate_checkpoint
         from dfx.eval.records import without_episode_details
-        from dfx.eval.spec import EvalSpec, Output
 
         started = time.time()
         # run_state: training has just ended in this process, which holds the run's lock
@@ -126,7 +126,6 @@ def run(cfg: DictConfig, run_dir: Path) -> None:
 @hydra.main(config_path=CONF_DIR, config_name="train", version_base="1.3")
 @report_errors
 def main(cfg: DictConfig) -> None:
-    from dfx.locks import path_lock
     from dfx.training.run import launcher_rank
 
     run_dir = Path(HydraConfig.get().runtime.output_dir)

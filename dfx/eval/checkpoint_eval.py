@@ -1,4 +1,5 @@
-"""Evaluate a checkpoint: closed-loop rollouts → a results file, TensorBoard scalars and a chunk figure.
+"""Evaluate a checkpoint: closed-loop rollouts → a results file, TensorBoard scalars and a chunk figure
+(``dfx.eval.chunk_paths``).
 
 The library behind ``python -m dfx.evaluate`` (and the end-of-training evaluation of ``dfx.train``,
 and ``dfx.reevaluate``). The training run's own record is ``<run dir>/results.json``; a re-evaluation
@@ -10,78 +11,19 @@ from __future__ import annotations
 import logging
 from pathlib import Path
 
-import numpy as np
-import torch
 from omegaconf import OmegaConf
 
 from dfx.atomic import check_writable, write_json
 from dfx.config import checked_nfes, to_plain
-from dfx.data.datasets import joined_state, open_dataset
-from dfx.data.demos import default_root, demo_settings
-from dfx.data.root import hub_dataset
 from dfx.errors import CheckpointError, ConfigError
 from dfx.eval.closed_loop import evaluate_policy, nfe_list
 from dfx.eval.latency import parse
-from dfx.eval.spec import EvalSpec, Output
+from dfx.eval.spec import EvalSpec, Output, camera_of
 from dfx.locks import path_lock
 from dfx.policies.checkpoint import check_compatible, load_policy
 from dfx.rundir import RunDir
 
 log = logging.getLogger("dfx.evaluate")
-
-
-def camera_of(task_cfg) -> tuple[int, str]:
-    """(size, camera) of a suite's frames: ``task.image_size`` and ``task.camera`` (Meta-World's corner)."""
-    if not task_cfg.get("image_size"):
-        raise ConfigError(f"the policy reads camera frames, but task={task_cfg.name} has no task.image_size: "
-                          "evaluate it on the pixel suite it was trained on")
-    return int(task_cfg.image_size), str(task_cfg.get("camera") or "corner")
-
-
-def demo_chunks(cfg, n: int = 6, seed: int = 0):
-    """A few demonstration chunks (states, actions, instructions) of the checkpoint's dataset, or None."""
-    if cfg.data.get("repo_id"):  # the hub dataset it trained on, in LeRobot's cache since then
-        try:
-            root = hub_dataset(str(cfg.data.repo_id))
-        except ConfigError as err:  # the figure is an extra: never a reason to fail an evaluation
-            log.info("skipping the chunk figure: %s", err)
-            return None
-    else:
-        root = Path(cfg.data.root) if cfg.data.root else default_root(cfg.paths.data_dir, demo_settings(cfg.task))
-    try:
-        meta = open_dataset(root).meta
-    except FileNotFoundError:
-        log.info("no dataset at %s: skipping the chunk figure", root)
-        return None
-    ds = open_dataset(root, {"action": [i / meta.fps for i in range(cfg.data.horizon)]})
-    items = []
-    for i in np.random.default_rng(seed).permutation(len(ds)):  # whole chunks only (no padding)
-        item = joined_state(ds[int(i)])
-        if not item["action_is_pad"].any():
-            items.append(item)
-        if len(items) == n:
-            break
-    return (  # (n, S) and (n, H, D) even for 1-dim features (LeRobot returns those flat)
-        torch.stack([it["observation.state"] for it in items]).reshape(len(items), -1),
-        torch.stack([it["action"] for it in items]).reshape(len(items), cfg.data.horizon, -1),
-        [it["task"] for it in items],
-    )
-
-
-def chunk_figure(policy, cfg, nfes: list[int]):
-    from dfx.eval.chunk_paths import chunk_paths_figure
-
-    if policy.image_keys:  # its chunks need their frames; the figure shows state-only policies
-        return None
-    chunks = demo_chunks(cfg)
-    if chunks is None:
-        return None
-    state, actions, tasks = chunks
-    preds = {}
-    for n in nfes:
-        g = torch.Generator().manual_seed(0)
-        preds[f"{policy.method}@{n}"] = policy.predict_chunk(state, tasks, nfe=n, generator=g).numpy()
-    return chunk_paths_figure(actions.numpy(), preds, titles=[t[:40] for t in tasks])
 
 
 def log_to_tensorboard(log_dir: Path, results: dict, step: int, figure=None) -> None:
@@ -207,5 +149,7 @@ def evaluate_checkpoint(ckpt, spec: EvalSpec | None = None, task_cfg=None, outpu
         write_json(out, results)
     log.info("wrote %s", out)
     if output.tensorboard and Path(ckpt).is_file():  # a LeRobot checkpoint folder has no dfx TensorBoard run
+        from dfx.eval.chunk_paths import chunk_figure  # matplotlib: only the figure draws
+
         log_to_tensorboard(record.path / "tensorboard", results, step or 0, chunk_figure(policy, cfg, nfes))
     return results

@@ -1,12 +1,24 @@
-"""Figures a researcher looks at: predicted vs demonstrated end-effector paths of action chunks."""
+"""Figures a researcher looks at: predicted vs demonstrated end-effector paths of action chunks, on a few
+demonstrated chunks of the checkpoint's own dataset."""
 
 from __future__ import annotations
 
 import matplotlib
 
 matplotlib.use("Agg")  # headless: figures go to files and TensorBoard
+import logging  # noqa: E402
+from pathlib import Path  # noqa: E402
+
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+import torch  # noqa: E402
+
+from dfx.data.datasets import joined_state, open_dataset  # noqa: E402
+from dfx.data.demos import default_root, demo_settings  # noqa: E402
+from dfx.data.root import hub_dataset  # noqa: E402
+from dfx.errors import ConfigError  # noqa: E402
+
+log = logging.getLogger("dfx.evaluate")
 
 
 def end_effector_path(actions: np.ndarray) -> np.ndarray:
@@ -46,3 +58,48 @@ def chunk_paths_figure(
     fig.suptitle("end-effector path of an action chunk (x-y, action units)", fontsize=9)
     fig.tight_layout()
     return fig
+
+
+def demo_chunks(cfg, n: int = 6, seed: int = 0):
+    """A few demonstration chunks (states, actions, instructions) of the checkpoint's dataset, or None."""
+    if cfg.data.get("repo_id"):  # the hub dataset it trained on, in LeRobot's cache since then
+        try:
+            root = hub_dataset(str(cfg.data.repo_id))
+        except ConfigError as err:  # the figure is an extra: never a reason to fail an evaluation
+            log.info("skipping the chunk figure: %s", err)
+            return None
+    else:
+        root = Path(cfg.data.root) if cfg.data.root else default_root(cfg.paths.data_dir, demo_settings(cfg.task))
+    try:
+        meta = open_dataset(root).meta
+    except FileNotFoundError:
+        log.info("no dataset at %s: skipping the chunk figure", root)
+        return None
+    ds = open_dataset(root, {"action": [i / meta.fps for i in range(cfg.data.horizon)]})
+    items = []
+    for i in np.random.default_rng(seed).permutation(len(ds)):  # whole chunks only (no padding)
+        item = joined_state(ds[int(i)])
+        if not item["action_is_pad"].any():
+            items.append(item)
+        if len(items) == n:
+            break
+    return (  # (n, S) and (n, H, D) even for 1-dim features (LeRobot returns those flat)
+        torch.stack([it["observation.state"] for it in items]).reshape(len(items), -1),
+        torch.stack([it["action"] for it in items]).reshape(len(items), cfg.data.horizon, -1),
+        [it["task"] for it in items],
+    )
+
+
+def chunk_figure(policy, cfg, nfes: list[int]):
+    """The checkpoint's chunks at each NFE against a few demonstrated ones (TensorBoard's eval/chunk_paths)."""
+    if policy.image_keys:  # its chunks need their frames; the figure shows state-only policies
+        return None
+    chunks = demo_chunks(cfg)
+    if chunks is None:
+        return None
+    state, actions, tasks = chunks
+    preds = {}
+    for n in nfes:
+        g = torch.Generator().manual_seed(0)
+        preds[f"{policy.method}@{n}"] = policy.predict_chunk(state, tasks, nfe=n, generator=g).numpy()
+    return chunk_paths_figure(actions.numpy(), preds, titles=[t[:40] for t in tasks])

@@ -31,8 +31,8 @@ from dfx.data.root import dataset_root
 from dfx.envs.adapter import adapter
 from dfx.envs.moving_goal import MOVING_TASKS
 from dfx.envs.twin_goal import TWIN_TASKS, position_between
-from dfx.eval.checkpoint_eval import camera_of
 from dfx.eval.rollout import RolloutSpec, rollout_batch
+from dfx.eval.spec import camera_of
 from dfx.methods import method as entry
 from dfx.policies.discrete_forcing import DiscreteForcingPolicy
 

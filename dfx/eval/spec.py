@@ -95,3 +95,11 @@ class Output:
     unfinished: bool = False       # evaluate the checkpoint of a run still training (a file named by its step)
     tensorboard: bool = True       # log the scalars and the chunk figure into the run's TensorBoard
     run_state: str | None = None   # the run's state when the caller knows it (dfx.train's own evaluation)
+
+
+def camera_of(task_cfg) -> tuple[int, str]:
+    """(size, camera) of a suite's frames: ``task.image_size`` and ``task.camera`` (Meta-World's corner)."""
+    if not task_cfg.get("image_size"):
+        raise ConfigError(f"the policy reads camera frames, but task={task_cfg.name} has no task.image_size: "
+                          "evaluate it on the pixel suite it was trained on")
+    return int(task_cfg.image_size), str(task_cfg.get("camera") or "corner")

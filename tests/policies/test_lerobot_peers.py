@@ -83,6 +83,11 @@ def test_peer_rolls_out_in_dfx_evaluator(tmp_path):
     assert task["episodes"] == 1 and 0 < task["episodes_detail"][0]["steps"] <= 16
     bad = run_main("dfx.evaluate", f"ckpt={ckpt}", "nfe=2", check=False)
     assert bad.returncode == 1 and "ACT predicts a chunk in one pass" in bad.stdout + bad.stderr
+    # dfx.diagnose replays a peer's episodes; its chunk figures (dfx's encoder and sampler) are skipped, not a crash
+    from dfx.cli.diagnose import diagnose
+
+    d = diagnose(tmp_path / "run", nfe=1, episodes_per_task=1, out=tmp_path / "diagnose.json")
+    assert d["by_nfe"]["1"]["rollouts"]["episodes"] == 1 and "chunks" not in d["by_nfe"]["1"]
 
 
 def test_bench_times_a_peer_next_to_df(tmp_path):

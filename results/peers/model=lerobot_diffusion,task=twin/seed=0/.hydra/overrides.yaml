@@ -1,0 +1,3 @@
+- seed=0
+- task=twin
+- model=lerobot_diffusion

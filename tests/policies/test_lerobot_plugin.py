@@ -162,3 +162,97 @@ def test_an_env_whose_features_cannot_feed_the_checkpoint_is_named_not_a_tensor_
         policy.predict_action_chunk({"observation.state": torch.zeros(1, 4), "task": task})
     with pytest.raises(ValueError, match="observation.state has 14 dims here, the policy was trained on 4"):
         policy.predict_action_chunk({"observation.state": torch.zeros(1, 14), "task": task})
+
+
+def camera_policy(cameras: dict[str, tuple], **fields):
+    from lerobot.configs.types import FeatureType, PolicyFeature
+    from lerobot_policy_dfx.configuration_dfx import DfxDiscreteForcingConfig
+    from lerobot_policy_dfx.modeling_dfx import DfxDiscreteForcingPolicy
+
+    config = DfxDiscreteForcingConfig(model="df_tiny", device="cpu", image_size=16, **fields)
+    config.input_features = {"observation.state": PolicyFeature(type=FeatureType.STATE, shape=(4,)),
+                             **{k: PolicyFeature(type=FeatureType.VISUAL, shape=s) for k, s in cameras.items()}}
+    config.output_features = {"action": PolicyFeature(type=FeatureType.ACTION, shape=(4,))}
+    return DfxDiscreteForcingPolicy(config)
+
+
+def test_a_camera_dataset_trains_the_plugin_through_dfxs_camera_encoder():
+    """LeRobot's camera features (observation.images.*): the named one feeds dfx's state_image encoder at the
+    config's size (frames of another size are resized as dfx resizes a dataset's); the loss reaches the camera
+    stem; an env without that camera, or two cameras and none named, is one clear error."""
+    policy = camera_policy({"observation.images.top": (3, 24, 24)})
+    assert policy.dfx.image_keys == ["observation.image"]
+    batch = {"observation.state": torch.zeros(3, 4), "observation.images.top": torch.rand(3, 3, 24, 24),
+             "action": torch.rand(3, 8, 4) * 2 - 1, "action_is_pad": torch.zeros(3, 8, dtype=torch.bool),
+             "task": ["reach the goal"] * 3}
+    loss, _ = policy.forward(batch)
+    loss.backward()
+    stem = [p for name, p in policy.dfx.named_parameters() if "cameras" in name]
+    assert stem and any(p.grad is not None and p.grad.abs().sum() > 0 for p in stem)
+    g = torch.Generator().manual_seed(0)
+    chunk = policy.predict_action_chunk({k: v for k, v in batch.items() if k != "action"}, generator=g)
+    assert chunk.shape == (3, 8, 4)
+    other = policy.predict_action_chunk({**batch, "observation.images.top": torch.rand(3, 3, 16, 16)})
+    assert not torch.equal(chunk, other)  # the frames matter
+    with pytest.raises(ValueError, match="trained on camera observation.images.top, which the batch"):
+        policy.predict_action_chunk({"observation.state": torch.zeros(1, 4), "task": ["reach the goal"]})
+    with pytest.raises(ValueError, match="2 cameras .* --policy.image_key"):
+        camera_policy({"observation.images.top": (3, 16, 16), "observation.images.wrist": (3, 16, 16)})
+    two = camera_policy({"observation.images.top": (3, 16, 16), "observation.images.wrist": (3, 16, 16)},
+                        image_key="observation.images.wrist")
+    assert two.config.camera() == "observation.images.wrist"
+
+
+def write_metaworld_camera_dataset(root: Path, episodes: int = 3, steps: int = 12) -> Path:
+    """reach-v3 frames in the features LeRobot's Meta-World env gives a policy (observation.state = hand xyz +
+    gripper, observation.image), 32 × 32 here, from a crude policy steering the hand to the goal."""
+    import numpy as np
+    from lerobot.datasets.lerobot_dataset import LeRobotDataset
+
+    from dfx.envs.adapter import adapter
+
+    feats = {"observation.state": {"dtype": "float32", "shape": (4,), "names": None},
+             "observation.image": {"dtype": "image", "shape": (32, 32, 3), "names": ["height", "width", "channel"]},
+             "action": {"dtype": "float32", "shape": (4,), "names": None}}
+    sim = adapter("metaworld")
+    env = sim.make("reach-v3")
+    ds = LeRobotDataset.create("local/mw_cam", fps=80, features=feats, root=root, use_videos=False)
+    for i in range(episodes):
+        obs = sim.reset(env, sim.episode_seed("reach-v3", "demo", i))
+        for _ in range(steps):
+            action = np.r_[np.clip(10 * (obs[-3:] - obs[:3]), -1, 1), 0.0].astype(np.float32)
+            frame = sim.render(env, 32, "corner")
+            ds.add_frame({"observation.state": obs[:4].astype(np.float32), "observation.image": frame,
+                          "action": action, "task": sim.instruction("reach-v3")})
+            obs, *_ = env.step(action)
+        ds.save_episode()
+    ds.finalize()
+    sim.close(env)
+    return root
+
+
+@pytest.mark.slow  # a lerobot-train subprocess
+def test_lerobot_train_trains_the_plugin_on_camera_data_and_it_reads_the_metaworld_envs_frames(tmp_path):
+    """lerobot-train on a camera dataset in LeRobot's Meta-World features; the checkpoint then acts on frames of
+    the size that env renders (480 × 480, resized to the config's image_size), and names a missing camera."""
+    root = write_metaworld_camera_dataset(tmp_path / "mw_cam")
+    out = tmp_path / "lerobot"
+    env = {**os.environ, "HF_HUB_OFFLINE": "1", "HF_DATASETS_OFFLINE": "1", "WANDB_MODE": "disabled"}
+    proc = subprocess.run(
+        [str(Path(sys.executable).parent / "lerobot-train"), "--policy.type=dfx_df", "--policy.model=df_tiny",
+         "--policy.image_size=16", "--dataset.repo_id=local/mw_cam", f"--dataset.root={root}", "--steps=4",
+         "--batch_size=8", f"--output_dir={out}", "--save_freq=4", "--policy.push_to_hub=false",
+         "--wandb.enable=false", "--policy.device=cpu", "--num_workers=0", "--dataset.video_backend=pyav"],
+        capture_output=True, text=True, timeout=600, env=env,
+    )
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    import lerobot_policy_dfx  # noqa: F401 - registers the policy types
+    from lerobot.policies.factory import get_policy_class
+
+    policy = get_policy_class("dfx_df").from_pretrained(out / "checkpoints" / "last" / "pretrained_model")
+    assert policy.config.camera() == "observation.image" and policy.dfx.image_keys == ["observation.image"]
+    frames = {"observation.state": torch.zeros(2, 4), "observation.image": torch.rand(2, 3, 480, 480),
+              "task": ["reach the goal"] * 2}
+    assert policy.select_action(frames).shape == (2, 4)
+    with pytest.raises(ValueError, match="trained on camera observation.image, which the batch"):
+        policy.predict_action_chunk({"observation.state": torch.zeros(2, 4), "task": ["reach the goal"] * 2})

@@ -17,7 +17,10 @@ class DfxDiscreteForcingConfig(PreTrainedConfig):
 
     ``overrides`` are more dfx config overrides (``["shared_layers=2", "alpha=0.5"]``). The optimizer and
     schedule are the preset's (SPEC §4.6: AdamW, warm-up + cosine), read from dfx's config unless a field
-    is set; ``nfe`` is the sampling budget.
+    is set; ``nfe`` is the sampling budget. A dataset with cameras (``observation.images.*`` or
+    ``observation.image``): one of them (``image_key``; None: the only one) goes through dfx's camera encoder
+    (``state_image``, as ``df_small_pixels``), resized to ``image_size`` × ``image_size`` as dfx resizes a
+    dataset's frames; values stay in [0, 1], as dfx.train gives them (VISUAL: identity).
     """
 
     model: str = "df_small"
@@ -25,10 +28,12 @@ class DfxDiscreteForcingConfig(PreTrainedConfig):
     nfe: int | None = None  # None: the method's default (DF: 2; baseline: 10)
     horizon: int = 8  # H: actions per chunk (paper: 8)
     n_action_steps: int = 8  # actions executed from each chunk before replanning
+    image_key: str | None = None  # the camera feature the policy reads (None: the dataset's only one)
+    image_size: int = 64  # its frames' side for dfx's camera encoder (a multiple of 8)
     # LeRobot's processors normalize (dfx's policy then sees [-1, 1] values, its own normalizers identity)
     normalization_mapping: dict[str, NormalizationMode] = field(
         default_factory=lambda: {
-            "VISUAL": NormalizationMode.MEAN_STD,
+            "VISUAL": NormalizationMode.IDENTITY,
             "STATE": NormalizationMode.MIN_MAX,
             "ENV": NormalizationMode.MIN_MAX,
             "ACTION": NormalizationMode.MIN_MAX,
@@ -87,9 +92,20 @@ class DfxDiscreteForcingConfig(PreTrainedConfig):
     def validate_features(self) -> None:
         if self.robot_state_feature is None or self.action_feature is None:
             raise ValueError("dfx policies need observation.state and action features")
-        extra = [k for k, f in self.input_features.items() if f.type == FeatureType.VISUAL]
-        if extra:
-            raise ValueError(f"dfx's state encoder takes no images ({extra}); use a dfx VLM preset through dfx.train")
+        self.camera()
+
+    def camera(self) -> str | None:
+        """The camera feature the policy reads, or None (a state-only dataset)."""
+        cameras = sorted(k for k, f in self.input_features.items() if f.type == FeatureType.VISUAL)
+        if self.image_key is not None and self.image_key not in cameras:
+            raise ValueError(f"policy.image_key={self.image_key} is not a camera of the dataset: it has "
+                             f"{cameras or 'none'}")
+        if self.image_key is None and len(cameras) > 1:
+            raise ValueError(f"the dataset has {len(cameras)} cameras ({', '.join(cameras)}): choose the one dfx's "
+                             "camera encoder reads with --policy.image_key=<one of them>")
+        if self.image_size % 8:
+            raise ValueError(f"policy.image_size={self.image_size} must be a multiple of 8 (the encoder's stem)")
+        return self.image_key or (cameras[0] if cameras else None)
 
     @property
     def observation_delta_indices(self) -> None:

@@ -12,6 +12,7 @@ import torch
 from lerobot.policies.pretrained import PreTrainedPolicy
 from torch import Tensor
 
+from dfx.envs.frames import IMAGE, resize_item_frame
 from lerobot_policy_dfx.configuration_dfx import DfxDiscreteForcingConfig, DfxFlowMatchingConfig
 
 
@@ -30,6 +31,7 @@ def dfx_config(config: DfxDiscreteForcingConfig):
         f"task.state_dim={state_dim}",
         f"task.action_dim={action_dim}",
         f"data.horizon={config.horizon}",
+        *(["++model.encoder.type=state_image", f"++task.image_size={config.image_size}"] if config.camera() else []),
         *config.overrides,
     ]
     with initialize_config_dir(config_dir=CONF_DIR, version_base="1.3"):
@@ -47,7 +49,7 @@ class DfxDiscreteForcingPolicy(PreTrainedPolicy):
     """``forward`` (training loss), ``predict_action_chunk`` (H actions) and ``select_action`` (one action,
     from a queue refilled every ``n_action_steps``) over dfx's policy. Inputs: ``observation.state`` (and
     ``observation.environment_state`` where the dataset has it, joined after it, as dfx's data loader does),
-    ``task``."""
+    ``task``, and the camera the config names (``config.camera()``), as dfx's ``observation.image``."""
 
     config_class = DfxDiscreteForcingConfig
     name = "dfx_df"
@@ -89,16 +91,36 @@ class DfxDiscreteForcingPolicy(PreTrainedPolicy):
             state = torch.cat([state, batch["observation.environment_state"]], dim=-1)
         return state
 
+    def _images(self, batch: dict) -> dict[str, Tensor]:
+        """The camera's frames as dfx's ``observation.image``, float (B, 3, s, s) in [0, 1] at the config's
+        ``image_size`` (resized as dfx resizes a dataset's frames), or {} for a state-only policy."""
+        key = self.config.camera()
+        if key is None:
+            return {}
+        if key not in batch:
+            raise ValueError(f"the policy was trained on camera {key}, which the batch (the env's features) lacks: "
+                             "it cannot feed this checkpoint")
+        frames = batch[key]
+        if frames.ndim != 4 or frames.shape[1] != 3:
+            raise ValueError(f"{key} has shape {tuple(frames.shape)}: expected (batch, 3, height, width) frames")
+        size = self.config.image_size
+        if tuple(frames.shape[-2:]) != (size, size):
+            frames = torch.stack([resize_item_frame(f, size) for f in frames.detach().float().cpu()]).to(frames.device)
+        return {IMAGE: frames.float()}
+
     def forward(self, batch: dict[str, Tensor]) -> tuple[Tensor, dict]:
         state = self._state(batch)
-        loss, logs = self.dfx({**batch, "observation.state": state, "task": self._tasks(batch, len(state))})
+        inputs = {**batch, "observation.state": state, "task": self._tasks(batch, len(state)), **self._images(batch)}
+        loss, logs = self.dfx(inputs)
         return loss, {k: float(v) for k, v in logs.items()}
 
     @torch.no_grad()
     def predict_action_chunk(self, batch: dict[str, Tensor], **kwargs) -> Tensor:
         state = self._state(batch)
         generator = kwargs.get("generator")
-        return self.dfx.predict_chunk(state, self._tasks(batch, len(state)), nfe=self.config.nfe, generator=generator)
+        images = self._images(batch) or None
+        return self.dfx.predict_chunk(state, self._tasks(batch, len(state)), nfe=self.config.nfe, generator=generator,
+                                      images=images)
 
     @torch.no_grad()
     def select_action(self, batch: dict[str, Tensor], **kwargs) -> Tensor:

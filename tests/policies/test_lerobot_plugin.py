@@ -256,3 +256,59 @@ def test_lerobot_train_trains_the_plugin_on_camera_data_and_it_reads_the_metawor
     assert policy.select_action(frames).shape == (2, 4)
     with pytest.raises(ValueError, match="trained on camera observation.image, which the batch"):
         policy.predict_action_chunk({"observation.state": torch.zeros(2, 4), "task": ["reach the goal"] * 2})
+
+
+def write_libero_camera_dataset(root: Path, episodes: int = 3, steps: int = 12) -> Path:
+    """Random frames, states and actions in the features of LeRobot's LIBERO datasets (8-dim state, the agent
+    view and the wrist camera, 7-dim action): what lerobot-train needs to build a policy for LeRobot's LIBERO env."""
+    import numpy as np
+    from lerobot.datasets.lerobot_dataset import LeRobotDataset
+
+    camera = {"dtype": "image", "shape": (32, 32, 3), "names": ["height", "width", "channel"]}
+    feats = {"observation.state": {"dtype": "float32", "shape": (8,), "names": None},
+             "observation.images.image": camera, "observation.images.image2": camera,
+             "action": {"dtype": "float32", "shape": (7,), "names": None}}
+    ds = LeRobotDataset.create("local/libero_cam", fps=20, features=feats, root=root, use_videos=False)
+    rng = np.random.default_rng(0)
+    for _ in range(episodes):
+        for _ in range(steps):
+            ds.add_frame({"observation.state": rng.normal(size=8).astype(np.float32),
+                          "observation.images.image": rng.integers(0, 255, (32, 32, 3), dtype=np.uint8),
+                          "observation.images.image2": rng.integers(0, 255, (32, 32, 3), dtype=np.uint8),
+                          "action": rng.uniform(-1, 1, 7).astype(np.float32),
+                          "task": "pick up the alphabet soup and place it in the basket"})
+        ds.save_episode()
+    ds.finalize()
+    return root
+
+
+@pytest.mark.slow  # lerobot-train and lerobot-eval subprocesses, a LIBERO scene built
+def test_lerobot_eval_runs_a_camera_trained_plugin_checkpoint_in_lerobots_libero_env_offline(tmp_path):
+    """Trained by lerobot-train on LIBERO-shaped camera data (the agent view chosen of two cameras), the checkpoint
+    runs in lerobot-eval's LIBERO env with the hub out of reach: the plugin points LIBERO at the installed assets."""
+    import json
+
+    root = write_libero_camera_dataset(tmp_path / "libero_cam")
+    out, evaluation = tmp_path / "lerobot", tmp_path / "eval"
+    env = {**os.environ, "HF_HUB_OFFLINE": "1", "HF_DATASETS_OFFLINE": "1", "WANDB_MODE": "disabled"}
+    bin_dir = Path(sys.executable).parent
+    train = subprocess.run(
+        [str(bin_dir / "lerobot-train"), "--policy.type=dfx_df", "--policy.model=df_tiny", "--policy.image_size=16",
+         "--policy.image_key=observation.images.image", "--dataset.repo_id=local/libero_cam", f"--dataset.root={root}",
+         "--steps=4", "--batch_size=8", f"--output_dir={out}", "--save_freq=4", "--policy.push_to_hub=false",
+         "--wandb.enable=false", "--policy.device=cpu", "--num_workers=0", "--dataset.video_backend=pyav"],
+        capture_output=True, text=True, timeout=600, env=env,
+    )
+    assert train.returncode == 0, train.stdout[-3000:] + train.stderr[-3000:]
+    proc = subprocess.run(
+        [str(bin_dir / "lerobot-eval"), f"--policy.path={out / 'checkpoints' / 'last' / 'pretrained_model'}",
+         "--env.type=libero", "--env.task=libero_object", "--env.task_ids=[0]", "--env.episode_length=5",
+         "--env.observation_height=64", "--env.observation_width=64", "--eval.n_episodes=1", "--eval.batch_size=1",
+         "--eval.use_async_envs=false", "--policy.device=cpu",
+         f"--output_dir={evaluation}"],
+        capture_output=True, text=True, timeout=600, env=env,
+    )
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    assert "Downloading" not in proc.stdout + proc.stderr
+    overall = json.loads((evaluation / "eval_info.json").read_text())["overall"]
+    assert overall["n_episodes"] == 1 and 0.0 <= overall["pc_success"] <= 100.0

@@ -6,6 +6,7 @@ normalize inputs and unnormalize actions, so the dfx policy's own normalizers ar
 
 from __future__ import annotations
 
+import sys
 from collections import deque
 
 import torch
@@ -60,6 +61,10 @@ class DfxDiscreteForcingPolicy(PreTrainedPolicy):
         self.config = config
         self.dfx = build_dfx_policy(config)
         self.reset()
+        if "libero.libero" in sys.modules:  # lerobot-eval in LeRobot's LIBERO env: its scenes from the installed
+            from dfx.envs.libero import require_assets  # assets (dfx.envs.libero), never the hub
+
+            require_assets()
 
     def get_optim_params(self):
         return self.dfx.parameters()

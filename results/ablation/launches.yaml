@@ -53,3 +53,8 @@
   - - seed=1
     - task=twin
     - variant=no_guided_source
+- time: '2026-12-24T17:11:24'
+  runs:
+  - - seed=1
+    - task=twin
+    - variant=no_one_step

@@ -119,11 +119,11 @@ hydra:
     task:
     - seed=1
     - task=twin
-    - variant=no_guided_source
+    - variant=no_one_step
   job:
     name: train
     chdir: false
-    override_dirname: task=twin,variant=no_guided_source
+    override_dirname: task=twin,variant=no_one_step
     id: ???
     num: ???
     config_name: ablation
@@ -170,7 +170,7 @@ hydra:
     output_dir: ???
     choices:
       debug: null
-      variant: no_guided_source
+      variant: no_one_step
       launcher: null
       paths: default
       logger: tensorboard
@@ -178,7 +178,7 @@ hydra:
       callbacks: default
       data: lerobot
       task: twin
-      source: gaussian
+      source: discrete_guided
       comm: 'off'
       order: d2c
       model: df_small
@@ -202,7 +202,7 @@ model:
   time_s: 0.999
   num_bins: 255
   w_vis: 0.0
-  lambda_1step: 0.5
+  lambda_1step: 0.0
   lambda_disc: 0.1
   p_1step: 1.0
   method: df
@@ -228,7 +228,7 @@ order:
 comm:
   branch_comm: false
 source:
-  name: gaussian
+  name: discrete_guided
 task:
   env: metaworld
   expert: bimodal

@@ -1,0 +1,3 @@
+- seed=1
+- task=twin
+- variant=no_one_step

@@ -198,7 +198,8 @@ def test_bad_numbers_are_one_clear_error(override, words):
 )
 def test_every_cli_answers_help_with_its_own_options(cli):
     proc = run_main(cli, "--help")
-    assert proc.returncode == 0 and "== Options" in proc.stdout and "error" not in proc.stdout.lower()[:200]
+    assert proc.returncode == 0 and "== Options" in proc.stdout and "error:" not in proc.stdout + proc.stderr
+    assert f"\n``python -m {cli}" in "\n" + proc.stdout, proc.stdout[:300]  # the command's own docstring
 
 
 @pytest.mark.parametrize("cli, key", [("dfx.evaluate", "ckpt"), ("dfx.reevaluate", "sweep")])

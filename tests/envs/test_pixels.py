@@ -113,16 +113,19 @@ def test_a_frame_size_the_camera_stem_cannot_take_is_refused():
         build_policy(make_cfg("model=df_small_pixels", "task=reach_pixels", "task.image_size=50"))
 
 
-def test_a_proprioceptive_camera_suites_policy_never_reads_the_goal_or_the_objects():
-    """reach_pixels_proprio: the policy's output moves with the hand's entries of the state and not at all
-    with the goal's (36-38) or the objects' (4-17): only the frame can tell it where the goal is."""
+@pytest.mark.parametrize("suite, task", [("reach_pixels_proprio", "reach-v3"), ("push_pixels_proprio", "push-v3")])
+def test_a_proprioceptive_camera_suites_policy_never_reads_the_goal_or_the_objects(suite, task):
+    """reach_pixels_proprio, push_pixels_proprio (the puck is not the goal): the policy's output moves with the
+    hand's entries of the state and not at all with the goal's (36-38) or the objects' (4-17): only the frame
+    can tell it where the goal (and the puck) are."""
     import torch
 
     from dfx.policies.factory import build_policy
     from tests.conftest import make_cfg
 
-    cfg = make_cfg("task=reach_pixels_proprio", "model=df_small_pixels")
+    cfg = make_cfg(f"task={suite}", "model=df_small_pixels")
     assert list(cfg.task.policy_state) == [0, 1, 2, 3, 18, 19, 20, 21] and cfg.task.image_size == 64
+    assert list(cfg.task.tasks) == [task]
     torch.manual_seed(0)
     policy = build_policy(cfg).eval()
     policy.fit_normalizers(-torch.ones(2, 39), torch.ones(2, 4))

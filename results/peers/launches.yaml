@@ -8,3 +8,23 @@
   - - seed=0
     - task=twin
     - model=lerobot_diffusion
+- time: '2026-12-24T17:32:51'
+  runs:
+  - - seed=1
+    - task=twin
+    - model=lerobot_act
+- time: '2026-12-24T17:35:44'
+  runs:
+  - - seed=1
+    - task=twin
+    - model=lerobot_diffusion
+- time: '2026-12-24T17:50:12'
+  runs:
+  - - seed=2
+    - task=twin
+    - model=lerobot_act
+- time: '2026-12-24T17:52:23'
+  runs:
+  - - seed=2
+    - task=twin
+    - model=lerobot_diffusion

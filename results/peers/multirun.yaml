@@ -117,7 +117,7 @@ hydra:
   overrides:
     hydra: []
     task:
-    - seed=0
+    - seed=2
     - task=twin
     - model=lerobot_diffusion
   job:
@@ -288,7 +288,7 @@ paths:
   project_dir: ${dfx_project_dir:}
   data_dir: ${.project_dir}/data
   output_dir: ${.project_dir}/outputs
-seed: 0
+seed: 2
 shared_layers: ${oc.select:model.default_shared_layers,null}
 alpha: 0.3
 train_source: gt

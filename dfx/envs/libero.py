@@ -168,6 +168,10 @@ def eef_state(robot_state: dict) -> np.ndarray:
                            gripper["qpos"]]).astype(np.float32)
 
 
+SETTLE_STEPS = 10  # no-op steps after a reset, as LeRobot's LiberoEnv (num_steps_wait): objects come to rest
+NO_OP = [0, 0, 0, 0, 0, 0, -1]
+
+
 class Libero:
     """One LIBERO task through LeRobot's env: ``reset(seed)`` starts from initial state ``seed``."""
 
@@ -194,6 +198,54 @@ class Libero:
         if camera not in CAMERAS:
             raise ConfigError(f"task.camera={camera!r}: LIBERO's cameras are {', '.join(CAMERAS)}")
         return resize_frame(self.obs["pixels"][CAMERAS[camera][1]][::-1, ::-1], size)  # turned as the datasets store it
+
+    def close(self) -> None:
+        self.env.close()
+
+
+class LiberoWithoutCameras:
+    """The same task, physics and reset as :class:`Libero` (LeRobot's: initial state ``seed``, 10 settling
+    no-op steps, relative control), built without cameras or an offscreen renderer: what a state suite and a
+    scripted expert need. A step costs ~7.5 ms against ~135 ms with LeRobot's two cameras (measured
+    2026-12-24 on LIBERO-Object's first task beside two training runs; a reset 2.3 s against 14-16 s)."""
+
+    def __init__(self, suite_name: str, task_id: int):
+        from lerobot.envs.libero import get_task_init_states
+        from libero.libero import get_libero_path
+        from libero.libero.envs.env_wrapper import ControlEnv
+
+        config, benchmark = lerobot_config(suite_name), suite(suite_name)
+        task = benchmark.get_task(task_id)
+        bddl = Path(get_libero_path("bddl_files")) / task.problem_folder / task.bddl_file
+        self.env = ControlEnv(bddl_file_name=str(bddl), control_freq=config.fps, has_renderer=False,
+                              has_offscreen_renderer=False, use_camera_obs=False)
+        self.init_states = get_task_init_states(benchmark, task_id)
+        self.use_delta = config.control_mode == "relative"
+        self.raw: dict | None = None
+
+    def state(self) -> np.ndarray:
+        r = self.raw
+        return eef_state({"eef": {"pos": r["robot0_eef_pos"], "quat": r["robot0_eef_quat"]},
+                          "gripper": {"qpos": r["robot0_gripper_qpos"]}})
+
+    def reset(self, seed: int) -> np.ndarray:
+        self.env.seed(seed)
+        self.env.reset()
+        self.raw = self.env.set_init_state(self.init_states[seed % len(self.init_states)])
+        for _ in range(SETTLE_STEPS):
+            self.raw, *_ = self.env.step(NO_OP)
+        for robot in self.env.robots:
+            robot.controller.use_delta = self.use_delta
+        return self.state()
+
+    def step(self, action):
+        self.raw, reward, done, info = self.env.step(np.asarray(action, dtype=np.float64))
+        success = bool(self.env.check_success())
+        return self.state(), reward, done or success, False, {**info, "success": success}
+
+    def render(self, size: int, camera: str) -> np.ndarray:
+        raise ConfigError("this LIBERO env was built without cameras (task.env_options.cameras=false): set "
+                          "cameras: true for a suite that reads frames")
 
     def close(self) -> None:
         self.env.close()
@@ -227,11 +279,17 @@ class LiberoAdapter(Simulator):
                               f"to at most {INIT_STATES}")
         return index
 
-    def make(self, task: str, options: dict | None = None) -> Libero:
+    def make(self, task: str, options: dict | None = None) -> Libero | LiberoWithoutCameras:
+        """``task.env_options``: ``cameras`` (default true: LeRobot's env with both cameras rendered each step;
+        false: no renderer at all, for suites that read no frames)."""
         self.check_tasks([task])
-        self.refuse_options(options)
+        options = dict(options or {})
+        cameras = options.pop("cameras", True)
+        if options or not isinstance(cameras, bool):
+            raise ConfigError(f"task.env_options={dict(options, cameras=cameras)}: task.env=libero takes only "
+                              "cameras: true | false")
         require_assets()
-        return Libero(*split_task(task))
+        return (Libero if cameras else LiberoWithoutCameras)(*split_task(task))
 
     def reset(self, env: Libero, seed: int) -> np.ndarray:
         return env.reset(seed)

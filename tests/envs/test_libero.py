@@ -183,3 +183,28 @@ def test_a_dataset_without_the_named_camera_is_one_clear_error(tmp_path):
     cfg = make_cfg("model=df_tiny", "task=libero_goal", f"data.root={root}", "data.image_key=observation.images.wrist")
     with pytest.raises(ValueError, match=r"no camera 'observation.images.wrist' \(data.image_key\).*images.image"):
         make_datamodule(cfg, root)
+
+
+def test_without_cameras_a_libero_task_steps_as_lerobots_env_does_and_renders_nothing(monkeypatch):
+    """task.env_options.cameras=false: the same initial state, settling and relative control as LeRobot's
+    env (the states agree step by step under the same actions), no renderer; a frame is refused by name."""
+    from dfx.errors import ConfigError
+
+    monkeypatch.setenv("HF_HUB_OFFLINE", "1")
+    sim = adapter()
+    rng = np.random.default_rng(0)
+    actions = [np.r_[rng.uniform(-0.5, 0.5, 6), 1.0].astype(np.float32) for _ in range(6)]
+    states = {}
+    for cameras in (True, False):
+        env = sim.make("libero_object_0", {"cameras": cameras})
+        try:
+            states[cameras] = [sim.reset(env, 3)] + [env.step(a)[0] for a in actions]
+            if not cameras:
+                with pytest.raises(ConfigError, match="built without cameras"):
+                    sim.render(env, 64, "agentview")
+        finally:
+            sim.close(env)
+    np.testing.assert_allclose(np.array(states[False]), np.array(states[True]), atol=1e-6)
+    assert not np.allclose(states[False][0], states[False][-1])  # the arm moved
+    with pytest.raises(ConfigError, match="takes only cameras: true | false"):
+        sim.make("libero_object_0", {"camera": False})

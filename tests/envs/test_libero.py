@@ -208,3 +208,24 @@ def test_without_cameras_a_libero_task_steps_as_lerobots_env_does_and_renders_no
     assert not np.allclose(states[False][0], states[False][-1])  # the arm moved
     with pytest.raises(ConfigError, match="takes only cameras: true | false"):
         sim.make("libero_object_0", {"camera": False})
+
+
+def test_the_scripted_pick_and_place_expert_puts_libero_objects_first_item_in_the_basket(monkeypatch):
+    """LIBERO-Object task 0 (the alphabet soup) from initial state 0, without cameras: the expert's phases
+    end in LIBERO's own success check, within the suite's 280 steps; its actions stay in LIBERO's ±1."""
+    from dfx.envs.libero_expert import PickAndPlace, expert_for, run_expert
+
+    monkeypatch.setenv("HF_HUB_OFFLINE", "1")
+    sim = adapter()
+    env = sim.make("libero_object_0", {"cameras": False})
+    try:
+        sim.reset(env, 0)
+        expert = expert_for(env)
+        assert (expert.target, expert.place) == ("alphabet_soup_1", "basket_1")
+        action = expert.act(env.raw)
+        assert action.shape == (7,) and np.all(np.abs(action) <= 1) and action[-1] == -1 and not expert.done
+        success, steps = run_expert(env, 0, 280)
+        assert success and steps < 280
+    finally:
+        sim.close(env)
+    assert PickAndPlace.PHASES[0] == "approach" and PickAndPlace.PHASES[-1] == "open"

@@ -21,3 +21,13 @@
   - - seed=0
     - task=twin
     - alpha=0.7
+- time: '2026-12-24T18:01:08'
+  runs:
+  - - seed=1
+    - task=twin
+    - alpha=0.15
+- time: '2026-12-24T18:21:29'
+  runs:
+  - - seed=1
+    - task=twin
+    - alpha=0.5

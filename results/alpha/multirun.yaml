@@ -117,13 +117,13 @@ hydra:
   overrides:
     hydra: []
     task:
-    - seed=0
+    - seed=1
     - task=twin
-    - alpha=0.7
+    - alpha=0.5
   job:
     name: train
     chdir: false
-    override_dirname: alpha=0.7,task=twin
+    override_dirname: alpha=0.5,task=twin
     id: ???
     num: ???
     config_name: alpha
@@ -193,25 +193,25 @@ hydra:
       hydra/output: default
   verbose: false
 model:
-  method: df
+  dim: 128
+  depth: 4
+  heads: 4
+  mlp_ratio: 4.0
+  interleave: true
   repeats: 2
+  time_s: 0.999
+  num_bins: 255
   w_vis: 0.0
   lambda_1step: 0.5
   lambda_disc: 0.1
   p_1step: 1.0
-  time_s: 0.999
-  num_bins: 255
-  mlp_ratio: 4.0
-  interleave: true
+  method: df
   eval_nfe:
   - 2
   betas:
   - 0.9
   - 0.95
   weight_decay: 1.0e-08
-  dim: 128
-  depth: 4
-  heads: 4
   default_shared_layers: 1
   encoder:
     dim: 128
@@ -297,9 +297,9 @@ paths:
   project_dir: ${dfx_project_dir:}
   data_dir: ${.project_dir}/data
   output_dir: ${.project_dir}/outputs
-seed: 0
+seed: 1
 shared_layers: ${oc.select:model.default_shared_layers,null}
-alpha: 0.7
+alpha: 0.5
 train_source: gt
 optim:
   optimizer:

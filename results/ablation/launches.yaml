@@ -58,3 +58,8 @@
   - - seed=1
     - task=twin
     - variant=no_one_step
+- time: '2026-12-24T17:59:00'
+  runs:
+  - - seed=1
+    - task=twin
+    - variant=predicted_source

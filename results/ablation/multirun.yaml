@@ -119,11 +119,11 @@ hydra:
     task:
     - seed=1
     - task=twin
-    - variant=no_one_step
+    - variant=predicted_source
   job:
     name: train
     chdir: false
-    override_dirname: task=twin,variant=no_one_step
+    override_dirname: task=twin,variant=predicted_source
     id: ???
     num: ???
     config_name: ablation
@@ -170,7 +170,7 @@ hydra:
     output_dir: ???
     choices:
       debug: null
-      variant: no_one_step
+      variant: predicted_source
       launcher: null
       paths: default
       logger: tensorboard
@@ -202,7 +202,7 @@ model:
   time_s: 0.999
   num_bins: 255
   w_vis: 0.0
-  lambda_1step: 0.0
+  lambda_1step: 0.5
   lambda_disc: 0.1
   p_1step: 1.0
   method: df
@@ -300,7 +300,7 @@ paths:
 seed: 1
 shared_layers: ${oc.select:model.default_shared_layers,null}
 alpha: 0.3
-train_source: gt
+train_source: predicted
 optim:
   optimizer:
     _target_: torch.optim.AdamW

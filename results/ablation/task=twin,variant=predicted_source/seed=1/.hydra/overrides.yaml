@@ -1,0 +1,3 @@
+- seed=1
+- task=twin
+- variant=predicted_source

@@ -31,3 +31,8 @@
   - - seed=1
     - task=twin
     - alpha=0.5
+- time: '2026-12-24T18:32:09'
+  runs:
+  - - seed=1
+    - task=twin
+    - alpha=0.7

@@ -119,11 +119,11 @@ hydra:
     task:
     - seed=1
     - task=twin
-    - alpha=0.5
+    - alpha=0.7
   job:
     name: train
     chdir: false
-    override_dirname: alpha=0.5,task=twin
+    override_dirname: alpha=0.7,task=twin
     id: ???
     num: ???
     config_name: alpha
@@ -299,7 +299,7 @@ paths:
   output_dir: ${.project_dir}/outputs
 seed: 1
 shared_layers: ${oc.select:model.default_shared_layers,null}
-alpha: 0.5
+alpha: 0.7
 train_source: gt
 optim:
   optimizer:

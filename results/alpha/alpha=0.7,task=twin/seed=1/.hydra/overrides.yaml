@@ -1,0 +1,3 @@
+- seed=1
+- task=twin
+- alpha=0.7

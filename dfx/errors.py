@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import functools
 import os
+import signal
 import sys
 
 
@@ -50,6 +51,15 @@ def is_user_error(err: BaseException) -> bool:
     return isinstance(err, (DfxError, HydraException))
 
 
+def exiting() -> None:
+    """The command process is about to exit with its status: a Ctrl-C now, during the interpreter's shutdown,
+    would replace that status with "killed by SIGINT" (-2). Only in a command's own process (``python -m
+    dfx.<name>``), never where a command runs inside another program (tests call ``main`` in process)."""
+    main = sys.modules.get("__main__")
+    if (getattr(getattr(main, "__spec__", None), "name", None) or "").startswith("dfx."):
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
 def report_errors(func):
     """Decorate a CLI entry point: a :class:`DfxError` becomes one line on stderr and exit status 1."""
 
@@ -64,11 +74,13 @@ def report_errors(func):
             # results files are written whole (dfx.atomic) and checkpoints by Lightning: nothing is half-written
             print("interrupted: nothing partial was written; run the same command again to start over "
                   "(training resumes from its last checkpoint)", file=sys.stderr, flush=True)
+            exiting()
             raise SystemExit(130) from None
         except Exception as err:
             if full_errors() or not is_user_error(err):
                 raise
             print(f"error: {err}", file=sys.stderr, flush=True)
+            exiting()
             raise SystemExit(1) from None
 
     return wrapper

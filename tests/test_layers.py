@@ -185,7 +185,8 @@ def test_the_package_root_holds_library_modules_and_one_shim_per_command():
             assert names == [(f"dfx.cli.{path.stem}", ["main"])], path
             assert len(tree.body) == 3, f"{path}: a shim holds its docstring, the import and the __main__ call"
         else:
-            assert '__name__ == "__main__"' not in path.read_text(), f"{path} is a command: move it to dfx/cli/, leave a shim"
+            command = '__name__ == "__main__"' in path.read_text()
+            assert not command, f"{path} is a command: move it to dfx/cli/ and leave a shim"
 
 
 def test_only_the_environment_adapters_import_a_simulator():

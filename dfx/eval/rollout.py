@@ -19,7 +19,7 @@ import torch
 
 from dfx.envs.adapter import DEFAULT_ENV, Simulator, adapter
 from dfx.eval.executors import executor
-from dfx.eval.latency import Latency
+from dfx.eval.latency import DEFAULT_MODE, Latency
 
 
 @dataclass
@@ -99,7 +99,7 @@ class RolloutSpec:
     max_steps: int
     nfe: int | None = None  # None: the policy's default
     latency: Latency | None = None
-    mode: str = "sync"
+    mode: str = DEFAULT_MODE
     sim: Simulator | None = None
     image: tuple[int, str] | None = None
 

@@ -59,6 +59,7 @@ class DfxDiscreteForcingPolicy(PreTrainedPolicy):
         super().__init__(config)
         config.validate_features()
         self.config = config
+        self.camera = config.camera()  # checked once here, read at every call
         self.dfx = build_dfx_policy(config)
         self.reset()
         if "libero.libero" in sys.modules:  # lerobot-eval in LeRobot's LIBERO env: its scenes from the installed
@@ -99,7 +100,7 @@ class DfxDiscreteForcingPolicy(PreTrainedPolicy):
     def _images(self, batch: dict) -> dict[str, Tensor]:
         """The camera's frames as dfx's ``observation.image``, float (B, 3, s, s) in [0, 1] at the config's
         ``image_size`` (resized as dfx resizes a dataset's frames), or {} for a state-only policy."""
-        key = self.config.camera()
+        key = self.camera
         if key is None:
             return {}
         if key not in batch:

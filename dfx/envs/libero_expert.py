@@ -11,7 +11,11 @@ The first object of the task's objects of interest is picked, the last is the ba
 
 Measured 2026-12-24 (initial states 0-4 of each LIBERO-Object task, without cameras, ~4 s an episode beside
 two training runs): 8 of the 10 tasks 5/5; the cream cheese (task 1) 2/5 (the flat box slips out of the
-grasp); the salad dressing (task 2) 0/5 (it is lifted, 7 cm, but not released into the basket). 42/50 in all.
+grasp); the salad dressing (task 2) 0/5 (it is lifted, 7 cm, but not released into the basket). 42/50 in all:
+
+    HF_HUB_OFFLINE=1 python -c "from dfx.envs.adapter import adapter; from dfx.envs.libero_expert import run_expert
+    sim = adapter('libero'); envs = [sim.make(f'libero_object_{i}', {'cameras': False}) for i in range(10)]
+    print([sum(run_expert(e, s, 280)[0] for s in range(5)) for e in envs])"
 """
 
 from __future__ import annotations

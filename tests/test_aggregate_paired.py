@@ -362,43 +362,50 @@ def test_delta_against_the_same_row_in_another_evaluation_file(tmp_path):
 def test_the_reading_says_where_the_reference_row_stands_against_each_row(tmp_path):
     sweep = tmp_path / "toy"
     write_multirun(sweep, "toy", {"delta_vs": "variant=ref", "title": "toy table", "standing": True})
-    for seed in range(3):  # per seed, against ref's 25 of 50: +4, -6 and 0 episodes
+    for seed, spread in zip(range(3), (0, 1, -1)):  # per seed, against ref's 25 of 50: +4, -6 and 0 episodes ± spread
         ref = [1] * 25 + [0] * 25
         write_run(sweep, "variant=ref", seed, {"a": ref})
-        write_run(sweep, "variant=up", seed, {"a": [1] * 29 + [0] * 21})
-        write_run(sweep, "variant=down", seed, {"a": [1] * 19 + [0] * 31})
+        write_run(sweep, "variant=up", seed, {"a": [1] * (29 + spread) + [0] * (21 - spread)})
+        write_run(sweep, "variant=down", seed, {"a": [1] * (19 + spread) + [0] * (31 - spread)})
         write_run(sweep, "variant=same", seed, {"a": ref})
+        write_run(sweep, "variant=agree", seed, {"a": [1] * 35 + [0] * 15})  # +10 episodes on every seed
     write_run(sweep, "variant=pilot", 0, {"a": [0] + [1] * 24 + [0] * 5 + [1] + [0] * 19})  # one seed: marked
     md = aggregate(sweep)["md"].read_text()
     line = next(x for x in md.split("#### Readings")[1].splitlines() if x.startswith("- toy"))
-    assert line.startswith("- toy: variant=ref@10 is **above** variant=down@10 (-12.0 [-12.0, -12.0]; Holm: holds); "
+    # per-seed Δ +8/+10/+6 and -12/-10/-14: mean ± t(2)·sd/√3 = ± 4.303 · 2/√3
+    assert line.startswith("- toy: variant=ref@10 is **above** variant=down@10 (-12.0 [-17.0, -7.0]; Holm: holds); "
                            "**not separated from** variant=pilot@10 (+0.0 [-")
-    assert line.endswith("], n=1), variant=same@10 (+0.0 [+0.0, +0.0]); **below** variant=up@10 (+8.0 [+8.0, +8.0]; "
-                         "Holm: holds).")
+    assert "], n=1), variant=same@10 (+0.0 [+0.0, +0.0]); **below** variant=up@10 (+8.0 [+3.0, +13.0]; Holm: holds)" in line
+    # seeds agreeing exactly (+20 three times): no zero-width t interval, the episode bootstrap, outside Holm
+    agree = line.split("variant=agree@10 (")[1]
+    assert agree.startswith("+20.0 [+") and agree.endswith("; Holm: untested (seeds agree exactly)).")
+    assert not agree.startswith("+20.0 [+20.0, +20.0]")
     spec = yaml.safe_load((sweep / "multirun.yaml").read_text())  # per-row references: one line per reference
     spec["table"]["delta_vs"] = {"variant=up": "variant=ref@10", "variant=down": "variant=same@10",
                                  "variant=pilot": "variant=same@10"}
     (sweep / "multirun.yaml").write_text(yaml.safe_dump(spec, sort_keys=False))  # lines in the order named
     lines = [x for x in aggregate(sweep)["md"].read_text().split("#### Readings")[1]
              .splitlines() if x.startswith("- toy")]
-    assert lines[0] == "- toy: variant=ref@10 is **below** variant=up@10 (+8.0 [+8.0, +8.0]; Holm: holds)."
-    assert lines[1].startswith("- toy: variant=same@10 is **above** variant=down@10 (-12.0 [-12.0, -12.0]; "
+    assert lines[0] == "- toy: variant=ref@10 is **below** variant=up@10 (+8.0 [+3.0, +13.0]; Holm: holds)."
+    assert lines[1].startswith("- toy: variant=same@10 is **above** variant=down@10 (-12.0 [-17.0, -7.0]; "
                                "Holm: holds); "
                                "**not separated from** variant=pilot@10 (+0.0 [-")
     assert len(lines) == 2
 
 
 def write_ref_up_down(sweep: Path, seeds: int, same: bool = False) -> None:
-    """Rows with the same successes at every seed: ref 25, up 29, down 19 (and same 25) of 50 episodes."""
+    """Successes of 50 episodes per seed: ref 25, up 29 (30 at seed 1, 28 at seed 2, so the seeds' Δ spread),
+    down 19 (and same 25)."""
     rows = {"variant=ref": 25, "variant=up": 29, "variant=down": 19} | ({"variant=same": 25} if same else {})
     for seed in range(seeds):
         for row, successes in rows.items():
+            successes += (0, 1, -1)[seed] if row == "variant=up" else 0
             write_run(sweep, row, seed, {"a": [1] * successes + [0] * (50 - successes)})
 
 
 def test_standing_vs_adds_readings_against_rows_the_cells_delta_is_not_taken_against(tmp_path):
     # The cells' Δ stay against ref; the reading adds where `up` stands against down and same (per seed, up
-    # has 4 and 10 more successes of 50: +8 and +20 points), with its own Holm line over those two.
+    # has 10 ± 1 and 4 ± 1 more successes of 50: +20 and +8 points ± 2), with its own Holm line over those two.
     sweep = tmp_path / "toy"
     write_multirun(sweep, "toy", {"delta_vs": "variant=ref", "title": "toy table", "standing": True,
                                   "standing_vs": {"variant=down": "variant=up@10", "variant=same": "variant=up@10"}})
@@ -407,8 +414,8 @@ def test_standing_vs_adds_readings_against_rows_the_cells_delta_is_not_taken_aga
     reading = md.split("#### Readings")[1]
     lines = [x for x in reading.splitlines() if x.startswith("- toy")]
     assert lines[0].startswith("- toy: variant=ref@10 is **above** variant=down@10 (-12.0")
-    assert lines[1] == ("- toy: variant=up@10 is **above** variant=down@10 (-20.0 [-20.0, -20.0]; Holm: holds), "
-                        "variant=same@10 (-8.0 [-8.0, -8.0]; Holm: holds).")
+    assert lines[1] == ("- toy: variant=up@10 is **above** variant=down@10 (-20.0 [-25.0, -15.0]; Holm: holds), "
+                        "variant=same@10 (-8.0 [-13.0, -3.0]; Holm: holds).")
     assert len(lines) == 2
     assert "Holm over the 2 comparisons of the readings the Δ columns do not show" in reading
     header = next(line for line in md.splitlines() if line.startswith("| run")).split(" | ")
@@ -525,7 +532,7 @@ def test_a_difference_between_settings_of_a_knob_is_read_as_their_paired_delta(t
     reading = md.split("#### Readings")[1]
     assert "Across a knob's settings" in reading
     lines = [x for x in reading.splitlines() if x.startswith("- toy")]
-    assert lines == ["- toy: variant=up@10 is **above** variant=down@10 (-20.0 [-20.0, -20.0]; Holm: holds)."]
+    assert lines == ["- toy: variant=up@10 is **above** variant=down@10 (-20.0 [-25.0, -15.0]; Holm: holds)."]
     assert "Holm over the 1 comparisons of the readings across settings" in reading
 
 
@@ -564,13 +571,21 @@ def test_an_evaluation_file_of_a_mid_training_checkpoint_is_left_out_and_named(t
 
 def test_a_gap_that_narrows_across_settings_is_read_as_a_paired_delta_of_the_delta(tmp_path):
     """table.gap_across: at setting a the row leads its reference by 4 of 50 episodes (+8 points) every seed,
-    at b by 1 (+2): b's gap minus a's is −6 [−6, −6], narrower."""
-    sweep = tmp_path / "toy"
+    at b by 1, 2 and 0 (+2 ± 2): b's gap minus a's is −6, −4, −8: −6 ± t(2)·2/√3 = [−11, −1], narrower. With
+    b's gap the same on every seed the seeds agree exactly: no zero-width interval, no separation."""
     gap = {"a": ["variant=da@10", "variant=fa@10"], "b": ["variant=db@10", "variant=fb@10"]}
-    write_multirun(sweep, "toy", {"title": "toy table", "gap_across": gap})
-    for seed in range(3):
-        for row, successes in {"variant=da": 29, "variant=fa": 25, "variant=db": 26, "variant=fb": 25}.items():
-            write_run(sweep, row, seed, {"a": [1] * successes + [0] * (50 - successes)})
-    reading = aggregate(sweep)["md"].read_text().split("Gaps across settings:")[1]
-    line = next(x for x in reading.splitlines() if x.startswith("- toy"))
-    assert line == "- toy: the gap at b (+2.0) minus the gap at a (+8.0): -6.0 [-6.0, -6.0] over 3 seeds, narrower."
+
+    def reading(name: str, spread: tuple) -> str:
+        sweep = tmp_path / name
+        write_multirun(sweep, "toy", {"title": "toy table", "gap_across": gap})
+        for seed in range(3):
+            for row, successes in {"variant=da": 29, "variant=fa": 25, "variant=db": 26 + spread[seed],
+                                   "variant=fb": 25}.items():
+                write_run(sweep, row, seed, {"a": [1] * successes + [0] * (50 - successes)})
+        text = aggregate(sweep)["md"].read_text().split("Gaps across settings:")[1]
+        return next(x for x in text.splitlines() if x.startswith("- toy"))
+
+    assert reading("spread", (0, 1, -1)) == ("- toy: the gap at b (+2.0) minus the gap at a (+8.0): -6.0 [-11.0, -1.0] "
+                                             "over 3 seeds, narrower.")
+    assert reading("agree", (0, 0, 0)) == ("- toy: the gap at b (+2.0) minus the gap at a (+8.0): -6.0 over 3 seeds, "
+                                           "the seeds agree exactly, so no t interval: not separated.")

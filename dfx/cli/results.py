@@ -19,7 +19,7 @@ from dfx.atomic import write_text
 from dfx.config import PROJECT_DIR
 from dfx.errors import report_errors
 from dfx.report.render import markdown_table
-from dfx.report.standing import survives_holm
+from dfx.report.standing import holm_status, survives_holm
 from dfx.report.verdict import show_claim, verdict
 from dfx.rundir import COMMIT, MULTIRUN, RESULTS, has_json, staged
 
@@ -69,8 +69,7 @@ def glance_rows(name: str, details: dict) -> list[list[str]]:
             if p is None or math.isnan(p.delta):
                 continue
             lo, hi = p.ci
-            holm = ("—" if lo <= 0 <= hi else "untested (1 seed)" if p.seeds < 2
-                    else "holds" if holds.get((*key, suite)) else "lost")
+            holm = "—" if lo <= 0 <= hi else holm_status(p, holds.get((*key, suite), False))
             rows.append([name, claim_name, suite, show_claim(claim), f"{pct(p.delta)} [{pct(lo)}, {pct(hi)}]",
                          str(p.seeds), verdict(claim, p) + (" (provisional)" if p.seeds < 3 else ""), holm])
     return rows

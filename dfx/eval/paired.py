@@ -12,8 +12,11 @@ in the row is paired with the same episode of seed s in the reference.
   bootstrap used before (seeds, then episodes) covered 75-90% where seeds disagree: at 3 seeds its seed
   stage cannot reach beyond the three values. ``python -m dfx.bench mode=coverage`` measures both.
   One seed: no seed-to-seed spread, so the interval is the episode bootstrap of that seed alone
-  (``episodes_only``), which tables mark as provisional.
-- ``p_value``: two-sided one-sample t-test of Δ_s = 0 (for Holm's family-wise correction per table).
+  (``episodes_only``), which tables mark as provisional. Seeds whose Δ_s agree exactly (two seeds both
+  at −2 points, as counts out of 50 episodes can) give the t interval zero width, a claim of certainty
+  the episodes do not carry: there too the interval is the episode bootstrap, and there is no p-value.
+- ``p_value``: two-sided one-sample t-test of Δ_s = 0 (for Holm's family-wise correction per table);
+  NaN where the interval is the episode bootstrap (the comparison stays outside Holm's family).
 - ``p_improvement``: rliable's probability of improvement, P(row > ref): per task, the share of
   (row seed, ref seed) pairs whose success rates are ordered row > ref (ties count 1/2), averaged
   over tasks, over the seeds Δ pairs (those both rows have, on their common evaluation episodes): a
@@ -46,7 +49,7 @@ class Paired:
     episodes: int  # pairs per seed, summed over tasks (of the first seed)
     p_value: float = math.nan
     per_seed: tuple[float, ...] = ()
-    episodes_only: bool = False  # one seed: the interval holds that seed's episode noise only
+    episodes_only: bool = False  # one seed, or seeds agreeing exactly: the interval holds episode noise only
 
 
 def _pairs(row: Episodes, ref: Episodes) -> list[list[tuple[np.ndarray, np.ndarray]]]:
@@ -122,7 +125,8 @@ def t_interval(values, level: float = 0.95) -> tuple[float, tuple[float, float],
     mean = float(x.mean()) if n else math.nan
     if n < 2:
         return mean, (math.nan, math.nan), math.nan, math.nan, math.nan
-    se = float(x.std(ddof=1) / math.sqrt(n))
+    # values equal up to rounding (0.2 three times has a std of 1e-17) have no spread at all
+    se = 0.0 if np.ptp(x) <= 1e-12 else float(x.std(ddof=1) / math.sqrt(n))
     t = stats.t.ppf((1 + level) / 2, n - 1)
     if se == 0:
         p = 1.0 if mean == 0 else 0.0
@@ -166,10 +170,10 @@ def paired_delta(row: Episodes, ref: Episodes, n_resamples: int = 4000, seed: in
     diffs = [[x - y for x, y in tasks] for tasks in pairs]
     per_seed = [float(np.mean([d.mean() for d in tasks])) for tasks in diffs]
     delta, ci, se, p, mde = t_interval(per_seed, level)
-    only_episodes = len(per_seed) == 1
+    only_episodes = len(per_seed) == 1 or se == 0  # no seed-to-seed spread to build a t interval on
     if only_episodes:
         ci, se = bootstrap_interval(diffs, n_resamples, seed, level)
-        mde = (Z_975 + Z_80) * se
+        mde, p = (Z_975 + Z_80) * se, math.nan
     return Paired(
         delta=delta,
         ci=ci,

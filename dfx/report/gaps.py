@@ -41,6 +41,8 @@ def gap_lines(spec: dict, cells: dict, frame, suites: list[str]) -> list[str]:
             g1m, g2m = np.mean([g1[s] for s in seeds]), np.mean([g2[s] for s in seeds])
             if math.isnan(lo):
                 verdict = "no interval before a second seed"
+            elif lo == hi:  # zero spread: a t interval of zero width would claim a certainty 50 episodes lack
+                verdict, lo = "the seeds agree exactly, so no t interval: not separated", math.nan
             else:
                 verdict = "wider" if lo > 0 else "narrower" if hi < 0 else "not separated"
             interval = "" if math.isnan(lo) else f" [{100 * lo:+.1f}, {100 * hi:+.1f}]"

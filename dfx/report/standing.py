@@ -36,6 +36,16 @@ def survives_holm(paired: dict, alpha: float = 0.05) -> dict:
     return {k: p < alpha for k, p in adjusted.items()}
 
 
+def holm_status(paired, held: bool) -> str:
+    """What Holm says of one separated Δ: ``holds`` / ``lost`` (``held``: it stays separated under the table's
+    correction), or ``untested`` where the Δ has no t-test p-value (one seed; seeds agreeing exactly)."""
+    if paired.seeds < 2:
+        return "untested (1 seed)"
+    if math.isnan(paired.p_value):
+        return "untested (seeds agree exactly)"
+    return "holds" if held else "lost"
+
+
 def standing_lines(paired: dict, refs: dict, suites: list[str]) -> list[str]:
     """One Markdown bullet per suite and reference; ``paired`` maps (row, nfe, suite) → Paired (fractions),
     ``refs`` (row, nfe) → the (row, nfe) that row's Δ is taken against. Every row the reference is above or
@@ -50,8 +60,7 @@ def standing_lines(paired: dict, refs: dict, suites: list[str]) -> list[str]:
             for (row, nfe, _), p in sorted(measured, key=lambda kv: kv[1].delta):
                 seeds = "" if p.seeds == FULL_SEEDS else f", n={p.seeds}"
                 word = side(p)
-                holm = ("" if word == GROUPS[1] else "; Holm: untested (1 seed)" if p.seeds < 2
-                        else "; Holm: holds" if holds.get((row, nfe, suite)) else "; Holm: lost")
+                holm = "" if word == GROUPS[1] else "; Holm: " + holm_status(p, holds.get((row, nfe, suite), False))
                 groups[word].append(
                     f"{row}@{nfe} ({100 * p.delta:+.1f} [{100 * p.ci[0]:+.1f}, {100 * p.ci[1]:+.1f}]{seeds}{holm})")
             parts = [f"**{word}** {', '.join(items)}" for word, items in groups.items() if items]

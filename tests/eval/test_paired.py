@@ -91,6 +91,21 @@ def test_the_interval_is_student_t_over_the_per_seed_deltas():
     assert one.episodes_only and one.seeds == 1 and not math.isnan(one.ci[0])  # one seed: episode bootstrap
 
 
+def test_seeds_that_agree_exactly_get_the_episode_interval_and_no_p_value():
+    """Two seeds both at Δ = +0.2 (10 paired episodes each, 2 more successes): the t interval would have zero
+    width and p = 0, a certainty 20 episodes do not carry. The interval is the episode bootstrap instead
+    (width > 0 around the 4 discordant pairs) and the Δ stays out of Holm (p NaN)."""
+    row = episodes({s: {"a": [1, 1, 1, 1, 1, 0, 0, 0, 0, 0]} for s in ("0", "1")})
+    ref = episodes({s: {"a": [1, 1, 1, 0, 0, 0, 0, 0, 0, 0]} for s in ("0", "1")})
+    p = paired_delta(row, ref)
+    assert p.per_seed == (0.2, 0.2) and p.delta == pytest.approx(0.2) and p.seeds == 2
+    assert p.episodes_only and math.isnan(p.p_value)
+    assert p.ci[0] < 0.2 < p.ci[1] and p.ci[1] - p.ci[0] > 0.2
+    seeds = ("0", "1", "2")  # three times 0.2 has a float std of 1e-17: rounding is no spread
+    three = paired_delta({s: row["0"] for s in seeds}, {s: ref["0"] for s in seeds})
+    assert three.episodes_only and math.isnan(three.p_value)
+
+
 def test_the_coverage_simulation_uses_the_tables_interval_and_keeps_95_percent():
     """dfx.coverage's vectorized interval is t_interval's, and at a true Δ of 0 it covers ~95% (400
     replications: 95% ± 2.2 points is within 2 standard errors)."""

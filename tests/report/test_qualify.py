@@ -54,15 +54,16 @@ def test_the_aggregated_table_says_whether_each_suite_qualifies(tmp_path):
     write_multirun(sweep, "cand", {"title": "toy candidates", "delta_vs": "model=fm@10",
                                    "qualify": {"below": 15, "rows": ["model=reg@1", "model=fm1@1"]}})
     rng = np.random.default_rng(0)
-    for seed in range(3):
+    for seed, spread in zip(range(3), (0, 1, -1)):
         good = (rng.random(100) < 0.9).astype(int)
         worse = good.copy()
-        worse[np.flatnonzero(good == 1)[:30]] = 0  # 30 points below on every seed
+        worse[np.flatnonzero(good == 1)[:30 + 2 * spread]] = 0  # 30, 32, 28 points below
         slightly = good.copy()
-        slightly[np.flatnonzero(good == 1)[:5]] = 0
+        slightly[np.flatnonzero(good == 1)[:5 + spread]] = 0  # 5, 6, 4
         write_run(sweep, "model=fm", seed, {"a": good.tolist()})
         write_run(sweep, "model=reg", seed, {"a": worse.tolist()}, nfe=1)
         write_run(sweep, "model=fm1", seed, {"a": slightly.tolist()}, nfe=1)
     part = aggregate(sweep)["md"].read_text().split("#### Does the suite qualify?")[1]
-    assert "| toy | -30.0 [-30.0, -30.0] | -5.0 [-5.0, -5.0] | 3 | does not qualify: model=fm1@1 only -5.0" in part
+    # ± t(2) · sd/√3: 4.303 · 2/√3 = 5.0 and 4.303 · 1/√3 = 2.5 points
+    assert "| toy | -30.0 [-35.0, -25.0] | -5.0 [-7.5, -2.5] | 3 | does not qualify: model=fm1@1 only -5.0" in part
     assert "each at least 15 points below model=fm@10" in part

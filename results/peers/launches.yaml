@@ -28,3 +28,23 @@
   - - seed=2
     - task=twin
     - model=lerobot_diffusion
+- time: '2026-12-24T19:28:50'
+  runs:
+  - - seed=3
+    - task=twin
+    - model=lerobot_diffusion
+- time: '2026-12-24T19:29:11'
+  runs:
+  - - seed=3
+    - task=twin
+    - model=lerobot_act
+- time: '2026-12-24T19:37:02'
+  runs:
+  - - seed=4
+    - task=twin
+    - model=lerobot_diffusion
+- time: '2026-12-24T19:43:47'
+  runs:
+  - - seed=4
+    - task=twin
+    - model=lerobot_act

@@ -117,13 +117,13 @@ hydra:
   overrides:
     hydra: []
     task:
-    - seed=2
+    - seed=4
     - task=twin
-    - model=lerobot_diffusion
+    - model=lerobot_act
   job:
     name: train
     chdir: false
-    override_dirname: model=lerobot_diffusion,task=twin
+    override_dirname: model=lerobot_act,task=twin
     id: ???
     num: ???
     config_name: peers
@@ -181,7 +181,7 @@ hydra:
       source: discrete_guided
       comm: 'off'
       order: d2c
-      model: lerobot_diffusion
+      model: lerobot_act
       hydra/env: default
       hydra/callbacks: null
       hydra/job_logging: default
@@ -193,27 +193,22 @@ hydra:
       hydra/output: default
   verbose: false
 model:
-  name: lerobot_diffusion
-  method: diffusion
+  name: lerobot_act
+  method: act
   task_signal: onehot
   eval_nfe:
-  - 10
-  - 2
-  lr: 0.0003
-  min_lr: 0.0
-  warmup_steps: 500
+  - 1
+  lr: 0.0001
+  min_lr: ${.lr}
+  warmup_steps: 0
   betas:
-  - 0.95
+  - 0.9
   - 0.999
-  weight_decay: 1.0e-06
+  weight_decay: 0.0001
   lerobot:
-    down_dims:
-    - 64
-    - 128
-    - 256
-    n_obs_steps: 1
-    noise_scheduler_type: DDIM
-    drop_n_last_frames: 0
+    dim_model: 128
+    n_heads: 4
+    dim_feedforward: 1024
 order:
   name: d2c
 comm:
@@ -288,7 +283,7 @@ paths:
   project_dir: ${dfx_project_dir:}
   data_dir: ${.project_dir}/data
   output_dir: ${.project_dir}/outputs
-seed: 2
+seed: 4
 shared_layers: ${oc.select:model.default_shared_layers,null}
 alpha: 0.3
 train_source: gt

@@ -1,0 +1,3 @@
+- seed=3
+- task=twin
+- model=lerobot_act

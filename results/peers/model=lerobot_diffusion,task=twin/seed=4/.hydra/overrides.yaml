@@ -1,0 +1,3 @@
+- seed=4
+- task=twin
+- model=lerobot_diffusion

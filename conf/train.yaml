@@ -36,7 +36,7 @@ optim:                      # SPEC §4.6: AdamW + warm-up + cosine; lr, betas, d
   warmup_steps: ${model.warmup_steps}
 
 eval:                       # closed-loop evaluation after training (skipped for tasks without an env)
-  episodes_per_task: 50     # the paper's protocol: 50 rollouts per task, replanning every H = 8 actions
+  episodes_per_task: ${oc.select:task.eval_episodes_per_task,50}  # the paper's protocol: 50 rollouts per task, replanning every H = 8 actions (a suite with fewer initial states sets its own)
   nfe: ${model.eval_nfe}    # NFE settings to evaluate (DF: [2]; baseline: [10, 4, 2, 1])
   batch_size: 50            # environments stepped together, so the policy runs at batch > 1
   latency: none             # none | measured | <ms> | paper_action (paper) | paper_e2e | {ms_per_nfe, fixed_ms} | {method: {nfe: ms}}

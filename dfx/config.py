@@ -8,7 +8,7 @@ from pathlib import Path
 from omegaconf import DictConfig, OmegaConf
 
 from dfx.atomic import check_creatable
-from dfx.envs.adapter import single_task_help, single_task_suites
+from dfx.envs.adapter import adapter, single_task_help, single_task_suites
 from dfx.errors import ConfigError, is_int, require
 from dfx.eval.latency import DEFAULT_MODE, check_mode, parse
 from dfx.methods import method
@@ -225,6 +225,9 @@ def validate_run_settings(cfg: DictConfig) -> None:
         is_int(ev.episodes_per_task) and ev.episodes_per_task >= 0,
         f"eval.episodes_per_task={ev.episodes_per_task!r} must be an integer >= 0 (0 = train without evaluating)",
     )
+    env = cfg.task.get("env")
+    if env not in (None, "synthetic") and ev.episodes_per_task > 0:  # a simulator with fewer initial states says so now
+        adapter(env).episode_seed(cfg.task.tasks[0], "eval", ev.episodes_per_task - 1)
     require(
         is_int(ev.batch_size) and ev.batch_size >= 1, f"eval.batch_size={ev.batch_size!r} must be an integer >= 1"
     )

@@ -1,11 +1,13 @@
 # LIBERO defaults shared by its suites (hf-libero through LeRobot's LiberoEnv, dfx/envs/libero.py): LeRobot's
 # 8-dim LIBERO state (eef position, eef axis-angle, gripper fingers), the agent-view camera's frame
 # (observation.image, 64 × 64 here; LeRobot's LIBERO datasets store 256 × 256), 7-dim relative actions.
-# No scripted expert: train on LeRobot's LIBERO datasets (data.repo_id=...) or your own; the scene assets
-# come from the hub once (README, "LeRobot's simulators").
+# Initial states 0-24 evaluate, 25-49 start the demonstrations. A scripted expert for LIBERO-Object only
+# (expert: pick_place, dfx/envs/libero_expert.py); the other suites train on LeRobot's LIBERO datasets
+# (data.repo_id=..., fetched once with the hub) or your own. The scene assets install with `make install`.
 env: libero
 expert: none
-episodes_per_task: 50     # LIBERO's 50 demonstrations (and 50 initial states) per task
+episodes_per_task: 25     # one per demonstration initial state (LIBERO's own datasets hold 50 per task)
+eval_episodes_per_task: 25  # eval.episodes_per_task's default here: one per evaluation initial state
 state_dim: 8
 action_dim: 7
 fps: 20                   # LeRobot's LiberoEnv control rate (robosuite's control_freq)

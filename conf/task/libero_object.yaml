@@ -1,8 +1,10 @@
-# LIBERO-Object: 10 tasks (<suite>_<i> in LIBERO's task order; dfx/envs/libero.py), from camera frames.
+# LIBERO-Object: 10 tasks (<suite>_<i> in LIBERO's task order; dfx/envs/libero.py), from camera frames and
+# the 8-dim proprioceptive state; demonstrations by the scripted pick-and-place expert.
 defaults:
   - _libero
   - _self_
 name: libero_object
+expert: pick_place
 tasks:
   - libero_object_0   # pick up the alphabet soup and place it in the basket
   - libero_object_1   # pick up the cream cheese and place it in the basket

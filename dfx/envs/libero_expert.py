@@ -2,40 +2,51 @@
 simulator's object poses, acting through LIBERO's own controller with its 7-dim relative action at 20 Hz.
 
 Each phase steers the end effector towards a waypoint, the action being ``GAIN`` × the position error
-clipped to ±1 (LIBERO's OSC moves at most 5 cm per unit; orientation is never commanded): above the object
-(``APPROACH`` over its centre), down to ``GRASP_DZ`` from its centre with the gripper open, close for
-``CLOSE_STEPS``, lift by ``LIFT``, over the basket at that height, down to ``RELEASE`` above the basket, open.
-A phase ends when its waypoint is within ``TOL`` (``GRASP_TOL`` for the descent) or after ``PHASE_STEPS``.
-The first object of the task's objects of interest is picked, the last is the basket (LIBERO's
-``obj_of_interest``). Not yet wired into ``dfx.generate`` (docs/suites.md, LIBERO).
+clipped to ±1 (LIBERO's OSC moves at most 5 cm per unit; orientation is never commanded): above the grasp
+point (``APPROACH`` over it), down to it with the gripper open, close for ``CLOSE_STEPS``, lift by ``LIFT``,
+over the basket at that height, down to ``RELEASE`` above the basket, open. A phase ends when its waypoint
+is within ``TOL`` (``GRASP_TOL`` for the descent) or after ``PHASE_STEPS``. The first object of the task's
+objects of interest is picked, the last is the basket (LIBERO's ``obj_of_interest``).
 
-Measured 2026-12-24 (initial states 0-4 of each LIBERO-Object task, without cameras, ~4 s an episode beside
-two training runs): 8 of the 10 tasks 5/5; the cream cheese (task 1) 2/5 (the flat box slips out of the
-grasp); the salad dressing (task 2) 0/5 (it is lifted, 7 cm, but not released into the basket). 42/50 in all:
+The grasp point comes from the object's collision geometry at the episode's start (:func:`grasp_offset`):
+``GRASP_DZ`` under its centre, except for the objects of ``GRASP_FROM_TOP``, grasped that far under their
+top (the salad dressing's wide cap stops the hand 3.3 cm over the grasp site; the ketchup, as tall, has a
+narrow one), and on an object longer than ``LONG`` shifted by a quarter of its length along that side, away
+from its nearest neighbour (a flat box beside a tall bottle: the hand hits the bottle).
+
+Measured 2026-12-24 (the demonstration states 25-49 of each LIBERO-Object task, without cameras, beside two
+training runs), in ``python -m dfx.generate task=libero_object_state``'s per-task line; before the grasp
+point moved (states 0-4), the cream cheese was 2/5 (the hand hit the tomato sauce beside it) and the salad
+dressing 0/5 (the hand hit its cap):
 
     HF_HUB_OFFLINE=1 python -c "from dfx.envs.adapter import adapter; from dfx.envs.libero_expert import run_expert
     sim = adapter('libero'); envs = [sim.make(f'libero_object_{i}', {'cameras': False}) for i in range(10)]
-    print([sum(run_expert(e, s, 280)[0] for s in range(5)) for e in envs])"
+    print([sum(run_expert(e, s, 280).success for s in range(25, 50)) for e in envs])"
 """
 
 from __future__ import annotations
+
+from dataclasses import dataclass, field
 
 import numpy as np
 
 GAIN, TOL, GRASP_TOL, PHASE_STEPS = 12.0, 0.01, 0.008, 80
 APPROACH, GRASP_DZ, LIFT, RELEASE = 0.12, -0.005, 0.20, 0.22
+GRASP_FROM_TOP = {"salad_dressing": 0.03}  # object kind (its name less the _<n>) → grasp depth under its top
+LONG = 0.07  # a side longer than this (the gripper opens ~8 cm) is grasped off-centre where that leaves room
 CLOSE_STEPS, OPEN_STEPS = 15, 30
 OPEN, CLOSED = -1.0, 1.0
 
 
 class PickAndPlace:
-    """``act(raw)``: the next action from LIBERO's raw observation (``robot0_eef_pos``, ``<object>_pos``);
-    ``done`` once the gripper has opened over the basket for ``OPEN_STEPS``."""
+    """``act(raw)``: the next action from the poses :func:`poses` reads (``robot0_eef_pos``, ``<object>_pos``,
+    as LIBERO's raw observation names them); ``done`` once the gripper has opened over the basket for
+    ``OPEN_STEPS``."""
 
     PHASES = ("approach", "descend", "close", "lift", "carry", "lower", "open")
 
-    def __init__(self, target: str, place: str):
-        self.target, self.place = target, place
+    def __init__(self, target: str, place: str, offset=(0.0, 0.0, GRASP_DZ)):
+        self.target, self.place, self.offset = target, place, np.asarray(offset, dtype=float)
         self.phase, self.steps, self.goal = 0, 0, None
         self.done = False
 
@@ -44,7 +55,7 @@ class PickAndPlace:
         eef, obj, basket = raw["robot0_eef_pos"], raw[f"{self.target}_pos"], raw[f"{self.place}_pos"]
         name = self.PHASES[self.phase]
         self.steps = 0
-        self.goal = {"approach": obj + [0, 0, APPROACH], "descend": obj + [0, 0, GRASP_DZ],
+        self.goal = {"approach": obj + self.offset + [0, 0, APPROACH], "descend": obj + self.offset,
                      "lift": eef + [0, 0, LIFT], "carry": np.r_[basket[:2], eef[2]],
                      "lower": np.r_[basket[:2], basket[2] + RELEASE]}.get(name)
 
@@ -70,20 +81,91 @@ class PickAndPlace:
             self.phase, self.goal, self.steps = self.phase + 1, None, 0
 
 
+def object_box(scene, name: str) -> tuple[np.ndarray, np.ndarray]:
+    """World-frame bounds (low, high corners) of an object's collision geoms, its body and the bodies under it."""
+    model, data = scene.sim.model._model, scene.sim.data._data
+    bodies = {scene.obj_body_id[name]}
+    for body in range(model.nbody):  # MuJoCo numbers a child after its parent
+        if model.body_parentid[body] in bodies:
+            bodies.add(body)
+    corners = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)], dtype=float)
+    points = []
+    for geom in range(model.ngeom):
+        if model.geom_bodyid[geom] in bodies and (model.geom_contype[geom] or model.geom_conaffinity[geom]):
+            centre, half = model.geom_aabb[geom, :3], model.geom_aabb[geom, 3:]
+            points.append((corners * half + centre) @ data.geom_xmat[geom].reshape(3, 3).T + data.geom_xpos[geom])
+    points = np.concatenate(points)
+    return points.min(0), points.max(0)
+
+
+def grasp_offset(scene, target: str) -> np.ndarray:
+    """The grasp point relative to the target's position (module docstring): its height, and along a long side
+    the quarter-length shift that leaves the most room to the nearest other object."""
+    position = np.asarray(scene.sim.data.body_xpos[scene.obj_body_id[target]], dtype=float)
+    low, high = object_box(scene, target)
+    kind = target.rsplit("_", 1)[0]
+    dz = high[2] - GRASP_FROM_TOP[kind] - position[2] if kind in GRASP_FROM_TOP else GRASP_DZ
+    others = [np.asarray(scene.sim.data.body_xpos[scene.obj_body_id[o]][:2]) for o in scene.objects_dict
+              if o != target]
+    side = int(np.argmax((high - low)[:2]))
+    length = (high - low)[side]
+    shifts = [0.0] + ([-length / 4, length / 4] if length > LONG and others else [])
+
+    def room(shift: float) -> float:
+        point = position[:2] + shift * np.eye(2)[side]
+        return min(np.linalg.norm(o - point) for o in others) if others else 0.0
+
+    shift = max(shifts, key=room)
+    return np.r_[shift * np.eye(2)[side], dz]
+
+
+def poses(scene, objects) -> dict:
+    """The end effector's and ``objects``' positions, read off the simulation as LIBERO's observation computes
+    them (within 0.01 mm), so the expert runs the same with or without cameras (LeRobot's env keeps no raw one)."""
+    data = scene.sim.data
+    out = {"robot0_eef_pos": np.array(data.site_xpos[scene.robots[0].eef_site_id])}
+    for name in objects:
+        out[f"{name}_pos"] = np.array(data.body_xpos[scene.obj_body_id[name]])
+    return out
+
+
 def expert_for(env) -> PickAndPlace:
-    """The expert of a :class:`dfx.envs.libero.LiberoWithoutCameras` task (its objects of interest)."""
-    objects = env.env.env.obj_of_interest
-    return PickAndPlace(objects[0], objects[-1])
+    """The expert of a :class:`dfx.envs.libero.Libero` or ``LiberoWithoutCameras`` task (its objects of
+    interest), its grasp point read off the scene as it is now (call after the reset)."""
+    objects = env.scene.obj_of_interest
+    return PickAndPlace(objects[0], objects[-1], grasp_offset(env.scene, objects[0]))
 
 
-def run_expert(env, seed: int, max_steps: int) -> tuple[bool, int]:
-    """One episode from initial state ``seed``: (success, steps)."""
-    env.reset(seed)
+@dataclass
+class ExpertRun:
+    """One expert episode: the state before each action, the actions, the frames (when rendered)."""
+
+    success: bool
+    states: np.ndarray
+    actions: np.ndarray
+    frames: list = field(default_factory=list)
+
+    @property
+    def steps(self) -> int:
+        return len(self.actions)
+
+
+def run_expert(env, seed: int, max_steps: int, render=None) -> ExpertRun:
+    """One episode from initial state ``seed``, ending at LIBERO's success, when the expert is done or after
+    ``max_steps``; ``render(env)`` (a frame) is called on each state recorded."""
+    state = env.reset(seed)
     expert = expert_for(env)
-    for step in range(1, max_steps + 1):
-        _, _, _, _, info = env.step(expert.act(env.raw))
-        if info["success"]:
-            return True, step
-        if expert.done:
+    names = (expert.target, expert.place)
+    run = ExpertRun(False, [], [])
+    for _ in range(max_steps):
+        action = expert.act(poses(env.scene, names))
+        run.states.append(state)
+        run.actions.append(action)
+        if render is not None:
+            run.frames.append(render(env))
+        state, _, _, _, info = env.step(action)
+        if info["success"] or expert.done:
+            run.success = bool(info["success"])
             break
-    return False, step
+    run.states, run.actions = np.array(run.states, dtype=np.float32), np.array(run.actions, dtype=np.float32)
+    return run

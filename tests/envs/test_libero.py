@@ -60,14 +60,19 @@ def test_the_state_is_the_one_lerobot_gives_a_libero_policy():
 
 
 def test_episodes_are_libero_s_initial_states_and_holding_still_keeps_the_gripper():
+    from dfx.config import validate_train_config
     from dfx.errors import ConfigError
 
-    sim = adapter()
-    assert [sim.episode_seed("libero_goal_0", "eval", i) for i in (0, 7, 49)] == [0, 7, 49]
-    with pytest.raises(ConfigError, match="at most 50"):
-        sim.episode_seed("libero_goal_0", "eval", 50)
-    with pytest.raises(ConfigError, match="no scripted expert"):
-        sim.episode_seed("libero_goal_0", "demo", 0)
+    sim = adapter()  # LIBERO's 50 initial states: 0-24 evaluate (as LIBERO numbers them), 25-49 demonstrate
+    assert [sim.episode_seed("libero_goal_0", "eval", i) for i in (0, 7, 24)] == [0, 7, 24]
+    assert [sim.episode_seed("libero_goal_0", "demo", i) for i in (0, 24)] == [25, 49]
+    with pytest.raises(ConfigError, match="25 initial states per task for eval episodes .*at most 25"):
+        sim.episode_seed("libero_goal_0", "eval", 25)
+    with pytest.raises(ConfigError, match="states 25-49 .*set episodes_per_task to at most 25"):
+        sim.episode_seed("libero_goal_0", "demo", 25)
+    with pytest.raises(ConfigError, match="eval.episodes_per_task to at most 25"):  # before any training
+        validate_train_config(make_cfg("task=libero_object_state", "eval.episodes_per_task=50"))
+    validate_train_config(make_cfg("task=libero_object_state", "eval.episodes_per_task=25"))
     assert sim.hold_action(None, 7).tolist() == [0, 0, 0, 0, 0, 0, -1]  # no motion, gripper open
     assert sim.hold_action(np.array([0.3, 0, 0, 0, 0, 0.2, 1.0]), 7).tolist() == [0, 0, 0, 0, 0, 0, 1]
     with pytest.raises(ConfigError, match="unknown LIBERO task"):
@@ -212,20 +217,56 @@ def test_without_cameras_a_libero_task_steps_as_lerobots_env_does_and_renders_no
 
 def test_the_scripted_pick_and_place_expert_puts_libero_objects_first_item_in_the_basket(monkeypatch):
     """LIBERO-Object task 0 (the alphabet soup) from initial state 0, without cameras: the expert's phases
-    end in LIBERO's own success check, within the suite's 280 steps; its actions stay in LIBERO's ±1."""
-    from dfx.envs.libero_expert import PickAndPlace, expert_for, run_expert
+    end in LIBERO's own success check, within the suite's 280 steps; its actions stay in LIBERO's ±1; it
+    reads the poses LIBERO's observation holds; the state suite's state carries the item's and basket's."""
+    from dfx.envs.libero_expert import PickAndPlace, expert_for, poses, run_expert
 
     monkeypatch.setenv("HF_HUB_OFFLINE", "1")
     sim = adapter()
-    env = sim.make("libero_object_0", {"cameras": False})
+    env = sim.make("libero_object_0", {"cameras": False, "poses": True})
     try:
-        sim.reset(env, 0)
+        state = sim.reset(env, 0)
         expert = expert_for(env)
         assert (expert.target, expert.place) == ("alphabet_soup_1", "basket_1")
-        action = expert.act(env.raw)
+        seen = poses(env.scene, (expert.target, expert.place))
+        assert set(seen) == {"robot0_eef_pos", "alphabet_soup_1_pos", "basket_1_pos"}
+        for key, value in seen.items():
+            np.testing.assert_allclose(value, env.raw[key], atol=1e-4)  # the observation samples a sub-step apart
+        assert state.shape == (14,) and np.allclose(state[8:], np.r_[env.raw["alphabet_soup_1_pos"],
+                                                                       env.raw["basket_1_pos"]], atol=1e-6)
+        action = expert.act(seen)
         assert action.shape == (7,) and np.all(np.abs(action) <= 1) and action[-1] == -1 and not expert.done
-        success, steps = run_expert(env, 0, 280)
-        assert success and steps < 280
+        run = run_expert(env, 0, 280)
+        assert run.success and run.steps < 280
+        assert run.states.shape == (run.steps, 14) and run.actions.shape == (run.steps, 7) and not run.frames
+        np.testing.assert_allclose(run.states[0], state, atol=1e-6)  # the same reset, the same start
     finally:
         sim.close(env)
     assert PickAndPlace.PHASES[0] == "approach" and PickAndPlace.PHASES[-1] == "open"
+
+
+def test_dfx_generate_writes_libero_object_demonstrations_and_prints_the_experts_success(tmp_path, monkeypatch,
+                                                                                        capsys):
+    """``python -m dfx.generate task=libero_object_state`` on one task and one episode, offline: a LeRobotDataset
+    of the expert's successful episode from demonstration state 25 (14-dim states), its success printed; the
+    expert refuses a suite it is not scripted for."""
+    from dfx.cli.generate import main
+    from dfx.data.writer import read_manifest
+    from dfx.errors import ConfigError
+
+    monkeypatch.setenv("HF_HUB_OFFLINE", "1")
+    root = tmp_path / "los"
+    main(["task=libero_object_state", "task.tasks=[libero_object_3]", "episodes_per_task=1", f"root={root}"])
+    out = capsys.readouterr().out
+    assert "1 episodes" in out and "libero_object_3" in out and "expert success 1.00 (1/1 kept)" in out
+    manifest = read_manifest(root)
+    assert manifest["settings"]["env_options"] == {"cameras": False, "poses": True}
+    from lerobot.datasets.lerobot_dataset import LeRobotDataset
+
+    ds = LeRobotDataset("local/los", root=root)
+    assert ds.meta.total_episodes == 1 and ds[0]["observation.state"].shape == (14,) and ds[0]["action"].shape == (7,)
+    with pytest.raises(ConfigError, match="scripted for libero_object, not libero_spatial"):
+        from dfx.data.demos import demo_settings
+
+        settings = demo_settings(make_cfg("task=libero_spatial", "task.expert=pick_place").task, 1)
+        next(iter(adapter().expert_episodes(settings, {})))

@@ -1,8 +1,11 @@
-# LIBERO-Spatial: 10 tasks (<suite>_<i> in LIBERO's task order; dfx/envs/libero.py), from camera frames.
+# LIBERO-Spatial: 10 tasks (<suite>_<i> in LIBERO's task order; dfx/envs/libero.py), from camera frames and
+# the 8-dim proprioceptive state; demonstrations by the scripted pick-and-place expert (the bowl in the drawer,
+# task 4, is beyond it: docs/suites.md).
 defaults:
   - _libero
   - _self_
 name: libero_spatial
+expert: pick_place
 tasks:
   - libero_spatial_0   # pick up the black bowl between the plate and the ramekin and place it on the plate
   - libero_spatial_1   # pick up the black bowl next to the ramekin and place it on the plate

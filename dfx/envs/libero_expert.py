@@ -31,8 +31,13 @@ from dataclasses import dataclass, field
 import numpy as np
 
 GAIN, TOL, GRASP_TOL, PHASE_STEPS = 12.0, 0.01, 0.008, 80
-APPROACH, GRASP_DZ, LIFT, RELEASE = 0.12, -0.005, 0.20, 0.22
-GRASP_FROM_TOP = {"salad_dressing": 0.03}  # object kind (its name less the _<n>) → grasp depth under its top
+APPROACH, GRASP_DZ, LIFT = 0.12, -0.005, 0.20
+# per destination kind: the release height over it (a basket's walls are high; a bowl dropped from there
+# bounces off a plate), and whether the held object, not the hand, is centred over it (a plate is flat)
+RELEASE = {"basket": 0.22, "plate": 0.08}
+CENTRE_HELD = {"plate"}
+# object kind (its name less the _<n>) → grasp depth under its top: the hand would stop there anyway
+GRASP_FROM_TOP = {"salad_dressing": 0.03, "akita_black_bowl": 0.035}
 LONG = 0.07  # a side longer than this (the gripper opens ~8 cm) is grasped off-centre where that leaves room
 CLOSE_STEPS, OPEN_STEPS = 15, 30
 OPEN, CLOSED = -1.0, 1.0
@@ -47,17 +52,20 @@ class PickAndPlace:
 
     def __init__(self, target: str, place: str, offset=(0.0, 0.0, GRASP_DZ)):
         self.target, self.place, self.offset = target, place, np.asarray(offset, dtype=float)
-        self.phase, self.steps, self.goal = 0, 0, None
+        self.phase, self.steps, self.goal, self.over = 0, 0, None, None
         self.done = False
 
     def _enter(self, raw: dict) -> None:
         """The waypoint of the phase just entered, from the poses at its start."""
-        eef, obj, basket = raw["robot0_eef_pos"], raw[f"{self.target}_pos"], raw[f"{self.place}_pos"]
+        eef, obj, place = raw["robot0_eef_pos"], raw[f"{self.target}_pos"], raw[f"{self.place}_pos"]
+        kind = self.place.rsplit("_", 1)[0]
         name = self.PHASES[self.phase]
         self.steps = 0
+        if name == "carry":  # where the hand goes so that what it holds ends over the destination
+            self.over = place[:2] - (obj - eef)[:2] if kind in CENTRE_HELD else place[:2]
         self.goal = {"approach": obj + self.offset + [0, 0, APPROACH], "descend": obj + self.offset,
-                     "lift": eef + [0, 0, LIFT], "carry": np.r_[basket[:2], eef[2]],
-                     "lower": np.r_[basket[:2], basket[2] + RELEASE]}.get(name)
+                     "lift": eef + [0, 0, LIFT], "carry": np.r_[self.over, eef[2]] if name == "carry" else None,
+                     "lower": np.r_[self.over, place[2] + RELEASE[kind]] if name == "lower" else None}.get(name)
 
     def act(self, raw: dict) -> np.ndarray:
         while True:

@@ -265,8 +265,25 @@ def test_dfx_generate_writes_libero_object_demonstrations_and_prints_the_experts
 
     ds = LeRobotDataset("local/los", root=root)
     assert ds.meta.total_episodes == 1 and ds[0]["observation.state"].shape == (14,) and ds[0]["action"].shape == (7,)
-    with pytest.raises(ConfigError, match="scripted for libero_object, not libero_spatial"):
+    with pytest.raises(ConfigError, match="scripted for libero_object, libero_spatial, not libero_goal"):
         from dfx.data.demos import demo_settings
 
-        settings = demo_settings(make_cfg("task=libero_spatial", "task.expert=pick_place").task, 1)
+        settings = demo_settings(make_cfg("task=libero_goal", "task.expert=pick_place").task, 1)
         next(iter(adapter().expert_episodes(settings, {})))
+
+
+def test_the_expert_puts_libero_spatials_black_bowl_on_the_plate(monkeypatch):
+    """LIBERO-Spatial task 0 from demonstration state 25: the bowl grasped by its rim, carried so that the bowl
+    (not the hand) is over the plate, released low, in LIBERO's own success check."""
+    from dfx.envs.libero_expert import expert_for, run_expert
+
+    monkeypatch.setenv("HF_HUB_OFFLINE", "1")
+    sim = adapter()
+    env = sim.make("libero_spatial_0", {"cameras": False})
+    try:
+        sim.reset(env, 25)
+        assert (expert_for(env).target, expert_for(env).place) == ("akita_black_bowl_1", "plate_1")
+        run = run_expert(env, 25, 280)
+        assert run.success and run.states.shape == (run.steps, 8)
+    finally:
+        sim.close(env)

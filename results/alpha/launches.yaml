@@ -36,3 +36,18 @@
   - - seed=1
     - task=twin
     - alpha=0.7
+- time: '2026-12-24T19:47:21'
+  runs:
+  - - seed=2
+    - task=twin
+    - alpha=0.15
+- time: '2026-12-24T20:01:20'
+  runs:
+  - - seed=2
+    - task=twin
+    - alpha=0.5
+- time: '2026-12-24T20:13:39'
+  runs:
+  - - seed=2
+    - task=twin
+    - alpha=0.7

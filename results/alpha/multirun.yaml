@@ -117,7 +117,7 @@ hydra:
   overrides:
     hydra: []
     task:
-    - seed=1
+    - seed=2
     - task=twin
     - alpha=0.7
   job:
@@ -297,7 +297,7 @@ paths:
   project_dir: ${dfx_project_dir:}
   data_dir: ${.project_dir}/data
   output_dir: ${.project_dir}/outputs
-seed: 1
+seed: 2
 shared_layers: ${oc.select:model.default_shared_layers,null}
 alpha: 0.7
 train_source: gt

@@ -1,0 +1,3 @@
+- seed=2
+- task=twin
+- alpha=0.15

@@ -7,10 +7,11 @@
 #   model at each NFE it evaluates, interleaved (the few-step field's latency column, calls.json).
 # `python -m dfx.bench mode=pixels [calls=30]`: a 64×64 frame against a simulator step; df_small against
 #   df_small_pixels (training step, policy call, rollout). `mode=aloha_step`: dfx's ALOHA step against gym-aloha's.
+#   `mode=libero_step`: a LIBERO step and reset through LeRobot's env (cameras) against dfx's without cameras.
 defaults:
   - train
   - _self_
-mode: latency         # latency (inference, batch 1) | train (training step throughput) | passes (one pass of each kind) | calls | pixels | aloha_step
+mode: latency         # latency (inference, batch 1) | train (training step throughput) | passes (one pass of each kind) | calls | pixels | aloha_step | libero_step
 models: [df_small, fm_small, regression, mip, shortcut, meanflow]  # mode=calls: the presets timed
 calls_nfe: {df_small: [2, 1, 3, 5], df_small_pixels: [2, 1]}  # mode=calls: a model's NFE settings where not its eval_nfe (DF@1, the tables' extra_eval; DF@3, DF@5: df_steps)
 train_steps: 40       # mode=train: steps per timed block

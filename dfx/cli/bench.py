@@ -199,11 +199,11 @@ def calls_bench(cfg, device, models: list[str], title: str, only: dict | None = 
     return medians
 
 
-COSTS = ("pixels", "aloha_step")  # what a frame / a simulator step costs (dfx.timing.costs)
+COSTS = ("pixels", "aloha_step", "libero_step")  # what a frame / a simulator step costs (dfx.timing.costs)
 
 
 def costs_bench(cfg) -> dict:
-    """``mode=pixels`` / ``mode=aloha_step``: the figures of :mod:`dfx.timing.costs`, printed and written to
+    """``mode=pixels`` / ``aloha_step`` / ``libero_step``: the figures of :mod:`dfx.timing.costs`, printed and written to
     ``<out>/<mode>.json``."""
     from dfx.timing import costs
 
@@ -212,9 +212,12 @@ def costs_bench(cfg) -> dict:
                                    batch=cfg.pixel_batch, episodes=cfg.pixel_episodes, max_steps=cfg.pixel_max_steps,
                                    warmup=cfg.warmup)
         lines = costs.pixel_lines(result)
-    else:
+    elif cfg.mode == "aloha_step":
         result = costs.aloha_step_costs(steps=cfg.calls, warmup=cfg.warmup)
         lines = costs.aloha_lines(result)
+    else:
+        result = costs.libero_step_costs(steps=cfg.calls, warmup=cfg.warmup)
+        lines = costs.libero_lines(result)
     where = f"CPU, {torch.get_num_threads()} threads"
     out = Path(cfg.out) if cfg.out else Path(PROJECT_DIR) / "outputs" / "bench" / cfg.mode
     out.mkdir(parents=True, exist_ok=True)

@@ -1,5 +1,5 @@
 """What a camera frame and a simulator step cost, next to what a policy costs (``dfx.bench mode=pixels``,
-``mode=aloha_step``; the figures docs/suites.md quotes).
+``mode=aloha_step``, ``mode=libero_step``; the figures docs/suites.md quotes).
 
 - :func:`pixel_costs`: one 64×64 corner-camera frame of Meta-World against one simulator step; ``df_small``
   against ``df_small_pixels``, a training step (forward + backward) and a policy call at batch 1, interleaved
@@ -7,6 +7,8 @@
   an episode mostly runs to its step limit).
 - :func:`aloha_step_costs`: one step of dfx's ALOHA adapter (physics only) against one of gym-aloha's own
   env (which renders its cameras every step), the same joint targets, interleaved.
+- :func:`libero_step_costs`: a step and a reset of a LIBERO task through LeRobot's env (two cameras rendered
+  each step) against the same task built without cameras (``task.env_options.cameras=false``), interleaved.
 """
 
 from __future__ import annotations
@@ -108,6 +110,34 @@ def aloha_step_costs(steps: int = 20, warmup: int = 2) -> dict:
     sim.close(ours)
     theirs.close()
     return {name: median_ms(t, warmup) for name, t in times.items()}
+
+
+def libero_step_costs(steps: int = 20, warmup: int = 2, resets: int = 2, task: str = "libero_object_0") -> dict:
+    """Median ms per step (holding still) and per reset of a LIBERO task with and without cameras, interleaved."""
+    sim = adapter("libero")
+    envs = {"with cameras": sim.make(task, {"cameras": True}), "without cameras": sim.make(task, {"cameras": False})}
+    hold = sim.hold_action(None, 7)
+    reset = {name: [] for name in envs}
+    step = {name: [] for name in envs}
+    try:
+        for seed in range(resets):
+            for name, env in envs.items():
+                reset[name].append(timed(lambda e=env: e.reset(seed)))
+        for _ in range(steps):
+            for name, env in envs.items():
+                step[name].append(timed(lambda e=env: e.step(hold)))
+    finally:
+        for env in envs.values():
+            env.close()
+    return {"task": task, **{f"{name} step": median_ms(t, warmup) for name, t in step.items()},
+            **{f"{name} reset": median_ms(t, 0) for name, t in reset.items()}}
+
+
+def libero_lines(costs: dict) -> list[str]:
+    lines = [f"{name:22s} {costs[name]:9.1f} ms" for name in costs if name != "task"]
+    return [f"LIBERO task {costs['task']}", *lines,
+            f"ratio {costs['with cameras step'] / costs['without cameras step']:.0f}x a step, "
+            f"{costs['with cameras reset'] / costs['without cameras reset']:.0f}x a reset"]
 
 
 def aloha_lines(costs: dict) -> list[str]:

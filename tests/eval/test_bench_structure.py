@@ -89,8 +89,9 @@ def test_structure_refuses_swapped_checkpoints(df_and_fm_checkpoints, tmp_path):
     assert proc.returncode != 0 and "must be a DF checkpoint" in proc.stderr
 
 
-def test_the_cost_modes_time_a_frame_a_simulator_step_and_the_pixel_policy_against_the_state_one(tmp_path):
-    """mode=pixels and mode=aloha_step (what docs/suites.md quotes) at tiny sizes: every figure is there and
+def test_the_cost_modes_time_a_frame_a_simulator_step_and_the_pixel_policy_against_the_state_one(tmp_path,
+                                                                                                monkeypatch):
+    """mode=pixels, aloha_step and libero_step (what docs/suites.md quotes) at tiny sizes: every figure is there and
     positive, the rollouts keep to their step limit, and the JSON says what was printed."""
     out = run_main("dfx.bench", "mode=pixels", "calls=2", "warmup=0", "pixel_train_steps=1", "pixel_batch=2",
                    "pixel_episodes=1", "pixel_max_steps=10", f"out={tmp_path}").stdout
@@ -103,5 +104,10 @@ def test_the_cost_modes_time_a_frame_a_simulator_step_and_the_pixel_policy_again
     out = run_main("dfx.bench", "mode=aloha_step", "calls=3", "warmup=1", f"out={tmp_path}").stdout
     steps = json.loads((tmp_path / "aloha_step.json").read_text())
     assert steps["dfx adapter"] > 0 and f"ratio {steps['gym-aloha env'] / steps['dfx adapter']:.0f}x" in out
-    assert "mode='nope' is not one of latency, train, passes, calls, pixels, aloha_step" in run_main(
+    monkeypatch.setenv("HF_HUB_OFFLINE", "1")
+    out = run_main("dfx.bench", "mode=libero_step", "calls=2", "warmup=0", f"out={tmp_path}").stdout
+    libero = json.loads((tmp_path / "libero_step.json").read_text())
+    assert libero["task"] == "libero_object_0" and all(libero[k] > 0 for k in libero if k not in ("task", "where"))
+    assert f"ratio {libero['with cameras step'] / libero['without cameras step']:.0f}x a step" in out
+    assert "mode='nope' is not one of latency, train, passes, calls, pixels, aloha_step, libero_step" in run_main(
         "dfx.bench", "mode=nope", check=False).stderr

@@ -63,3 +63,23 @@
   - - seed=1
     - task=twin
     - variant=predicted_source
+- time: '2026-12-24T20:26:18'
+  runs:
+  - - seed=2
+    - task=twin
+    - variant=d2d
+- time: '2026-12-24T20:44:22'
+  runs:
+  - - seed=2
+    - task=twin
+    - variant=c2c
+- time: '2026-12-24T21:10:14'
+  runs:
+  - - seed=2
+    - task=twin
+    - variant=no_guided_source
+- time: '2026-12-24T21:13:06'
+  runs:
+  - - seed=2
+    - task=twin
+    - variant=no_one_step

@@ -117,13 +117,13 @@ hydra:
   overrides:
     hydra: []
     task:
-    - seed=1
+    - seed=2
     - task=twin
-    - variant=predicted_source
+    - variant=no_one_step
   job:
     name: train
     chdir: false
-    override_dirname: task=twin,variant=predicted_source
+    override_dirname: task=twin,variant=no_one_step
     id: ???
     num: ???
     config_name: ablation
@@ -170,7 +170,7 @@ hydra:
     output_dir: ???
     choices:
       debug: null
-      variant: predicted_source
+      variant: no_one_step
       launcher: null
       paths: default
       logger: tensorboard
@@ -202,7 +202,7 @@ model:
   time_s: 0.999
   num_bins: 255
   w_vis: 0.0
-  lambda_1step: 0.5
+  lambda_1step: 0.0
   lambda_disc: 0.1
   p_1step: 1.0
   method: df
@@ -297,10 +297,10 @@ paths:
   project_dir: ${dfx_project_dir:}
   data_dir: ${.project_dir}/data
   output_dir: ${.project_dir}/outputs
-seed: 1
+seed: 2
 shared_layers: ${oc.select:model.default_shared_layers,null}
 alpha: 0.3
-train_source: predicted
+train_source: gt
 optim:
   optimizer:
     _target_: torch.optim.AdamW

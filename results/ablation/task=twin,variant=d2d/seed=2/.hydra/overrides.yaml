@@ -1,0 +1,3 @@
+- seed=2
+- task=twin
+- variant=d2d

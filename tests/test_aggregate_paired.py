@@ -375,7 +375,8 @@ def test_the_reading_says_where_the_reference_row_stands_against_each_row(tmp_pa
     # per-seed Δ +8/+10/+6 and -12/-10/-14: mean ± t(2)·sd/√3 = ± 4.303 · 2/√3
     assert line.startswith("- toy: variant=ref@10 is **above** variant=down@10 (-12.0 [-17.0, -7.0]; Holm: holds); "
                            "**not separated from** variant=pilot@10 (+0.0 [-")
-    assert "], n=1), variant=same@10 (+0.0 [+0.0, +0.0]); **below** variant=up@10 (+8.0 [+3.0, +13.0]; Holm: holds)" in line
+    assert ("], n=1), variant=same@10 (+0.0 [+0.0, +0.0]); **below** variant=up@10 (+8.0 [+3.0, +13.0]; "
+            "Holm: holds)") in line
     # seeds agreeing exactly (+20 three times): no zero-width t interval, the episode bootstrap, outside Holm
     agree = line.split("variant=agree@10 (")[1]
     assert agree.startswith("+20.0 [+") and agree.endswith("; Holm: untested (seeds agree exactly)).")

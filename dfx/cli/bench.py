@@ -203,8 +203,8 @@ COSTS = ("pixels", "aloha_step", "libero_step")  # what a frame / a simulator st
 
 
 def costs_bench(cfg) -> dict:
-    """``mode=pixels`` / ``aloha_step`` / ``libero_step``: the figures of :mod:`dfx.timing.costs`, printed and written to
-    ``<out>/<mode>.json``."""
+    """``mode=pixels`` / ``aloha_step`` / ``libero_step``: the figures of :mod:`dfx.timing.costs`, printed and
+    written to ``<out>/<mode>.json``."""
     from dfx.timing import costs
 
     if cfg.mode == "pixels":

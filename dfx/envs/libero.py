@@ -34,10 +34,12 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import numpy as np
+from tqdm import tqdm
 
 from dfx.envs.adapter import Simulator, register_adapter
-from dfx.episode import Episode
 from dfx.envs.frames import resize_frame
+from dfx.envs.libero_expert import run_expert
+from dfx.episode import Episode
 from dfx.errors import ConfigError
 
 SUITES = {"libero_spatial": 10, "libero_object": 10, "libero_goal": 10, "libero_10": 10, "libero_90": 90}
@@ -214,7 +216,8 @@ class Libero:
     def step(self, action):
         self.obs, reward, terminated, truncated, info = self.env.step(np.asarray(action, dtype=np.float64))
         info = {**info, "success": bool(info["is_success"])}
-        return with_poses(eef_state(self.obs["robot_state"]), self.scene, self.poses), reward, terminated, truncated, info
+        state = with_poses(eef_state(self.obs["robot_state"]), self.scene, self.poses)
+        return state, reward, terminated, truncated, info
 
     def render(self, size: int, camera: str) -> np.ndarray:
         if camera not in CAMERAS:
@@ -338,15 +341,12 @@ class LiberoAdapter(Simulator):
         """``expert: pick_place`` (:mod:`dfx.envs.libero_expert`) from the demonstration initial states, one
         try each, until ``episodes_per_task`` succeed per task; only successes are kept, frames rendered
         where the suite has an ``image_size``."""
-        from tqdm import tqdm
-
-        from dfx.envs.libero_expert import run_expert
-
         if settings["expert"] != "pick_place":
             raise ConfigError(f"expert={settings['expert']!r}: task.env=libero's scripted expert is pick_place "
-                              f"(LIBERO-Object, LIBERO-Spatial); else train on LeRobot's LIBERO datasets (data.repo_id=..., "
-                              f"fetched once with the hub) or your own LeRobotDataset (data.root=...) with "
-                              f"observation.state ({settings['state_dim']}), an observation.image camera and action (7)")
+                              f"(LIBERO-Object, LIBERO-Spatial); else train on LeRobot's LIBERO datasets "
+                              f"(data.repo_id=..., fetched once with the hub) or your own LeRobotDataset "
+                              f"(data.root=...) with observation.state ({settings['state_dim']}), an "
+                              f"observation.image camera and action (7)")
         tasks, wanted = self.check_tasks(settings["tasks"]), settings["episodes_per_task"]
         outside = sorted({split_task(t)[0] for t in tasks} - set(EXPERT_SUITES))
         if outside:

@@ -122,7 +122,7 @@ def libero_step_costs(steps: int = 20, warmup: int = 2, resets: int = 2, task: s
     try:
         for seed in range(resets):
             for name, env in envs.items():
-                reset[name].append(timed(lambda e=env: e.reset(seed)))
+                reset[name].append(timed(lambda e=env, s=seed: e.reset(s)))
         for _ in range(steps):
             for name, env in envs.items():
                 step[name].append(timed(lambda e=env: e.step(hold)))

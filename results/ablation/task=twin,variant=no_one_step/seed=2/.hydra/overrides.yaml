@@ -1,0 +1,3 @@
+- seed=2
+- task=twin
+- variant=no_one_step

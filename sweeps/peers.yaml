@@ -19,6 +19,6 @@ hydra:
   mode: MULTIRUN
   sweeper:
     params:
-      seed: 0,1,2
+      seed: 0,1,2,3,4   # 5: at 3 seeds no peer-vs-DF verdict on twin was separated
       task: twin,mt10,hard_mixed   # twin first: where the conditional mean fails (issue 53)
       model: lerobot_diffusion,lerobot_act

@@ -38,13 +38,14 @@ from tqdm import tqdm
 
 from dfx.envs.adapter import Simulator, register_adapter
 from dfx.envs.frames import resize_frame
-from dfx.envs.libero_expert import run_expert
+from dfx.envs.libero_expert import item_and_destination, poses, run_expert
 from dfx.episode import Episode
 from dfx.errors import ConfigError
 
 SUITES = {"libero_spatial": 10, "libero_object": 10, "libero_goal": 10, "libero_10": 10, "libero_90": 90}
 INIT_STATES = 50  # LIBERO's fixed initial states per task
 DEMO_FIRST = 25   # evaluations start from states 0-24, demonstrations from 25-49
+DEMO_STATES = INIT_STATES - DEMO_FIRST
 EXPERT_SUITES = ("libero_object", "libero_spatial")  # where expert=pick_place is scripted (docs/suites.md)
 FRAME = 256       # rendered frame (LeRobot's LIBERO datasets store 256 × 256), resized to task.image_size
 CAMERAS = {"agentview": ("agentview_image", "image"), "eye_in_hand": ("robot0_eye_in_hand_image", "image2")}
@@ -176,14 +177,14 @@ def eef_state(robot_state: dict) -> np.ndarray:
                            gripper["qpos"]]).astype(np.float32)
 
 
-def with_poses(state: np.ndarray, scene, poses: bool) -> np.ndarray:
-    """The 8-dim state, and with ``poses`` the positions of the task's first and last objects of interest
-    (the item and where it goes: 8 + 6 dims)."""
-    if not poses:
+def with_poses(state: np.ndarray, scene, with_objects: bool) -> np.ndarray:
+    """The 8-dim state, and with ``with_objects`` the positions of the item and its destination, as the
+    scripted expert reads them (8 + 6 dims)."""
+    if not with_objects:
         return state
-    objects = scene.obj_of_interest
-    where = [scene.sim.data.body_xpos[scene.obj_body_id[name]] for name in (objects[0], objects[-1])]
-    return np.concatenate([state, *where]).astype(np.float32)
+    names = item_and_destination(scene)
+    where = poses(scene, names)
+    return np.concatenate([state, *(where[f"{name}_pos"] for name in names)]).astype(np.float32)
 
 
 SETTLE_STEPS = 10  # no-op steps after a reset, as LeRobot's LiberoEnv (num_steps_wait): objects come to rest
@@ -304,7 +305,7 @@ class LiberoAdapter(Simulator):
     def episode_seed(self, task: str, split: str, index: int) -> int:
         """The initial state of episode ``index``: evaluations from state ``index``, demonstrations from
         ``DEMO_FIRST + index``, each split within its half of LIBERO's 50."""
-        first, count = (0, DEMO_FIRST) if split == "eval" else (DEMO_FIRST, INIT_STATES - DEMO_FIRST)
+        first, count = (0, DEMO_FIRST) if split == "eval" else (DEMO_FIRST, DEMO_STATES)
         if index >= count:
             what = "eval.episodes_per_task" if split == "eval" else "episodes_per_task"
             raise ConfigError(f"LIBERO has {count} initial states per task for {split} episodes (states {first}-"
@@ -351,7 +352,7 @@ class LiberoAdapter(Simulator):
         outside = sorted({split_task(t)[0] for t in tasks} - set(EXPERT_SUITES))
         if outside:
             raise ConfigError(f"expert=pick_place is scripted for {', '.join(EXPERT_SUITES)}, not {', '.join(outside)}")
-        self.episode_seed(tasks[0], "demo", wanted - 1)  # at most the 25 demonstration states
+        self.episode_seed(tasks[0], "demo", wanted - 1)  # at most DEMO_STATES: refused before any episode
         image = (settings["image_size"], settings.get("camera", "agentview")) if settings.get("image_size") else None
         render = (lambda env: env.render(*image)) if image else None
         summary["expert_success"] = {}
@@ -359,7 +360,7 @@ class LiberoAdapter(Simulator):
             env, kept, attempts = self.make(task, settings.get("env_options")), 0, 0
             bar = tqdm(total=wanted, desc=f"{task:<28}", unit="ep", leave=True)
             try:
-                while kept < wanted and attempts < INIT_STATES - DEMO_FIRST:
+                while kept < wanted and attempts < DEMO_STATES:
                     run = run_expert(env, self.episode_seed(task, "demo", attempts), settings["max_episode_steps"],
                                      render)
                     attempts += 1

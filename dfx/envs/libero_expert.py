@@ -1,27 +1,26 @@
-"""A scripted pick-and-place expert for LIBERO-Object ("pick up the X and place it in the basket"), from the
-simulator's object poses, acting through LIBERO's own controller with its 7-dim relative action at 20 Hz.
+"""A scripted pick-and-place expert for LIBERO-Object ("pick up the X and place it in the basket") and
+LIBERO-Spatial ("pick up the black bowl ... and place it on the plate"), from the simulator's poses, acting
+through LIBERO's own controller with its 7-dim relative action at 20 Hz.
 
 Each phase steers the end effector towards a waypoint, the action being ``GAIN`` × the position error
 clipped to ±1 (LIBERO's OSC moves at most 5 cm per unit; orientation is never commanded): above the grasp
 point (``APPROACH`` over it), down to it with the gripper open, close for ``CLOSE_STEPS``, lift by ``LIFT``,
-over the basket at that height, down to ``RELEASE`` above the basket, open. A phase ends when its waypoint
-is within ``TOL`` (``GRASP_TOL`` for the descent) or after ``PHASE_STEPS``. The first object of the task's
-objects of interest is picked, the last is the basket (LIBERO's ``obj_of_interest``).
+over the destination at that height, down to its ``RELEASE`` height, open. A phase ends when its waypoint
+is within ``TOL`` (``GRASP_TOL`` for the descent) or after ``PHASE_STEPS``. The item is the first of the
+task's objects of interest, the destination the last (LIBERO's ``obj_of_interest``: :func:`item_and_destination`).
 
 The grasp point comes from the object's collision geometry at the episode's start (:func:`grasp_offset`):
-``GRASP_DZ`` under its centre, except for the objects of ``GRASP_FROM_TOP``, grasped that far under their
-top (the salad dressing's wide cap stops the hand 3.3 cm over the grasp site; the ketchup, as tall, has a
-narrow one), and on an object longer than ``LONG`` shifted by a quarter of its length along that side, away
-from its nearest neighbour (a flat box beside a tall bottle: the hand hits the bottle).
+``GRASP_DZ`` under its centre, except for the kinds of ``GRASP_FROM_TOP``, grasped that far under their
+top (the salad dressing's wide cap and the bowl's rim stop the hand 3.3 cm over the grasp site; the
+ketchup, as tall, has a narrow cap), and on an object longer than ``LONG`` shifted by a quarter of its
+length along that side, away from its nearest neighbour (a flat box beside a tall bottle: the hand hits the
+bottle). Over a plate (``CENTRE_HELD``) the held object, not the hand, is centred.
 
-Measured 2026-12-24 (the demonstration states 25-49 of each LIBERO-Object task, without cameras, beside two
-training runs), in ``python -m dfx.generate task=libero_object_state``'s per-task line; before the grasp
-point moved (states 0-4), the cream cheese was 2/5 (the hand hit the tomato sauce beside it) and the salad
-dressing 0/5 (the hand hit its cap):
-
-    HF_HUB_OFFLINE=1 python -c "from dfx.envs.adapter import adapter; from dfx.envs.libero_expert import run_expert
-    sim = adapter('libero'); envs = [sim.make(f'libero_object_{i}', {'cameras': False}) for i in range(10)]
-    print([sum(run_expert(e, s, 280).success for s in range(25, 50)) for e in envs])"
+Measured 2026-12-24 by ``python -m dfx.generate task=libero_object_state`` / ``task=libero_spatial_state``
+(its per-task lines; demonstration states 25-49, one try each, without cameras, beside two training runs):
+LIBERO-Object 25/25 on each of its 10 tasks; LIBERO-Spatial 23, 25, 25, 25, 1, 24, 9, 17, 20, 12 of 25
+(docs/suites.md says where it falls short). Before the grasp point moved, on states 0-4, the cream cheese
+was 2/5 (the hand hit the tomato sauce beside it) and the salad dressing 0/5 (the hand hit its cap).
 """
 
 from __future__ import annotations
@@ -43,9 +42,14 @@ CLOSE_STEPS, OPEN_STEPS = 15, 30
 OPEN, CLOSED = -1.0, 1.0
 
 
+def kind(name: str) -> str:
+    """An object's kind, the keys above: its LIBERO name less the instance number (``plate_1`` → ``plate``)."""
+    return name.rsplit("_", 1)[0]
+
+
 class PickAndPlace:
     """``act(raw)``: the next action from the poses :func:`poses` reads (``robot0_eef_pos``, ``<object>_pos``,
-    as LIBERO's raw observation names them); ``done`` once the gripper has opened over the basket for
+    as LIBERO's raw observation names them); ``done`` once the gripper has opened over the destination for
     ``OPEN_STEPS``."""
 
     PHASES = ("approach", "descend", "close", "lift", "carry", "lower", "open")
@@ -58,14 +62,18 @@ class PickAndPlace:
     def _enter(self, raw: dict) -> None:
         """The waypoint of the phase just entered, from the poses at its start."""
         eef, obj, place = raw["robot0_eef_pos"], raw[f"{self.target}_pos"], raw[f"{self.place}_pos"]
-        kind = self.place.rsplit("_", 1)[0]
-        name = self.PHASES[self.phase]
-        self.steps = 0
-        if name == "carry":  # where the hand goes so that what it holds ends over the destination
-            self.over = place[:2] - (obj - eef)[:2] if kind in CENTRE_HELD else place[:2]
-        self.goal = {"approach": obj + self.offset + [0, 0, APPROACH], "descend": obj + self.offset,
-                     "lift": eef + [0, 0, LIFT], "carry": np.r_[self.over, eef[2]] if name == "carry" else None,
-                     "lower": np.r_[self.over, place[2] + RELEASE[kind]] if name == "lower" else None}.get(name)
+        name, self.steps, self.goal = self.PHASES[self.phase], 0, None
+        if name == "approach":
+            self.goal = obj + self.offset + [0, 0, APPROACH]
+        elif name == "descend":
+            self.goal = obj + self.offset
+        elif name == "lift":
+            self.goal = eef + [0, 0, LIFT]
+        elif name == "carry":  # where the hand goes so that what it holds ends over the destination
+            self.over = place[:2] - (obj - eef)[:2] if kind(self.place) in CENTRE_HELD else place[:2]
+            self.goal = np.r_[self.over, eef[2]]
+        elif name == "lower":
+            self.goal = np.r_[self.over, place[2] + RELEASE[kind(self.place)]]
 
     def act(self, raw: dict) -> np.ndarray:
         while True:
@@ -111,8 +119,8 @@ def grasp_offset(scene, target: str) -> np.ndarray:
     the quarter-length shift that leaves the most room to the nearest other object."""
     position = np.asarray(scene.sim.data.body_xpos[scene.obj_body_id[target]], dtype=float)
     low, high = object_box(scene, target)
-    kind = target.rsplit("_", 1)[0]
-    dz = high[2] - GRASP_FROM_TOP[kind] - position[2] if kind in GRASP_FROM_TOP else GRASP_DZ
+    depth = GRASP_FROM_TOP.get(kind(target))
+    dz = high[2] - depth - position[2] if depth is not None else GRASP_DZ
     others = [np.asarray(scene.sim.data.body_xpos[scene.obj_body_id[o]][:2]) for o in scene.objects_dict
               if o != target]
     side = int(np.argmax((high - low)[:2]))
@@ -137,11 +145,18 @@ def poses(scene, objects) -> dict:
     return out
 
 
+def item_and_destination(scene) -> tuple[str, str]:
+    """The object a LIBERO-Object / -Spatial task moves and where it goes: the first and last of its objects
+    of interest (what the expert reads and a state suite's state holds)."""
+    objects = scene.obj_of_interest
+    return objects[0], objects[-1]
+
+
 def expert_for(env) -> PickAndPlace:
-    """The expert of a :class:`dfx.envs.libero.Libero` or ``LiberoWithoutCameras`` task (its objects of
-    interest), its grasp point read off the scene as it is now (call after the reset)."""
-    objects = env.scene.obj_of_interest
-    return PickAndPlace(objects[0], objects[-1], grasp_offset(env.scene, objects[0]))
+    """The expert of a :class:`dfx.envs.libero.Libero` or ``LiberoWithoutCameras`` task, its grasp point read
+    off the scene as it is now (call after the reset)."""
+    item, destination = item_and_destination(env.scene)
+    return PickAndPlace(item, destination, grasp_offset(env.scene, item))
 
 
 @dataclass
